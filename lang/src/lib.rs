@@ -1,0 +1,1 @@
+//! readylog-lang: the readylog language front end.

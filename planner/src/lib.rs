@@ -1,0 +1,8 @@
+//! readylog-planner: grid and continuous path planners, smoothing and multi-robot planning.
+//!
+//! Pure algorithms with no world types: generic free functions over closures where that
+//! fits, a flat grid type for speed, and one failure taxonomy ([`PlanError`]).
+
+pub mod error;
+
+pub use error::{Endpoint, PlanError};

@@ -1,0 +1,77 @@
+//! Command-line parsing and dispatch: one module per subcommand.
+
+mod bench;
+mod bench_continuous;
+mod bench_grid;
+mod plan;
+mod plan_continuous;
+mod plan_grid;
+
+use clap::{Parser, Subcommand};
+use std::process::ExitCode;
+
+/// Exit code for success.
+pub const EXIT_OK: u8 = 0;
+/// Exit code when the program failed (no legal execution, no path, budget exhausted).
+pub const EXIT_FAILED: u8 = 1;
+/// Exit code for bad input: syntax, type, scenario, map or argument errors.
+pub const EXIT_BAD_INPUT: u8 = 2;
+/// Exit code for an internal error (a bug in readylog).
+pub const EXIT_INTERNAL: u8 = 3;
+
+/// readylog: a runtime for READYLOG-style Golog behaviour programs.
+///
+/// Write what a robot should do in `.rlg` programs (choose, plan, react, wait);
+/// readylog checks them, formats them and plans paths for them.
+#[derive(Parser, Debug)]
+#[command(name = "readylog", version, about, long_about = None)]
+#[command(after_help = "Exit codes: 0 success, 1 the program failed, 2 bad input, 3 internal error.")]
+pub struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand, Debug)]
+enum Command {
+    /// Plan a path on a grid map (.map) or in a continuous world (.toml).
+    Plan(plan::PlanArgs),
+    /// Benchmarks that check every answer while they time it.
+    Bench(bench::BenchArgs),
+}
+
+/// Parses the arguments and runs the chosen subcommand.
+pub fn main() -> ExitCode {
+    let cli = match Cli::try_parse() {
+        Ok(cli) => cli,
+        Err(e) => {
+            let code = if e.use_stderr() { EXIT_BAD_INPUT } else { EXIT_OK };
+            let _ = e.print();
+            return ExitCode::from(code);
+        }
+    };
+    match &cli.command {
+        Command::Plan(a) => plan::run(a),
+        Command::Bench(a) => bench::run(a),
+    }
+}
+
+/// Prints `readylog: error: MSG` to standard error and returns exit code 2 (bad input).
+pub fn bad_input(msg: impl std::fmt::Display) -> ExitCode {
+    eprintln!("readylog: error: {msg}");
+    ExitCode::from(EXIT_BAD_INPUT)
+}
+
+/// Prints `readylog: MSG` to standard error and returns exit code 1 (the run failed).
+pub fn failed(msg: impl std::fmt::Display) -> ExitCode {
+    eprintln!("readylog: {msg}");
+    ExitCode::from(EXIT_FAILED)
+}
+
+/// Makes a panic print "internal error" and exit with code 3.
+pub fn install_panic_hook() {
+    std::panic::set_hook(Box::new(|info| {
+        eprintln!("readylog: internal error: {info}");
+        eprintln!("This is a bug in readylog; please report it with the input that caused it.");
+        std::process::exit(i32::from(EXIT_INTERNAL));
+    }));
+}
