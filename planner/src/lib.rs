@@ -4,5 +4,6 @@
 //! fits, a flat grid type for speed, and one failure taxonomy ([`PlanError`]).
 
 pub mod error;
+pub mod grid;
 
 pub use error::{Endpoint, PlanError};

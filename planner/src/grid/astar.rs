@@ -1,0 +1,162 @@
+//! A* search (Hart, Nilsson and Raphael, 1968) on the 8-connected grid with the octile
+//! heuristic, and a variant whose steps also pay a per-cell clearance cost.
+
+use super::cost::{Cost, DIAGONAL, Open, STRAIGHT, octile};
+use super::map::{Cell, Grid};
+use super::occupancy::CostMap;
+use super::path::path_length;
+use super::search::{GridPath, SearchSpace, budget_error, check_endpoints};
+use crate::error::PlanError;
+
+/// How a best-first search ended.
+pub(crate) enum Outcome {
+    /// The goal was expanded.
+    Reached,
+    /// The open list ran empty.
+    Exhausted,
+    /// The budget ran out.
+    OutOfBudget(u64),
+}
+
+/// The best-first search behind A* and Dijkstra: expands from `start` in order of
+/// `g + h(node)`, stopping when `goal` (if any) is expanded. `step(to, diagonal)` gives a
+/// move's cost. Closed nodes are never reopened, so `h` must be consistent.
+pub(crate) fn best_first(
+    grid: &Grid,
+    space: &mut SearchSpace,
+    start: u32,
+    goal: Option<u32>,
+    budget: Option<u64>,
+    h: impl Fn(u32) -> Cost,
+    step: impl Fn(u32, bool) -> Cost,
+) -> (Outcome, u64) {
+    space.begin(grid.padded_len());
+    let generation = space.generation;
+    let closed = generation + 1;
+    let SearchSpace { nodes, heap, .. } = space;
+    nodes[start as usize] = super::search::Node {
+        g: 0,
+        parent: start,
+        mark: generation,
+    };
+    heap.push(Open {
+        f: h(start),
+        g: 0,
+        node: start,
+    });
+    let mut expansions = 0u64;
+    let limit = budget.unwrap_or(u64::MAX);
+    while let Some(Open { g, node: u, .. }) = heap.pop() {
+        let n = &mut nodes[u as usize];
+        if n.mark == closed || g > n.g {
+            continue;
+        }
+        n.mark = closed;
+        expansions += 1;
+        if Some(u) == goal {
+            return (Outcome::Reached, expansions);
+        }
+        if expansions >= limit {
+            return (Outcome::OutOfBudget(limit), expansions);
+        }
+        grid.for_each_move(u, |v, diagonal| {
+            let nv = &mut nodes[v as usize];
+            let ng = g + step(v, diagonal);
+            if nv.mark < generation {
+                *nv = super::search::Node {
+                    g: ng,
+                    parent: u,
+                    mark: generation,
+                };
+            } else if nv.mark == generation && ng < nv.g {
+                nv.g = ng;
+                nv.parent = u;
+            } else {
+                return;
+            }
+            heap.push(Open {
+                f: ng + h(v),
+                g: ng,
+                node: v,
+            });
+        });
+    }
+    (Outcome::Exhausted, expansions)
+}
+
+/// The octile heuristic towards `goal`, computed from padded indices.
+pub(crate) fn octile_to(grid: &Grid, goal: Cell) -> impl Fn(u32) -> Cost + '_ {
+    move |i| {
+        let (x, y) = grid.cell(i);
+        octile(x.abs_diff(goal.0), y.abs_diff(goal.1))
+    }
+}
+
+/// Turns a finished search into a path or the matching error.
+pub(crate) fn finish(
+    grid: &Grid,
+    space: &SearchSpace,
+    goal: u32,
+    (outcome, expansions): (Outcome, u64),
+) -> Result<GridPath, PlanError> {
+    match outcome {
+        Outcome::Reached => {
+            let cells = space.trace(grid, goal);
+            Ok(GridPath {
+                length: path_length(&cells),
+                cells,
+                expansions,
+            })
+        }
+        Outcome::Exhausted => Err(PlanError::NoPath),
+        Outcome::OutOfBudget(b) => Err(budget_error(b)),
+    }
+}
+
+fn uniform(_: u32, diagonal: bool) -> Cost {
+    if diagonal { DIAGONAL } else { STRAIGHT }
+}
+
+/// An optimal 8-connected path from `start` to `goal` (costs 1 and sqrt 2, no corner
+/// cutting), expanding at most `budget` nodes.
+///
+/// # Errors
+/// Bad endpoints, [`PlanError::NoPath`] or [`PlanError::BudgetExhausted`].
+pub fn astar(
+    grid: &Grid,
+    space: &mut SearchSpace,
+    start: Cell,
+    goal: Cell,
+    budget: Option<u64>,
+) -> Result<GridPath, PlanError> {
+    check_endpoints(grid, start, goal)?;
+    let (s, t) = (grid.index(start), grid.index(goal));
+    let run = best_first(grid, space, s, Some(t), budget, octile_to(grid, goal), uniform);
+    finish(grid, space, t, run)
+}
+
+/// A* where entering a cell also pays its clearance cost: a move costs its length times
+/// `1 + cost(cell) / 256` (see [`CostMap`]), so paths keep away from obstacles where that
+/// is cheap. Cells the cost map marks lethal are not entered. The octile heuristic stays
+/// admissible because no move costs less than its length.
+///
+/// # Errors
+/// Bad endpoints (a lethal start or goal is [`PlanError::InCollision`]),
+/// [`PlanError::NoPath`] or [`PlanError::BudgetExhausted`].
+pub fn astar_with_costs(
+    costs: &CostMap,
+    space: &mut SearchSpace,
+    start: Cell,
+    goal: Cell,
+    budget: Option<u64>,
+) -> Result<GridPath, PlanError> {
+    let free = costs.passable();
+    check_endpoints(free, start, goal)?;
+    let (s, t) = (free.index(start), free.index(goal));
+    let step = |v: u32, diagonal: bool| {
+        let base = uniform(v, diagonal);
+        base + base * Cost::from(costs.cost_at_index(v)) / 256
+    };
+    let run = best_first(free, space, s, Some(t), budget, octile_to(free, goal), step);
+    finish(free, space, t, run)
+}

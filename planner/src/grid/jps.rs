@@ -1,0 +1,204 @@
+//! Jump point search (Harabor and Grastien, "Online Graph Pruning for Pathfinding on Grid
+//! Maps", AAAI 2011) in its no-corner-cutting variant: optimal, 8-connected.
+//!
+//! Without corner cutting a diagonal move has no forced neighbours; a straight move along
+//! `d` has a forced neighbour on side `s` when the cell at `s` is free but the cell at
+//! `s - d` (beside the previous cell) is blocked. Diagonal jumps stop wherever a straight
+//! jump along either component finds a jump point.
+
+use super::cost::octile;
+use super::map::{Cell, Grid};
+use super::path::path_length;
+use super::search::{GridPath, Node, SearchSpace, budget_error, check_endpoints};
+use crate::error::PlanError;
+use crate::grid::cost::Open;
+
+struct Jumper<'a> {
+    free: &'a [u8],
+    goal: u32,
+}
+
+impl Jumper<'_> {
+    #[inline(always)]
+    fn ok(&self, i: i64) -> bool {
+        self.free[i as usize] != 0
+    }
+
+    /// Jumps straight along `d` (perpendicular offset `p`) from `from`.
+    #[inline]
+    fn straight(&self, from: u32, d: i64, p: i64) -> Option<u32> {
+        let mut x = i64::from(from);
+        loop {
+            let n = x + d;
+            if !self.ok(n) {
+                return None;
+            }
+            if n as u32 == self.goal
+                || (self.ok(n + p) && !self.ok(x + p))
+                || (self.ok(n - p) && !self.ok(x - p))
+            {
+                return Some(n as u32);
+            }
+            x = n;
+        }
+    }
+
+    /// Jumps diagonally along `dx + dy` (offsets of the two straight components).
+    #[inline]
+    fn diagonal(&self, from: u32, dx: i64, dy: i64) -> Option<u32> {
+        let mut x = i64::from(from);
+        loop {
+            if !(self.ok(x + dx) && self.ok(x + dy) && self.ok(x + dx + dy)) {
+                return None;
+            }
+            let n = x + dx + dy;
+            if n as u32 == self.goal
+                || self.straight(n as u32, dx, dy).is_some()
+                || self.straight(n as u32, dy, dx).is_some()
+            {
+                return Some(n as u32);
+            }
+            x = n;
+        }
+    }
+}
+
+/// The unit step (-1, 0 or 1) from `a` towards `b`.
+fn sign(a: u32, b: u32) -> i64 {
+    i64::from(b > a) - i64::from(b < a)
+}
+
+/// The successors (jump points) of `node` reached from `parent`, pushed into `out`.
+fn successors(grid: &Grid, j: &Jumper<'_>, node: u32, parent: u32, out: &mut Vec<u32>) {
+    let s = i64::from(grid.stride());
+    let mut push = |found: Option<u32>| out.extend(found);
+    if parent == node {
+        for (dx, dy) in [(1, 0), (-1, 0), (0, s), (0, -s)] {
+            push(j.straight(node, dx + dy, if dx == 0 { 1 } else { s }));
+        }
+        for (dx, dy) in [(1, s), (1, -s), (-1, s), (-1, -s)] {
+            push(j.diagonal(node, dx, dy));
+        }
+        return;
+    }
+    let (nc, pc) = (grid.cell(node), grid.cell(parent));
+    let (dx, dy) = (sign(pc.0, nc.0), sign(pc.1, nc.1) * s);
+    let n = i64::from(node);
+    if dx != 0 && dy != 0 {
+        push(j.straight(node, dx, s));
+        push(j.straight(node, dy, 1));
+        push(j.diagonal(node, dx, dy));
+        return;
+    }
+    let d = dx + dy;
+    let p = if dx == 0 { 1 } else { s };
+    push(j.straight(node, d, p));
+    for side in [p, -p] {
+        if j.ok(n + side) && !j.ok(n - d + side) {
+            push(j.straight(node, side, if side.abs() == 1 { s } else { 1 }));
+            push(j.diagonal(node, d, side));
+        }
+    }
+}
+
+/// An optimal 8-connected path (costs 1 and sqrt 2, no corner cutting) by jump point
+/// search. `expansions` counts expanded jump points; `budget` limits them.
+///
+/// # Errors
+/// Bad endpoints, [`PlanError::NoPath`] or [`PlanError::BudgetExhausted`].
+pub fn jps(
+    grid: &Grid,
+    space: &mut SearchSpace,
+    start: Cell,
+    goal: Cell,
+    budget: Option<u64>,
+) -> Result<GridPath, PlanError> {
+    check_endpoints(grid, start, goal)?;
+    let (s, t) = (grid.index(start), grid.index(goal));
+    let jumper = Jumper {
+        free: grid.raw(),
+        goal: t,
+    };
+    space.begin(grid.padded_len());
+    let generation = space.generation;
+    let closed = generation + 1;
+    let h = |i: u32| {
+        let (x, y) = grid.cell(i);
+        octile(x.abs_diff(goal.0), y.abs_diff(goal.1))
+    };
+    space.nodes[s as usize] = Node {
+        g: 0,
+        parent: s,
+        mark: generation,
+    };
+    space.heap.push(Open {
+        f: h(s),
+        g: 0,
+        node: s,
+    });
+    let mut expansions = 0u64;
+    let limit = budget.unwrap_or(u64::MAX);
+    let mut found = Vec::with_capacity(8);
+    while let Some(Open { g, node: u, .. }) = space.heap.pop() {
+        let n = &mut space.nodes[u as usize];
+        if n.mark == closed || g > n.g {
+            continue;
+        }
+        n.mark = closed;
+        let parent = n.parent;
+        expansions += 1;
+        if u == t {
+            let cells = expand_segments(&space.trace(grid, t));
+            return Ok(GridPath {
+                length: path_length(&cells),
+                cells,
+                expansions,
+            });
+        }
+        if expansions >= limit {
+            return Err(budget_error(limit));
+        }
+        found.clear();
+        successors(grid, &jumper, u, parent, &mut found);
+        let uc = grid.cell(u);
+        for &v in &found {
+            let vc = grid.cell(v);
+            let ng = g + octile(uc.0.abs_diff(vc.0), uc.1.abs_diff(vc.1));
+            let nv = &mut space.nodes[v as usize];
+            if nv.mark < generation {
+                *nv = Node {
+                    g: ng,
+                    parent: u,
+                    mark: generation,
+                };
+            } else if nv.mark == generation && ng < nv.g {
+                nv.g = ng;
+                nv.parent = u;
+            } else {
+                continue;
+            }
+            space.heap.push(Open {
+                f: ng + h(v),
+                g: ng,
+                node: v,
+            });
+        }
+    }
+    Err(PlanError::NoPath)
+}
+
+/// Fills in the cells between jump points (each pair lies on a straight or diagonal line).
+fn expand_segments(points: &[Cell]) -> Vec<Cell> {
+    let mut cells = vec![points[0]];
+    for w in points.windows(2) {
+        let (mut x, mut y) = (i64::from(w[0].0), i64::from(w[0].1));
+        let (bx, by) = (i64::from(w[1].0), i64::from(w[1].1));
+        let (sx, sy) = ((bx - x).signum(), (by - y).signum());
+        while (x, y) != (bx, by) {
+            x += sx;
+            y += sy;
+            cells.push((x as u32, y as u32));
+        }
+    }
+    cells
+}

@@ -1,0 +1,29 @@
+//! Grid path planning: the padded grid type, Moving AI loaders, occupancy from geometry,
+//! and the 8-connected and any-angle planners over it.
+//!
+//! Moves are 8-connected with costs 1 and sqrt 2 and no corner cutting (a diagonal move
+//! needs both orthogonal neighbours free) unless a planner says otherwise. Costs follow
+//! one ordering policy, fixed point ([`cost`]). Every planner checks its endpoints first
+//! and reports "no path" as a [`crate::PlanError`], never a panic.
+
+pub mod astar;
+pub mod baseline;
+pub mod cost;
+pub mod dijkstra;
+pub mod jps;
+pub mod map;
+pub mod movingai;
+pub mod occupancy;
+pub mod path;
+pub mod search;
+pub mod theta;
+
+pub use astar::{astar, astar_with_costs};
+pub use dijkstra::{DistanceField, dijkstra, distance_field};
+pub use jps::jps;
+pub use map::{Cell, DIRS, Grid};
+pub use movingai::{MapError, Query, load_map, load_scen, parse_ascii, parse_map, parse_scen};
+pub use occupancy::{Circle, CostMap, DistanceMap, Raster, inflate, rasterise};
+pub use path::{PathFault, check_any_angle_path, check_grid_path, line_of_sight, path_length};
+pub use search::{GridPath, SearchSpace, check_endpoints};
+pub use theta::theta_star;
