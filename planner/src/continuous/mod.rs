@@ -1,0 +1,23 @@
+//! Continuous planning: workspaces, the world file, nearest neighbours, sampling planners,
+//! the visibility graph and path smoothing.
+
+pub mod kdtree;
+pub mod lazy_prm;
+pub mod prm;
+pub mod rrt;
+pub mod rrt_connect;
+pub mod rrt_star;
+pub mod sampling;
+pub mod visgraph;
+pub mod workspace2d;
+pub mod world;
+
+pub use lazy_prm::plan_lazy_prm;
+pub use prm::plan_prm;
+pub use rrt::plan_rrt;
+pub use rrt_connect::plan_rrt_connect;
+pub use rrt_star::{plan_rrt_star, plan_rrt_star_observed};
+pub use sampling::{PlanStats, SamplingParams, Solution};
+pub use visgraph::{VisGraphParams, plan_visgraph};
+pub use workspace2d::{CheckCounts, Checker, Circle, MotionCheck, Polygon, Workspace2d};
+pub use world::{World2d, WorldError, load_world, parse_world};
