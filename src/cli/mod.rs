@@ -3,6 +3,7 @@
 mod bench;
 mod bench_continuous;
 mod bench_grid;
+mod check;
 mod plan;
 mod plan_continuous;
 mod plan_grid;
@@ -25,7 +26,9 @@ pub const EXIT_INTERNAL: u8 = 3;
 /// readylog checks them, formats them and plans paths for them.
 #[derive(Parser, Debug)]
 #[command(name = "readylog", version, about, long_about = None)]
-#[command(after_help = "Exit codes: 0 success, 1 the program failed, 2 bad input, 3 internal error.")]
+#[command(
+    after_help = "Exit codes: 0 success, 1 the program failed, 2 bad input, 3 internal error."
+)]
 pub struct Cli {
     #[command(subcommand)]
     command: Command,
@@ -33,6 +36,10 @@ pub struct Cli {
 
 #[derive(Subcommand, Debug)]
 enum Command {
+    /// Parse and check .rlg programs; print every error with its place and a hint.
+    ///
+    /// Exits 0 when every file is clean, 2 when any file has an error.
+    Check(check::CheckArgs),
     /// Plan a path on a grid map (.map) or in a continuous world (.toml).
     Plan(plan::PlanArgs),
     /// Benchmarks that check every answer while they time it.
@@ -44,12 +51,17 @@ pub fn main() -> ExitCode {
     let cli = match Cli::try_parse() {
         Ok(cli) => cli,
         Err(e) => {
-            let code = if e.use_stderr() { EXIT_BAD_INPUT } else { EXIT_OK };
+            let code = if e.use_stderr() {
+                EXIT_BAD_INPUT
+            } else {
+                EXIT_OK
+            };
             let _ = e.print();
             return ExitCode::from(code);
         }
     };
     match &cli.command {
+        Command::Check(a) => check::run(a),
         Command::Plan(a) => plan::run(a),
         Command::Bench(a) => bench::run(a),
     }

@@ -28,6 +28,19 @@ pub fn syntax_error(
             return Diagnostic::error(Code::Syntax, file, Span::new(pos, pos), message.clone());
         }
     };
+    if positives.contains(&Rule::decl) || positives.contains(&Rule::EOI) {
+        let end = (pos + found_len(text, pos)).min(text.len());
+        return Diagnostic::error(
+            Code::Syntax,
+            file,
+            Span::new(pos, end),
+            format!("expected a declaration, found {found}"),
+        )
+        .with_hint(
+            "a file holds declarations: `domain`, `fluent`, `fn`, `action`, `proc`, `reward`, \
+                 `init` and `import`; statements go inside a `proc`",
+        );
+    }
     if positives.contains(&Rule::semi) {
         let at = previous_token_end(text, comments, pos);
         let after = last_token(text, at);
@@ -49,6 +62,9 @@ pub fn syntax_error(
             wanted.push(w);
         }
     }
+    if wanted.contains(&"an expression") {
+        wanted.retain(|w| *w != "a name" && *w != "an operator");
+    }
     let end = (pos + found_len(text, pos)).min(text.len());
     let message = if wanted.is_empty() {
         let bad: Vec<&str> = negatives.iter().map(|r| label(*r)).collect();
@@ -65,12 +81,8 @@ pub fn syntax_error(
 
 fn hint(positives: &[Rule], text: &str, pos: usize) -> Option<String> {
     let rest = &text[pos..];
-    if positives.contains(&Rule::decl) {
-        return Some(
-            "a file holds declarations: `domain`, `fluent`, `fn`, `action`, `proc`, `reward`, \
-             `init` and `import`; statements go inside a `proc`"
-                .into(),
-        );
+    if rest.trim().is_empty() && positives.contains(&Rule::rbrace) {
+        return Some("a `{` opened earlier is not closed".into());
     }
     if rest.starts_with('=') && !rest.starts_with("==") {
         return Some("`=` declares; compare with `==`, and assign in effects with `:=`".into());
@@ -92,15 +104,37 @@ fn label(r: Rule) -> &'static str {
         Rule::semi => "`;`",
         Rule::lbrace | Rule::block | Rule::effect_block | Rule::action_body => "`{`",
         Rule::rbrace => "`}`",
-        Rule::expr | Rule::operand => "an expression",
-        Rule::ident | Rule::name_expr => "a name",
+        Rule::expr
+        | Rule::operand
+        | Rule::name_expr
+        | Rule::neg
+        | Rule::not_op
+        | Rule::int_lit
+        | Rule::real_lit
+        | Rule::text_lit
+        | Rule::true_lit
+        | Rule::false_lit
+        | Rule::none_lit
+        | Rule::self_lit
+        | Rule::list_expr
+        | Rule::call_expr
+        | Rule::paren_expr
+        | Rule::if_expr
+        | Rule::quant_expr
+        | Rule::agg_expr
+        | Rule::quant_kw
+        | Rule::agg_kw => "an expression",
+        Rule::ident => "a name",
+        Rule::colon => "`:`",
+        Rule::assign_op => "`:=`",
+        Rule::eq_sign => "`=`",
+        Rule::rparen => "`)`",
         Rule::stmt => "a statement",
         Rule::decl => "a declaration",
         Rule::type_expr => "a type",
         Rule::EOI => "the end of the file",
         Rule::call_args | Rule::params | Rule::plan_opts => "`(`",
-        Rule::int_lit | Rule::real_lit | Rule::signed_int => "a number",
-        Rule::text_lit => "a text literal",
+        Rule::signed_int => "a number",
         Rule::effect => "an effect (`f := e;`, `if` or `for`)",
         Rule::action_item => "an action item (`requires`, `effect`, `outcome` or `duration`)",
         Rule::domain_def | Rule::domain_syms | Rule::domain_range => {
@@ -147,15 +181,13 @@ fn found_len(text: &str, pos: usize) -> usize {
 fn previous_token_end(text: &str, comments: &[Spanned<String>], pos: usize) -> usize {
     let mut at = pos.min(text.len());
     loop {
-        let trimmed = text[..at].trim_end();
-        at = trimmed.len();
-        match comments.iter().find(|c| {
-            c.span.end >= at
-                && c.span.start < at
-                && text[c.span.end.min(text.len())..pos].trim().is_empty()
-        }) {
-            Some(c) if c.span.start < at => at = c.span.start,
-            _ => return at,
+        at = text[..at].trim_end().len();
+        match comments
+            .iter()
+            .find(|c| c.span.start < at && c.span.end >= at)
+        {
+            Some(c) => at = c.span.start,
+            None => return at,
         }
     }
 }

@@ -117,7 +117,15 @@ fn span(p: &Pair<'_, Rule>) -> Span {
 /// The inner pairs of `p` that are not punctuation tokens.
 fn children<'i>(p: Pair<'i, Rule>) -> impl Iterator<Item = Pair<'i, Rule>> {
     p.into_inner().filter(|c| {
-        !matches!(c.as_rule(), Rule::semi | Rule::lbrace | Rule::rbrace)
-            && !keywords::is_keyword_token(c.as_rule())
+        !matches!(
+            c.as_rule(),
+            Rule::semi
+                | Rule::lbrace
+                | Rule::rbrace
+                | Rule::colon
+                | Rule::assign_op
+                | Rule::eq_sign
+                | Rule::rparen
+        ) && !keywords::is_keyword_token(c.as_rule())
     })
 }

@@ -1,0 +1,79 @@
+//! Constant folding of literal arithmetic, for the checks that need a value statically.
+
+use crate::ast::{BinOp, Expr, ExprKind, UnOp};
+
+/// A constant number.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Num {
+    /// An integer.
+    Int(i64),
+    /// A real.
+    Real(f64),
+}
+
+impl Num {
+    /// The value as a real.
+    #[must_use]
+    pub fn as_f64(self) -> f64 {
+        match self {
+            Num::Int(i) => i as f64,
+            Num::Real(r) => r,
+        }
+    }
+}
+
+/// The value of `e` when it is built from number literals and `+ - * /` alone.
+#[must_use]
+pub fn fold(e: &Expr) -> Option<Num> {
+    match &e.node {
+        ExprKind::Int(i) => Some(Num::Int(*i)),
+        ExprKind::Real(r) => Some(Num::Real(*r)),
+        ExprKind::Paren(inner) => fold(inner),
+        ExprKind::Unary {
+            op: UnOp::Neg,
+            expr,
+        } => match fold(expr)? {
+            Num::Int(i) => i.checked_neg().map(Num::Int),
+            Num::Real(r) => Some(Num::Real(-r)),
+        },
+        ExprKind::Binary { op, lhs, rhs } => binary(*op, fold(lhs)?, fold(rhs)?),
+        _ => None,
+    }
+}
+
+fn binary(op: BinOp, a: Num, b: Num) -> Option<Num> {
+    if let (Num::Int(x), Num::Int(y)) = (a, b) {
+        return match op {
+            BinOp::Add => x.checked_add(y).map(Num::Int),
+            BinOp::Sub => x.checked_sub(y).map(Num::Int),
+            BinOp::Mul => x.checked_mul(y).map(Num::Int),
+            BinOp::Div if y != 0 => Some(Num::Real(x as f64 / y as f64)),
+            BinOp::IntDiv if y != 0 => x.checked_div(y).map(Num::Int),
+            BinOp::Rem if y != 0 => x.checked_rem(y).map(Num::Int),
+            _ => None,
+        };
+    }
+    let (x, y) = (a.as_f64(), b.as_f64());
+    match op {
+        BinOp::Add => Some(Num::Real(x + y)),
+        BinOp::Sub => Some(Num::Real(x - y)),
+        BinOp::Mul => Some(Num::Real(x * y)),
+        BinOp::Div if y != 0.0 => Some(Num::Real(x / y)),
+        _ => None,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn folds_literal_arithmetic_only() {
+        let e = crate::parser::parse_expr(0, "1 - 0.25 * 2").unwrap();
+        assert_eq!(fold(&e), Some(Num::Real(0.5)));
+        let e = crate::parser::parse_expr(0, "-(3 + 4)").unwrap();
+        assert_eq!(fold(&e), Some(Num::Int(-7)));
+        let e = crate::parser::parse_expr(0, "1 - x").unwrap();
+        assert_eq!(fold(&e), None);
+    }
+}
