@@ -5,6 +5,7 @@
 //! [`fmt::format_file`] prints a file in canonical form, keeping its comments.
 
 pub mod ast;
+pub mod check;
 pub mod code;
 pub mod diag;
 pub mod parser;
