@@ -8,6 +8,7 @@ pub mod ast;
 pub mod check;
 pub mod code;
 pub mod diag;
+pub mod fmt;
 pub mod parser;
 pub mod source;
 pub mod span;
