@@ -43,6 +43,7 @@ impl Checker {
                         &i.args,
                         i.fluent.span.to(i.value.span),
                     );
+                    self.init_once(i);
                 }
                 self.expect(&i.value, &f.ty, &format!("the initial value of `{n}`"));
             }
@@ -55,6 +56,30 @@ impl Checker {
             }
             None => self.unknown_name(n, i.fluent.span),
         }
+    }
+
+    fn init_once(&mut self, i: &InitDecl) {
+        let prev = self
+            .inits
+            .iter()
+            .find(|(f, a, _, _)| *f == i.fluent.node && *a == i.args)
+            .map(|p| (p.2, p.3));
+        if let Some((file, span)) = prev {
+            self.error(
+                Code::Duplicate,
+                i.fluent.span,
+                format!("this instance of `{}` is initialised twice", i.fluent.node),
+            )
+            .related(file, span, "first initialised here")
+            .hint("each fluent instance gets one `init`");
+            return;
+        }
+        self.inits.push((
+            i.fluent.node.clone(),
+            i.args.clone(),
+            self.file,
+            i.fluent.span,
+        ));
     }
 
     pub(crate) fn fn_body(&mut self, f: &FnDecl) {

@@ -34,6 +34,7 @@ pub fn check(program: &Program) -> (Env, Vec<Diagnostic>) {
         diags: Vec::new(),
         file: 0,
         scope: Vec::new(),
+        inits: Vec::new(),
     };
     let decls: Vec<(FileId, &Decl)> = program
         .files
@@ -70,6 +71,8 @@ pub(crate) struct Checker {
     pub(crate) file: FileId,
     /// Local names in scope (parameters, `let`, bound variables), innermost last.
     pub(crate) scope: Vec<(String, Ty)>,
+    /// The `init` declarations seen so far: fluent, arguments, place.
+    pub(crate) inits: Vec<(String, Vec<crate::ast::Expr>, FileId, Span)>,
 }
 
 impl Checker {
