@@ -16,7 +16,10 @@ fn load(map: &str) -> (Grid, Vec<Query>) {
 }
 
 fn check(q: &Query, len: f64) {
-    assert!((len - q.optimal).abs() <= 1e-4 * q.optimal.max(1.0), "{q:?}: {len}");
+    assert!(
+        (len - q.optimal).abs() <= 1e-4 * q.optimal.max(1.0),
+        "{q:?}: {len}"
+    );
 }
 
 fn bench_map(c: &mut Criterion, map: &str) {

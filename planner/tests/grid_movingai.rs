@@ -1,6 +1,9 @@
-//! Every grid planner against the Moving AI optimal lengths, on a fixed subset of each
-//! shipped map's queries (every 20th and the last 50; every 100th and the last 10 of the
-//! maze, whose queries are long), with every path re-walked for legality.
+//! The grid planners against the Moving AI optimal lengths on a fixed subset of each
+//! shipped map's queries, every path re-walked for legality. A*, Dijkstra and JPS: every
+//! 20th query and the last 50 of arena2, every 40th and the last 25 of random512, every
+//! 100th and the last 10 of the maze. Theta* (slower, a line-of-sight test per neighbour):
+//! half as many. The subsets keep `cargo test` quick in debug builds; `readylog bench
+//! grid` runs every query.
 
 use readylog_planner::grid::{
     self, Cell, Grid, GridPath, Query, SearchSpace, check_any_angle_path, check_grid_path,
@@ -8,7 +11,9 @@ use readylog_planner::grid::{
 use std::path::PathBuf;
 
 fn data(name: &str) -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("data/movingai").join(name)
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("data/movingai")
+        .join(name)
 }
 
 fn load(map: &str, every: usize, last: usize) -> (Grid, Vec<Query>) {
@@ -24,7 +29,13 @@ fn load(map: &str, every: usize, last: usize) -> (Grid, Vec<Query>) {
     (grid, picked)
 }
 
-type Planner = fn(&Grid, &mut SearchSpace, Cell, Cell, Option<u64>) -> Result<GridPath, readylog_planner::PlanError>;
+type Planner = fn(
+    &Grid,
+    &mut SearchSpace,
+    Cell,
+    Cell,
+    Option<u64>,
+) -> Result<GridPath, readylog_planner::PlanError>;
 
 fn close(a: f64, b: f64) -> bool {
     (a - b).abs() <= 1e-4 * b.max(1.0)
@@ -40,7 +51,11 @@ fn optimal_on(map: &str, every: usize, last: usize, planners: &[(&str, Planner)]
                 .unwrap_or_else(|e| panic!("{name} {map} {:?}->{:?}: {e}", q.start, q.goal));
             check_grid_path(&g, &p.cells, q.start, q.goal)
                 .unwrap_or_else(|e| panic!("{name} {map} {:?}->{:?}: {e}", q.start, q.goal));
-            assert!(close(p.length, q.optimal), "{name} {map} {q:?}: {}", p.length);
+            assert!(
+                close(p.length, q.optimal),
+                "{name} {map} {q:?}: {}",
+                p.length
+            );
         }
     }
 }
@@ -52,7 +67,11 @@ fn theta_on(map: &str, every: usize, last: usize) {
         let p = grid::theta_star(&g, &mut space, q.start, q.goal, None).unwrap();
         check_any_angle_path(&g, &p.cells, q.start, q.goal)
             .unwrap_or_else(|e| panic!("theta {map} {q:?}: {e}"));
-        assert!(p.length <= q.optimal * (1.0 + 1e-4) + 1e-9, "theta {map} {q:?}: {}", p.length);
+        assert!(
+            p.length <= q.optimal * (1.0 + 1e-4) + 1e-9,
+            "theta {map} {q:?}: {}",
+            p.length
+        );
     }
 }
 
@@ -62,14 +81,25 @@ const OPTIMAL: [(&str, Planner); 3] = [
     ("jps", grid::jps),
 ];
 
+fn dstar(
+    g: &Grid,
+    _: &mut SearchSpace,
+    s: Cell,
+    t: Cell,
+    budget: Option<u64>,
+) -> Result<GridPath, readylog_planner::PlanError> {
+    grid::DStarLite::new(g, s, t)?.plan(budget)
+}
+
 #[test]
 fn optimal_planners_match_arena2() {
     optimal_on("arena2.map", 20, 50, &OPTIMAL);
+    optimal_on("arena2.map", 60, 5, &[("dstar", dstar)]);
 }
 
 #[test]
 fn optimal_planners_match_random512() {
-    optimal_on("random512-10-0.map", 20, 50, &OPTIMAL);
+    optimal_on("random512-10-0.map", 40, 25, &OPTIMAL);
 }
 
 #[test]
@@ -79,15 +109,15 @@ fn optimal_planners_match_maze512() {
 
 #[test]
 fn theta_is_never_longer_on_arena2() {
-    theta_on("arena2.map", 20, 50);
+    theta_on("arena2.map", 40, 25);
 }
 
 #[test]
 fn theta_is_never_longer_on_random512() {
-    theta_on("random512-10-0.map", 20, 50);
+    theta_on("random512-10-0.map", 80, 12);
 }
 
 #[test]
 fn theta_is_never_longer_on_maze512() {
-    theta_on("maze512-1-0.map", 100, 10);
+    theta_on("maze512-1-0.map", 200, 5);
 }

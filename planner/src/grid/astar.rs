@@ -1,7 +1,7 @@
 //! A* search (Hart, Nilsson and Raphael, 1968) on the 8-connected grid with the octile
 //! heuristic, and a variant whose steps also pay a per-cell clearance cost.
 
-use super::cost::{Cost, DIAGONAL, Open, STRAIGHT, octile};
+use super::cost::{Cost, DIAGONAL, STRAIGHT, octile};
 use super::map::{Cell, Grid};
 use super::occupancy::CostMap;
 use super::path::path_length;
@@ -19,39 +19,41 @@ pub(crate) enum Outcome {
 }
 
 /// The best-first search behind A* and Dijkstra: expands from `start` in order of
-/// `g + h(node)`, stopping when `goal` (if any) is expanded. `step(to, diagonal)` gives a
-/// move's cost. Closed nodes are never reopened, so `h` must be consistent.
+/// `g + h(x, y)` on a radix heap, stopping when `goal` (if any) is expanded.
+/// `step(to, diagonal)` gives a move's cost. Closed nodes are never reopened and keys must
+/// not decrease, so `h` must be consistent with `step`.
 pub(crate) fn best_first(
     grid: &Grid,
     space: &mut SearchSpace,
     start: u32,
     goal: Option<u32>,
     budget: Option<u64>,
-    h: impl Fn(u32) -> Cost,
+    h: impl Fn(u32, u32) -> Cost,
     step: impl Fn(u32, bool) -> Cost,
 ) -> (Outcome, u64) {
     space.begin(grid.padded_len());
+    space.radix.clear();
     let generation = space.generation;
     let closed = generation + 1;
-    let SearchSpace { nodes, heap, .. } = space;
+    let SearchSpace { nodes, radix, .. } = space;
     nodes[start as usize] = super::search::Node {
         g: 0,
         parent: start,
         mark: generation,
     };
-    heap.push(Open {
-        f: h(start),
-        g: 0,
-        node: start,
-    });
+    let (sx, sy) = grid.cell(start);
+    radix.push(h(sx, sy), start);
     let mut expansions = 0u64;
     let limit = budget.unwrap_or(u64::MAX);
-    while let Some(Open { g, node: u, .. }) = heap.pop() {
+    let free = grid.raw();
+    let stride = grid.stride();
+    while let Some((_, u)) = radix.pop() {
         let n = &mut nodes[u as usize];
-        if n.mark == closed || g > n.g {
+        if n.mark == closed {
             continue;
         }
         n.mark = closed;
+        let g = n.g;
         expansions += 1;
         if Some(u) == goal {
             return (Outcome::Reached, expansions);
@@ -59,7 +61,8 @@ pub(crate) fn best_first(
         if expansions >= limit {
             return (Outcome::OutOfBudget(limit), expansions);
         }
-        grid.for_each_move(u, |v, diagonal| {
+        let (ux, uy) = grid.cell(u);
+        let mut relax = |v: u32, vx: u32, vy: u32, diagonal: bool| {
             let nv = &mut nodes[v as usize];
             let ng = g + step(v, diagonal);
             if nv.mark < generation {
@@ -74,22 +77,41 @@ pub(crate) fn best_first(
             } else {
                 return;
             }
-            heap.push(Open {
-                f: ng + h(v),
-                g: ng,
-                node: v,
-            });
-        });
+            radix.push(ng + h(vx, vy), v);
+        };
+        let at = |i: u32| free[i as usize] != 0;
+        let (e, w, s, no) = (at(u + 1), at(u - 1), at(u + stride), at(u - stride));
+        if e {
+            relax(u + 1, ux + 1, uy, false);
+        }
+        if w {
+            relax(u - 1, ux.wrapping_sub(1), uy, false);
+        }
+        if s {
+            relax(u + stride, ux, uy + 1, false);
+        }
+        if no {
+            relax(u - stride, ux, uy.wrapping_sub(1), false);
+        }
+        if e && s && at(u + stride + 1) {
+            relax(u + stride + 1, ux + 1, uy + 1, true);
+        }
+        if e && no && at(u - stride + 1) {
+            relax(u - stride + 1, ux + 1, uy.wrapping_sub(1), true);
+        }
+        if w && s && at(u + stride - 1) {
+            relax(u + stride - 1, ux.wrapping_sub(1), uy + 1, true);
+        }
+        if w && no && at(u - stride - 1) {
+            relax(u - stride - 1, ux.wrapping_sub(1), uy.wrapping_sub(1), true);
+        }
     }
     (Outcome::Exhausted, expansions)
 }
 
 /// The octile heuristic towards `goal`, computed from padded indices.
-pub(crate) fn octile_to(grid: &Grid, goal: Cell) -> impl Fn(u32) -> Cost + '_ {
-    move |i| {
-        let (x, y) = grid.cell(i);
-        octile(x.abs_diff(goal.0), y.abs_diff(goal.1))
-    }
+pub(crate) fn octile_to(goal: Cell) -> impl Fn(u32, u32) -> Cost {
+    move |x, y| octile(x.abs_diff(goal.0), y.abs_diff(goal.1))
 }
 
 /// Turns a finished search into a path or the matching error.
@@ -131,7 +153,7 @@ pub fn astar(
 ) -> Result<GridPath, PlanError> {
     check_endpoints(grid, start, goal)?;
     let (s, t) = (grid.index(start), grid.index(goal));
-    let run = best_first(grid, space, s, Some(t), budget, octile_to(grid, goal), uniform);
+    let run = best_first(grid, space, s, Some(t), budget, octile_to(goal), uniform);
     finish(grid, space, t, run)
 }
 
@@ -157,6 +179,6 @@ pub fn astar_with_costs(
         let base = uniform(v, diagonal);
         base + base * Cost::from(costs.cost_at_index(v)) / 256
     };
-    let run = best_first(free, space, s, Some(t), budget, octile_to(free, goal), step);
+    let run = best_first(free, space, s, Some(t), budget, octile_to(goal), step);
     finish(free, space, t, run)
 }

@@ -102,10 +102,26 @@ mod tests {
     #[test]
     fn heap_pops_smallest_f_then_largest_g() {
         let mut h = BinaryHeap::new();
-        h.push(Open { f: 10, g: 1, node: 1 });
-        h.push(Open { f: 5, g: 2, node: 2 });
-        h.push(Open { f: 5, g: 4, node: 3 });
-        h.push(Open { f: 7, g: 0, node: 4 });
+        h.push(Open {
+            f: 10,
+            g: 1,
+            node: 1,
+        });
+        h.push(Open {
+            f: 5,
+            g: 2,
+            node: 2,
+        });
+        h.push(Open {
+            f: 5,
+            g: 4,
+            node: 3,
+        });
+        h.push(Open {
+            f: 7,
+            g: 0,
+            node: 4,
+        });
         let order: Vec<u32> = std::iter::from_fn(|| h.pop().map(|o| o.node)).collect();
         assert_eq!(order, vec![3, 2, 4, 1]);
     }

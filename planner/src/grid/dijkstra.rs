@@ -24,7 +24,7 @@ pub fn dijkstra(
 ) -> Result<GridPath, PlanError> {
     check_endpoints(grid, start, goal)?;
     let (s, t) = (grid.index(start), grid.index(goal));
-    let run = best_first(grid, space, s, Some(t), budget, |_| 0, uniform);
+    let run = best_first(grid, space, s, Some(t), budget, |_, _| 0, uniform);
     finish(grid, space, t, run)
 }
 
@@ -67,7 +67,15 @@ pub fn distance_field(grid: &Grid, source: Cell) -> Result<DistanceField, PlanEr
         return Err(PlanError::InCollision(Endpoint::Start));
     }
     let mut space = SearchSpace::new();
-    let (outcome, _) = best_first(grid, &mut space, grid.index(source), None, None, |_| 0, uniform);
+    let (outcome, _) = best_first(
+        grid,
+        &mut space,
+        grid.index(source),
+        None,
+        None,
+        |_, _| 0,
+        uniform,
+    );
     debug_assert!(matches!(outcome, Outcome::Exhausted));
     let mut costs = Vec::with_capacity((grid.width() * grid.height()) as usize);
     for y in 0..grid.height() {

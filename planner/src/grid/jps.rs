@@ -6,16 +6,21 @@
 //! `s - d` (beside the previous cell) is blocked. Diagonal jumps stop wherever a straight
 //! jump along either component finds a jump point.
 
+use super::bits::LineBits;
 use super::cost::octile;
 use super::map::{Cell, Grid};
 use super::path::path_length;
 use super::search::{GridPath, Node, SearchSpace, budget_error, check_endpoints};
 use crate::error::PlanError;
-use crate::grid::cost::Open;
 
 struct Jumper<'a> {
+    grid: &'a Grid,
     free: &'a [u8],
+    rows: &'a LineBits,
+    cols: &'a LineBits,
     goal: u32,
+    /// The goal's padded column and row.
+    goal_at: (u32, u32),
 }
 
 impl Jumper<'_> {
@@ -24,9 +29,48 @@ impl Jumper<'_> {
         self.free[i as usize] != 0
     }
 
-    /// Jumps straight along `d` (perpendicular offset `p`) from `from`.
+    /// Jumps straight along `d` (±1 or ±stride) from `from`, 64 cells at a time: the first
+    /// cell that is the goal or has a forced neighbour, `None` at a dead end.
     #[inline]
-    fn straight(&self, from: u32, d: i64, p: i64) -> Option<u32> {
+    fn straight(&self, from: u32, d: i64) -> Option<u32> {
+        let (x, y) = self.grid.cell(from);
+        let (col, row) = (x + 1, y + 1);
+        let stride = self.grid.stride();
+        let horizontal = d == 1 || d == -1;
+        let (bits, line, pos, goal_line, goal_pos) = if horizontal {
+            (self.rows, row, col, self.goal_at.1, self.goal_at.0)
+        } else {
+            (self.cols, col, row, self.goal_at.0, self.goal_at.1)
+        };
+        let up = d > 0;
+        let stop = if up {
+            bits.scan_up(line as usize, pos)
+        } else {
+            bits.scan_down(line as usize, pos)
+        };
+        let goal_ahead = goal_line == line
+            && if up {
+                goal_pos > pos && goal_pos <= stop.pos
+            } else {
+                goal_pos < pos && goal_pos >= stop.pos
+            };
+        if goal_ahead {
+            return Some(self.goal);
+        }
+        if stop.blocked {
+            return None;
+        }
+        Some(if horizontal {
+            row * stride + stop.pos
+        } else {
+            stop.pos * stride + col
+        })
+    }
+
+    /// The cell-by-cell form of [`Self::straight`] (`p` the perpendicular offset), kept
+    /// as the reference the bit-parallel one is tested against.
+    #[cfg(test)]
+    fn straight_by_cells(&self, from: u32, d: i64, p: i64) -> Option<u32> {
         let mut x = i64::from(from);
         loop {
             let n = x + d;
@@ -53,8 +97,8 @@ impl Jumper<'_> {
             }
             let n = x + dx + dy;
             if n as u32 == self.goal
-                || self.straight(n as u32, dx, dy).is_some()
-                || self.straight(n as u32, dy, dx).is_some()
+                || self.straight(n as u32, dx).is_some()
+                || self.straight(n as u32, dy).is_some()
             {
                 return Some(n as u32);
             }
@@ -74,7 +118,7 @@ fn successors(grid: &Grid, j: &Jumper<'_>, node: u32, parent: u32, out: &mut Vec
     let mut push = |found: Option<u32>| out.extend(found);
     if parent == node {
         for (dx, dy) in [(1, 0), (-1, 0), (0, s), (0, -s)] {
-            push(j.straight(node, dx + dy, if dx == 0 { 1 } else { s }));
+            push(j.straight(node, dx + dy));
         }
         for (dx, dy) in [(1, s), (1, -s), (-1, s), (-1, -s)] {
             push(j.diagonal(node, dx, dy));
@@ -85,17 +129,17 @@ fn successors(grid: &Grid, j: &Jumper<'_>, node: u32, parent: u32, out: &mut Vec
     let (dx, dy) = (sign(pc.0, nc.0), sign(pc.1, nc.1) * s);
     let n = i64::from(node);
     if dx != 0 && dy != 0 {
-        push(j.straight(node, dx, s));
-        push(j.straight(node, dy, 1));
+        push(j.straight(node, dx));
+        push(j.straight(node, dy));
         push(j.diagonal(node, dx, dy));
         return;
     }
     let d = dx + dy;
     let p = if dx == 0 { 1 } else { s };
-    push(j.straight(node, d, p));
+    push(j.straight(node, d));
     for side in [p, -p] {
         if j.ok(n + side) && !j.ok(n - d + side) {
-            push(j.straight(node, side, if side.abs() == 1 { s } else { 1 }));
+            push(j.straight(node, side));
             push(j.diagonal(node, d, side));
         }
     }
@@ -115,36 +159,36 @@ pub fn jps(
 ) -> Result<GridPath, PlanError> {
     check_endpoints(grid, start, goal)?;
     let (s, t) = (grid.index(start), grid.index(goal));
+    let (rows, cols) = grid.line_bits();
     let jumper = Jumper {
+        grid,
         free: grid.raw(),
+        rows,
+        cols,
         goal: t,
+        goal_at: (goal.0 + 1, goal.1 + 1),
     };
     space.begin(grid.padded_len());
     let generation = space.generation;
     let closed = generation + 1;
-    let h = |i: u32| {
-        let (x, y) = grid.cell(i);
-        octile(x.abs_diff(goal.0), y.abs_diff(goal.1))
-    };
+    let h = |(x, y): Cell| octile(x.abs_diff(goal.0), y.abs_diff(goal.1));
     space.nodes[s as usize] = Node {
         g: 0,
         parent: s,
         mark: generation,
     };
-    space.heap.push(Open {
-        f: h(s),
-        g: 0,
-        node: s,
-    });
+    space.radix.clear();
+    space.radix.push(h(start), s);
     let mut expansions = 0u64;
     let limit = budget.unwrap_or(u64::MAX);
     let mut found = Vec::with_capacity(8);
-    while let Some(Open { g, node: u, .. }) = space.heap.pop() {
+    while let Some((_, u)) = space.radix.pop() {
         let n = &mut space.nodes[u as usize];
-        if n.mark == closed || g > n.g {
+        if n.mark == closed {
             continue;
         }
         n.mark = closed;
+        let g = n.g;
         let parent = n.parent;
         expansions += 1;
         if u == t {
@@ -177,11 +221,7 @@ pub fn jps(
             } else {
                 continue;
             }
-            space.heap.push(Open {
-                f: ng + h(v),
-                g: ng,
-                node: v,
-            });
+            space.radix.push(ng + h(vc), v);
         }
     }
     Err(PlanError::NoPath)
@@ -201,4 +241,42 @@ fn expand_segments(points: &[Cell]) -> Vec<Cell> {
         }
     }
     cells
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn bit_parallel_jumps_match_cell_by_cell_jumps() {
+        // A 150-wide grid so scans cross several 64-bit words.
+        let g = Grid::from_fn(150, 40, |x, y| (x * 31 + y * 17) % 13 != 0 || y == 20);
+        let (rows, cols) = g.line_bits();
+        let s = i64::from(g.stride());
+        for goal in [(149, 20), (70, 20), (3, 5)] {
+            let j = Jumper {
+                grid: &g,
+                free: g.raw(),
+                rows,
+                cols,
+                goal: g.index(goal),
+                goal_at: (goal.0 + 1, goal.1 + 1),
+            };
+            for y in 0..40 {
+                for x in 0..150 {
+                    if !g.is_free((x, y)) {
+                        continue;
+                    }
+                    let i = g.index((x, y));
+                    for (d, p) in [(1, s), (-1, s), (s, 1), (-s, 1)] {
+                        assert_eq!(
+                            j.straight(i, d),
+                            j.straight_by_cells(i, d, p),
+                            "{x},{y} {d}"
+                        );
+                    }
+                }
+            }
+        }
+    }
 }

@@ -4,6 +4,8 @@
 //! bounds check. Cells are addressed either by `(x, y)` (x the column, y the row, as in the
 //! Moving AI files) or by their padded index, a `u32`.
 
+use super::bits::LineBits;
+
 /// A cell as `(x, y)`: x the column, y the row, both from 0.
 pub type Cell = (u32, u32);
 
@@ -25,8 +27,15 @@ pub struct Grid {
     width: u32,
     height: u32,
     stride: u32,
+    /// `index / stride == (index * recip) >> shift` for every u32 index (Granlund and
+    /// Montgomery's division by invariant integers), so finding a cell needs no division.
+    recip: u128,
+    shift: u32,
     /// 1 for free, 0 for blocked; `(width + 2) * (height + 2)` entries.
     free: Vec<u8>,
+    /// The same cells as bitsets along padded rows and along padded columns.
+    rows: LineBits,
+    cols: LineBits,
 }
 
 impl Grid {
@@ -47,18 +56,31 @@ impl Grid {
     pub fn from_fn(width: u32, height: u32, mut is_free: impl FnMut(u32, u32) -> bool) -> Self {
         let stride = width + 2;
         let total = u64::from(stride) * u64::from(height + 2);
-        assert!(total < u64::from(u32::MAX), "grid too large: {width} x {height}");
+        assert!(
+            total < u64::from(u32::MAX),
+            "grid too large: {width} x {height}"
+        );
         let mut free = vec![0u8; total as usize];
+        let (pw, ph) = (stride as usize, height as usize + 2);
+        let (mut rows, mut cols) = (LineBits::new(ph, pw), LineBits::new(pw, ph));
         for y in 0..height {
             for x in 0..width {
-                free[((y + 1) * stride + x + 1) as usize] = u8::from(is_free(x, y));
+                let f = is_free(x, y);
+                free[((y + 1) * stride + x + 1) as usize] = u8::from(f);
+                rows.set(y as usize + 1, x as usize + 1, f);
+                cols.set(x as usize + 1, y as usize + 1, f);
             }
         }
+        let shift = 32 + (32 - (stride - 1).leading_zeros());
         Grid {
             width,
             height,
             stride,
+            recip: (1u128 << shift) / u128::from(stride) + 1,
+            shift,
             free,
+            rows,
+            cols,
         }
     }
 
@@ -98,7 +120,8 @@ impl Grid {
     #[inline]
     #[must_use]
     pub fn cell(&self, index: u32) -> Cell {
-        (index % self.stride - 1, index / self.stride - 1)
+        let row = ((u128::from(index) * self.recip) >> self.shift) as u32;
+        (index - row * self.stride - 1, row - 1)
     }
 
     /// True when `(x, y)` lies inside the map.
@@ -128,6 +151,11 @@ impl Grid {
         self.free[index as usize] != 0
     }
 
+    /// The row and column bitsets (padded coordinates).
+    pub(crate) fn line_bits(&self) -> (&LineBits, &LineBits) {
+        (&self.rows, &self.cols)
+    }
+
     /// The padded cells, 1 for free and 0 for blocked, row-major with stride [`Self::stride`].
     #[must_use]
     pub fn raw(&self) -> &[u8] {
@@ -139,6 +167,8 @@ impl Grid {
         if x < self.width && y < self.height {
             let i = self.index((x, y)) as usize;
             self.free[i] = u8::from(free);
+            self.rows.set(y as usize + 1, x as usize + 1, free);
+            self.cols.set(x as usize + 1, y as usize + 1, free);
         }
     }
 
@@ -224,6 +254,18 @@ mod tests {
         assert!(!g.is_free((3, 0)));
         assert!(!g.free_at(0));
         assert!(!g.is_free_i(-1, 0));
+    }
+
+    #[test]
+    fn cell_division_by_multiplication_is_exact() {
+        for w in [1, 2, 3, 5, 6, 14, 30, 62, 126, 254, 510, 1000, 4094, 32766] {
+            let g = Grid::new(w, 1);
+            let s = g.stride();
+            for i in (s..2 * s).chain([u32::MAX / 2, u32::MAX - 1, u32::MAX]) {
+                let row = ((u128::from(i) * g.recip) >> g.shift) as u32;
+                assert_eq!(row, i / s, "{i} / {s}");
+            }
+        }
     }
 
     #[test]

@@ -6,24 +6,36 @@
 //! one ordering policy, fixed point ([`cost`]). Every planner checks its endpoints first
 //! and reports "no path" as a [`crate::PlanError`], never a panic.
 
+pub mod aco;
 pub mod astar;
 pub mod baseline;
+mod bits;
 pub mod cost;
 pub mod dijkstra;
+pub mod dstar_lite;
+pub mod fmm;
 pub mod jps;
 pub mod map;
 pub mod movingai;
 pub mod occupancy;
 pub mod path;
+pub mod plan;
+pub mod radix;
 pub mod search;
+pub mod smooth;
 pub mod theta;
 
+pub use aco::{AcoParams, aco};
 pub use astar::{astar, astar_with_costs};
 pub use dijkstra::{DistanceField, dijkstra, distance_field};
+pub use dstar_lite::DStarLite;
+pub use fmm::{eikonal_field, fmm};
 pub use jps::jps;
 pub use map::{Cell, DIRS, Grid};
 pub use movingai::{MapError, Query, load_map, load_scen, parse_ascii, parse_map, parse_scen};
 pub use occupancy::{Circle, CostMap, DistanceMap, Raster, inflate, rasterise};
 pub use path::{PathFault, check_any_angle_path, check_grid_path, line_of_sight, path_length};
+pub use plan::{Algo, PlanOptions, Planned, plan};
 pub use search::{GridPath, SearchSpace, check_endpoints};
+pub use smooth::{centres, polyline_length, smooth, string_pull};
 pub use theta::theta_star;

@@ -81,6 +81,8 @@ pub fn load_scen(path: &Path) -> Result<Vec<Query>, MapError> {
 
 /// Lines without their `\r\n` or `\n`, numbered from 1.
 fn lines(text: &str) -> impl Iterator<Item = (usize, &str)> {
+    // A final line end does not start another line.
+    let text = text.strip_suffix('\n').unwrap_or(text);
     text.split('\n')
         .map(|l| l.strip_suffix('\r').unwrap_or(l))
         .enumerate()
@@ -93,7 +95,10 @@ fn header_number(file: &str, line: usize, key: &str, value: &str) -> Result<u32,
         _ => Err(err(
             file,
             line,
-            format!("`{key}` needs a number from 1 to 32768, found `{}`", value.trim()),
+            format!(
+                "`{key}` needs a number from 1 to 32768, found `{}`",
+                value.trim()
+            ),
         )),
     }
 }
@@ -138,16 +143,21 @@ pub fn parse_map(text: &str, file: &str) -> Result<Grid, MapError> {
 /// # Errors
 /// A [`MapError`] at the first row of the wrong length or the first unknown character.
 pub fn parse_ascii(text: &str, file: &str, first_line: usize) -> Result<Grid, MapError> {
-    let rows: Vec<(usize, &str)> = lines(text)
-        .map(|(n, l)| (n + first_line - 1, l))
-        .collect();
-    let height = rows.iter().rposition(|(_, l)| !l.trim().is_empty()).map_or(0, |i| i + 1);
+    let rows: Vec<(usize, &str)> = lines(text).map(|(n, l)| (n + first_line - 1, l)).collect();
+    let height = rows
+        .iter()
+        .rposition(|(_, l)| !l.trim().is_empty())
+        .map_or(0, |i| i + 1);
     if height == 0 {
         return Err(err(file, first_line, "the map has no rows"));
     }
     let width = rows[0].1.len();
     if width == 0 || width > 1 << 15 || height > 1 << 15 {
-        return Err(err(file, first_line, "the map must have 1 to 32768 rows and columns"));
+        return Err(err(
+            file,
+            first_line,
+            "the map must have 1 to 32768 rows and columns",
+        ));
     }
     parse_rows(
         rows.into_iter(),
@@ -219,9 +229,13 @@ fn field<T: std::str::FromStr>(
     i: usize,
     what: &str,
 ) -> Result<T, MapError> {
-    words[i]
-        .parse()
-        .map_err(|_| err(file, n, format!("{what} (column {}) is not a number: `{}`", i + 1, words[i])))
+    words[i].parse().map_err(|_| {
+        err(
+            file,
+            n,
+            format!("{what} (column {}) is not a number: `{}`", i + 1, words[i]),
+        )
+    })
 }
 
 /// Parses the text of a Moving AI `.scen` file (`version 1`, then one query a line);
@@ -270,7 +284,10 @@ pub fn parse_scen(text: &str, file: &str) -> Result<Vec<Query>, MapError> {
             return Err(err(
                 file,
                 n,
-                format!("start or goal lies outside the {} x {} map", q.width, q.height),
+                format!(
+                    "start or goal lies outside the {} x {} map",
+                    q.width, q.height
+                ),
             ));
         }
         if !(q.optimal.is_finite() && q.optimal >= 0.0) {
@@ -298,7 +315,10 @@ mod tests {
     fn short_row_names_file_and_line() {
         let text = "type octile\nheight 2\nwidth 3\nmap\n...\n..\n";
         let e = parse_map(text, "m.map").unwrap_err();
-        assert_eq!(e.to_string(), "m.map:6: row 1 has 2 cells, the map is 3 wide");
+        assert_eq!(
+            e.to_string(),
+            "m.map:6: row 1 has 2 cells, the map is 3 wide"
+        );
     }
 
     #[test]
@@ -307,7 +327,10 @@ mod tests {
         assert_eq!(e.line, 5);
         assert!(e.message.contains("`x` in column 2"), "{e}");
         let e = parse_map("type octile\nheight 3\nwidth 2\nmap\n..\n", "b").unwrap_err();
-        assert_eq!((e.line, e.message.as_str()), (5, "the map ends after 1 of its 3 rows"));
+        assert_eq!(
+            (e.line, e.message.as_str()),
+            (5, "the map ends after 1 of its 3 rows")
+        );
         let e = parse_map("type octile\nheight x\n", "c").unwrap_err();
         assert_eq!(e.line, 2);
         let e = parse_map("type octile\nheight 2\nmap\n", "d").unwrap_err();

@@ -42,7 +42,8 @@ impl Raster {
     pub fn cell_at(&self, (x, y): (f64, f64)) -> Option<Cell> {
         let cx = ((x - self.origin.0) / self.resolution).floor();
         let cy = ((y - self.origin.1) / self.resolution).floor();
-        let inside = cx >= 0.0 && cy >= 0.0 && cx < f64::from(self.width) && cy < f64::from(self.height);
+        let inside =
+            cx >= 0.0 && cy >= 0.0 && cx < f64::from(self.width) && cy < f64::from(self.height);
         inside.then_some((cx as u32, cy as u32))
     }
 }
@@ -85,8 +86,9 @@ pub fn rasterise(raster: &Raster, polygons: &[Vec<(f64, f64)>], circles: &[Circl
             .any(|c| (p.0 - c.center.0).hypot(p.1 - c.center.1) <= c.radius + reach);
         let in_polygon = polygons.iter().filter(|poly| poly.len() >= 3).any(|poly| {
             inside_polygon(p, poly)
-                || (0..poly.len())
-                    .any(|i| distance_point_segment(p, poly[i], poly[(i + 1) % poly.len()]) <= reach)
+                || (0..poly.len()).any(|i| {
+                    distance_point_segment(p, poly[i], poly[(i + 1) % poly.len()]) <= reach
+                })
         });
         !(in_circle || in_polygon)
     })
@@ -144,11 +146,22 @@ impl DistanceMap {
     #[must_use]
     pub fn new(grid: &Grid) -> Self {
         // Work on the padded grid so the border acts as the blocked outside.
-        let (w, h) = (grid.stride() as usize, grid.padded_len() / grid.stride() as usize);
+        let (w, h) = (
+            grid.stride() as usize,
+            grid.padded_len() / grid.stride() as usize,
+        );
         let raw = grid.raw();
-        let mut sq: Vec<f64> = raw.iter().map(|&f| if f != 0 { FAR } else { 0.0 }).collect();
+        let mut sq: Vec<f64> = raw
+            .iter()
+            .map(|&f| if f != 0 { FAR } else { 0.0 })
+            .collect();
         let n = w.max(h);
-        let (mut f, mut d, mut v, mut z) = (vec![0.0; n], vec![0.0; n], vec![0usize; n], vec![0.0; n + 1]);
+        let (mut f, mut d, mut v, mut z) = (
+            vec![0.0; n],
+            vec![0.0; n],
+            vec![0usize; n],
+            vec![0.0; n + 1],
+        );
         for x in 0..w {
             for y in 0..h {
                 f[y] = sq[y * w + x];
@@ -287,11 +300,16 @@ mod tests {
 
     #[test]
     fn edt_matches_brute_force() {
-        let g = Grid::from_fn(13, 9, |x, y| (x * 7 + y * 3) % 11 != 0 && !(x == 6 && y > 2));
+        let g = Grid::from_fn(13, 9, |x, y| {
+            (x * 7 + y * 3) % 11 != 0 && !(x == 6 && y > 2)
+        });
         let dm = DistanceMap::new(&g);
         for y in 0..9 {
             for x in 0..13 {
-                assert!((dm.at((x, y)) - brute_force(&g, (x, y))).abs() < 1e-9, "{x},{y}");
+                assert!(
+                    (dm.at((x, y)) - brute_force(&g, (x, y))).abs() < 1e-9,
+                    "{x},{y}"
+                );
             }
         }
     }
@@ -305,7 +323,14 @@ mod tests {
             origin: (0.0, 0.0),
         };
         let square = vec![(3.0, 3.0), (4.0, 3.0), (4.0, 4.0), (3.0, 4.0)];
-        let g = rasterise(&r, &[square], &[Circle { center: (1.0, 1.0), radius: 0.4 }]);
+        let g = rasterise(
+            &r,
+            &[square],
+            &[Circle {
+                center: (1.0, 1.0),
+                radius: 0.4,
+            }],
+        );
         assert!(!g.is_free(r.cell_at((1.0, 1.0)).unwrap()));
         assert!(!g.is_free(r.cell_at((3.5, 3.5)).unwrap()));
         assert!(g.is_free(r.cell_at((4.8, 0.2)).unwrap()));

@@ -47,7 +47,10 @@ impl fmt::Display for PathFault {
             PathFault::NotAdjacent(a, b) => write!(f, "step {a:?} -> {b:?} is not a move"),
             PathFault::CornerCut(a, b) => write!(f, "step {a:?} -> {b:?} cuts a corner"),
             PathFault::NoLineOfSight(a, b) => {
-                write!(f, "segment {a:?} -> {b:?} crosses or touches a blocked cell")
+                write!(
+                    f,
+                    "segment {a:?} -> {b:?} crosses or touches a blocked cell"
+                )
             }
         }
     }
@@ -74,7 +77,12 @@ fn check_ends(grid: &Grid, path: &[Cell], start: Cell, goal: Cell) -> Result<(),
 ///
 /// # Errors
 /// The first [`PathFault`] found.
-pub fn check_grid_path(grid: &Grid, path: &[Cell], start: Cell, goal: Cell) -> Result<(), PathFault> {
+pub fn check_grid_path(
+    grid: &Grid,
+    path: &[Cell],
+    start: Cell,
+    goal: Cell,
+) -> Result<(), PathFault> {
     check_ends(grid, path, start, goal)?;
     for w in path.windows(2) {
         let (a, b) = (w[0], w[1]);
@@ -199,7 +207,10 @@ mod tests {
     #[test]
     fn check_grid_path_finds_each_fault() {
         let g = grid(&[".@.", "...", "..."]);
-        assert_eq!(check_grid_path(&g, &[], (0, 0), (0, 0)), Err(PathFault::Empty));
+        assert_eq!(
+            check_grid_path(&g, &[], (0, 0), (0, 0)),
+            Err(PathFault::Empty)
+        );
         assert_eq!(
             check_grid_path(&g, &[(0, 0), (1, 0)], (0, 0), (1, 0)),
             Err(PathFault::Blocked((1, 0)))

@@ -31,6 +31,7 @@ pub(crate) struct Node {
 pub struct SearchSpace {
     pub(crate) nodes: Vec<Node>,
     pub(crate) heap: BinaryHeap<Open>,
+    pub(crate) radix: super::radix::RadixHeap,
     pub(crate) generation: u32,
 }
 
@@ -61,7 +62,11 @@ impl SearchSpace {
     #[inline]
     pub(crate) fn g(&self, node: u32) -> Cost {
         let n = &self.nodes[node as usize];
-        if n.mark >= self.generation { n.g } else { INFINITE }
+        if n.mark >= self.generation {
+            n.g
+        } else {
+            INFINITE
+        }
     }
 
     /// True when `node` was expanded in the last search.
