@@ -106,7 +106,7 @@ fn label(r: Rule) -> &'static str {
         Rule::rbrace => "`}`",
         Rule::expr
         | Rule::operand
-        | Rule::name_expr
+        | Rule::name_or_call
         | Rule::neg
         | Rule::not_op
         | Rule::int_lit
@@ -117,7 +117,6 @@ fn label(r: Rule) -> &'static str {
         | Rule::none_lit
         | Rule::self_lit
         | Rule::list_expr
-        | Rule::call_expr
         | Rule::paren_expr
         | Rule::if_expr
         | Rule::quant_expr

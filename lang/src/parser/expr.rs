@@ -87,7 +87,7 @@ impl Builder {
                 let s = e.span.to(span(&op));
                 let kind = match op.as_rule() {
                     Rule::field => {
-                        let field = children(op).next().map(|f| cell.borrow().ident(f));
+                        let field = children(op).next().map(|f| cell.borrow_mut().ident(f));
                         ExprKind::Field {
                             base: Box::new(e),
                             field: field.unwrap_or_default(),
@@ -119,7 +119,15 @@ impl Builder {
     }
 
     fn primary(&mut self, p: Pair<'_, Rule>) -> Expr {
-        let s = span(&p);
+        let mut s = span(&p);
+        if p.as_rule() == Rule::name_or_call {
+            // The whitespace (or comment) pest skipped before a missing `( ... )` is not
+            // part of a bare name.
+            let mut inner = p.clone().into_inner();
+            if let (Some(id), None) = (inner.next(), inner.next()) {
+                s.end = id.as_span().end();
+            }
+        }
         let kind = match p.as_rule() {
             Rule::int_lit => self.int_lit(&p),
             Rule::real_lit => ExprKind::Real(p.as_str().parse().unwrap_or(0.0)),
@@ -128,10 +136,9 @@ impl Builder {
             Rule::false_lit => ExprKind::Bool(false),
             Rule::none_lit => ExprKind::None,
             Rule::self_lit => ExprKind::SelfRef,
-            Rule::name_expr => ExprKind::Name(p.as_str().to_string()),
+            Rule::name_or_call => self.name_or_call(p),
             Rule::paren_expr => ExprKind::Paren(Box::new(self.first_expr(p))),
             Rule::list_expr => ExprKind::List(self.exprs(p)),
-            Rule::call_expr => self.call_expr(p),
             Rule::if_expr => self.if_expr(p),
             _ => self.quant_expr(p),
         };
@@ -204,11 +211,16 @@ impl Builder {
             .collect()
     }
 
-    fn call_expr(&mut self, p: Pair<'_, Rule>) -> ExprKind {
+    fn name_or_call(&mut self, p: Pair<'_, Rule>) -> ExprKind {
         let mut it = children(p);
         let name = it.next().map(|n| self.ident(n)).unwrap_or_default();
-        let args = it.next().map(|a| self.exprs(a)).unwrap_or_default();
-        ExprKind::Call { name, args }
+        match it.next() {
+            Some(a) => ExprKind::Call {
+                name,
+                args: self.exprs(a),
+            },
+            None => ExprKind::Name(name.node),
+        }
     }
 
     fn if_expr(&mut self, p: Pair<'_, Rule>) -> ExprKind {

@@ -104,8 +104,20 @@ struct Builder {
 }
 
 impl Builder {
-    fn ident(&self, p: Pair<'_, Rule>) -> Spanned<String> {
-        Spanned::new(p.as_str().to_string(), span(&p))
+    fn ident(&mut self, p: Pair<'_, Rule>) -> Spanned<String> {
+        let name = Spanned::new(p.as_str().to_string(), span(&p));
+        if keywords::KEYWORDS.contains(&name.node.as_str()) {
+            self.errors.push(
+                Diagnostic::error(
+                    crate::code::Code::Syntax,
+                    self.file,
+                    name.span,
+                    format!("`{}` is a keyword and cannot be used as a name", name.node),
+                )
+                .with_hint(format!("choose another name, such as `{}_`", name.node)),
+            );
+        }
+        name
     }
 }
 

@@ -175,7 +175,10 @@ impl Builder {
 
     fn plan_opt(&mut self, p: Pair<'_, Rule>) -> PlanOpt {
         let mut it = children(p);
-        let key = it.next().map(|k| self.ident(k)).unwrap_or_default();
+        let key = it
+            .next()
+            .map(|k| Spanned::new(k.as_str().to_string(), span(&k)))
+            .unwrap_or_default();
         let value = it.next().map(|v| self.expr(v)).unwrap_or_default();
         PlanOpt { key, value }
     }
