@@ -146,6 +146,26 @@ fn no_path_exits_1_for_every_planner() {
 }
 
 #[test]
+fn an_exhausted_budget_exits_1() {
+    let o = readylog(&[
+        "plan",
+        &data("arena2.map"),
+        "--from",
+        "99,159",
+        "--to",
+        "101,162",
+        "--budget",
+        "2",
+    ]);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(
+        stderr(&o).contains("budget of 2 expansions ran out"),
+        "{}",
+        stderr(&o)
+    );
+}
+
+#[test]
 fn malformed_map_names_file_and_line() {
     let map = temp_file(
         "broken.map",

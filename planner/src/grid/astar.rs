@@ -182,3 +182,33 @@ pub fn astar_with_costs(
     let run = best_first(free, space, s, Some(t), budget, octile_to(goal), step);
     finish(free, space, t, run)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::grid::occupancy::DistanceMap;
+
+    #[test]
+    fn cost_map_paths_keep_away_from_the_wall() {
+        let g = Grid::from_fn(40, 15, |x, y| !(y == 7 && (8..32).contains(&x)));
+        let (s, t) = ((0, 6), (39, 6));
+        let mut space = SearchSpace::new();
+        let plain = astar(&g, &mut space, s, t, None).unwrap();
+        let costs = CostMap::new(&g, 0.0, 0.5);
+        let kept = astar_with_costs(&costs, &mut space, s, t, None).unwrap();
+        let dm = DistanceMap::new(&g);
+        // Along the wall (the ends sit next to the map's edge, which counts as blocked).
+        let clearance = |p: &GridPath| {
+            let beside = p.cells.iter().filter(|c| (10..30).contains(&c.0));
+            beside.map(|&c| dm.at(c)).fold(f64::MAX, f64::min)
+        };
+        assert!(clearance(&plain) <= 1.0);
+        assert!(clearance(&kept) >= 3.0, "{:?}", kept.cells);
+        assert!(kept.length > plain.length);
+        let blocked = CostMap::new(&g, 1.0, 0.5);
+        assert_eq!(
+            astar_with_costs(&blocked, &mut space, (10, 6), t, None),
+            Err(PlanError::InCollision(crate::Endpoint::Start))
+        );
+    }
+}

@@ -7,7 +7,7 @@
 //! jump along either component finds a jump point.
 
 use super::bits::LineBits;
-use super::cost::octile;
+use super::cost::{Cost, octile};
 use super::map::{Cell, Grid};
 use super::path::path_length;
 use super::search::{GridPath, Node, SearchSpace, budget_error, check_endpoints};
@@ -170,23 +170,60 @@ pub fn jps(
     };
     space.begin(grid.padded_len());
     let generation = space.generation;
-    let closed = generation + 1;
     let h = |(x, y): Cell| octile(x.abs_diff(goal.0), y.abs_diff(goal.1));
     space.nodes[s as usize] = Node {
         g: 0,
         parent: s,
         mark: generation,
     };
+    // Seen and closed flags as bitsets: they stay in cache, so a jump point far away
+    // costs a node-array access only when it is new or may improve.
+    let words = grid.padded_len() / 64 + 1;
+    let mut seen = std::mem::take(&mut space.seen);
+    let mut shut = std::mem::take(&mut space.shut);
+    seen.clear();
+    seen.resize(words, 0);
+    shut.clear();
+    shut.resize(words, 0);
+    let bit = |i: u32| (i as usize / 64, 1u64 << (i % 64));
+    let (w, b) = bit(s);
+    seen[w] |= b;
     space.radix.clear();
     space.radix.push(h(start), s);
+    let result = search(grid, space, &jumper, t, budget, &h, &mut seen, &mut shut);
+    space.seen = seen;
+    space.shut = shut;
+    result
+}
+
+/// The main loop of [`jps`] over the flag bitsets.
+#[expect(
+    clippy::too_many_arguments,
+    reason = "the loop's state, split out only to restore the bitsets"
+)]
+fn search(
+    grid: &Grid,
+    space: &mut SearchSpace,
+    jumper: &Jumper<'_>,
+    t: u32,
+    budget: Option<u64>,
+    h: &impl Fn(Cell) -> Cost,
+    seen: &mut [u64],
+    shut: &mut [u64],
+) -> Result<GridPath, PlanError> {
+    let generation = space.generation;
+    let closed = generation + 1;
+    let bit = |i: u32| (i as usize / 64, 1u64 << (i % 64));
     let mut expansions = 0u64;
     let limit = budget.unwrap_or(u64::MAX);
     let mut found = Vec::with_capacity(8);
     while let Some((_, u)) = space.radix.pop() {
-        let n = &mut space.nodes[u as usize];
-        if n.mark == closed {
+        let (w, b) = bit(u);
+        if shut[w] & b != 0 {
             continue;
         }
+        shut[w] |= b;
+        let n = &mut space.nodes[u as usize];
         n.mark = closed;
         let g = n.g;
         let parent = n.parent;
@@ -203,19 +240,21 @@ pub fn jps(
             return Err(budget_error(limit));
         }
         found.clear();
-        successors(grid, &jumper, u, parent, &mut found);
+        successors(grid, jumper, u, parent, &mut found);
         let uc = grid.cell(u);
         for &v in &found {
             let vc = grid.cell(v);
             let ng = g + octile(uc.0.abs_diff(vc.0), uc.1.abs_diff(vc.1));
-            let nv = &mut space.nodes[v as usize];
-            if nv.mark < generation {
-                *nv = Node {
+            let (w, b) = bit(v);
+            if seen[w] & b == 0 {
+                seen[w] |= b;
+                space.nodes[v as usize] = Node {
                     g: ng,
                     parent: u,
                     mark: generation,
                 };
-            } else if nv.mark == generation && ng < nv.g {
+            } else if shut[w] & b == 0 && ng < space.nodes[v as usize].g {
+                let nv = &mut space.nodes[v as usize];
                 nv.g = ng;
                 nv.parent = u;
             } else {

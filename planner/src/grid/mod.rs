@@ -5,6 +5,20 @@
 //! needs both orthogonal neighbours free) unless a planner says otherwise. Costs follow
 //! one ordering policy, fixed point ([`cost`]). Every planner checks its endpoints first
 //! and reports "no path" as a [`crate::PlanError`], never a panic.
+//!
+//! ```
+//! use readylog_planner::grid::{self, SearchSpace};
+//!
+//! let map = "type octile\nheight 3\nwidth 4\nmap\n....\n.@@.\n....\n";
+//! let g = grid::parse_map(map, "example.map").unwrap();
+//! let mut space = SearchSpace::new();
+//! let path = grid::astar(&g, &mut space, (0, 1), (3, 1), None).unwrap();
+//! // No corner cutting: around the wall by five straight moves, no diagonal shortcut.
+//! assert_eq!(path.length, 5.0);
+//! let jps = grid::jps(&g, &mut space, (0, 1), (3, 1), None).unwrap();
+//! assert_eq!(jps.length, path.length);
+//! assert!(grid::check_grid_path(&g, &jps.cells, (0, 1), (3, 1)).is_ok());
+//! ```
 
 pub mod aco;
 pub mod astar;
@@ -33,7 +47,7 @@ pub use fmm::{eikonal_field, fmm};
 pub use jps::jps;
 pub use map::{Cell, DIRS, Grid};
 pub use movingai::{MapError, Query, load_map, load_scen, parse_ascii, parse_map, parse_scen};
-pub use occupancy::{Circle, CostMap, DistanceMap, Raster, inflate, rasterise};
+pub use occupancy::{Circle, CostMap, DistanceMap, Raster, inflate, inflation_radius, rasterise};
 pub use path::{PathFault, check_any_angle_path, check_grid_path, line_of_sight, path_length};
 pub use plan::{Algo, PlanOptions, Planned, plan};
 pub use search::{GridPath, SearchSpace, check_endpoints};

@@ -210,6 +210,13 @@ impl DistanceMap {
     }
 }
 
+/// The inflation radius in cells for a robot of radius `robot` plus a safety `margin`
+/// (world units) on a raster of `resolution` world units per cell.
+#[must_use]
+pub fn inflation_radius(robot: f64, margin: f64, resolution: f64) -> f64 {
+    (robot + margin) / resolution
+}
+
 /// Inflates the obstacles of `grid` by `radius` cells (the robot's radius plus a safety
 /// margin, divided by the resolution): a free cell stays free only when the nearest blocked
 /// cell centre is farther than `radius + 1/sqrt 2` from its centre, which keeps a disc of

@@ -9,19 +9,19 @@ use crate::error::PlanError;
 /// The grid planners by name.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum Algo {
-    /// [`super::astar`].
+    /// [`super::astar()`].
     Astar,
-    /// [`super::dijkstra`].
+    /// [`super::dijkstra()`].
     Dijkstra,
-    /// [`super::jps`].
+    /// [`super::jps()`].
     Jps,
     /// [`super::theta_star`] (any-angle).
     Theta,
     /// [`DStarLite`] (its first plan).
     DStar,
-    /// [`super::fmm`] (any-angle, approximate).
+    /// [`super::fmm()`] (any-angle, approximate).
     Fmm,
-    /// [`super::aco`] (any-angle after string pulling, approximate, seeded).
+    /// [`super::aco()`] (any-angle after string pulling, approximate, seeded).
     Aco,
 }
 

@@ -32,6 +32,9 @@ pub struct SearchSpace {
     pub(crate) nodes: Vec<Node>,
     pub(crate) heap: BinaryHeap<Open>,
     pub(crate) radix: super::radix::RadixHeap,
+    /// Seen and closed flags as bitsets, for planners that visit far-apart nodes.
+    pub(crate) seen: Vec<u64>,
+    pub(crate) shut: Vec<u64>,
     pub(crate) generation: u32,
 }
 
