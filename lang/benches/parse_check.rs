@@ -1,5 +1,9 @@
 //! Parse plus check of generated programs of 1,000, 10,000 and 100,000 lines.
 //! Run with `cargo bench -p readylog-lang --bench parse_check`.
+#![expect(
+    missing_docs,
+    reason = "criterion's macros generate undocumented functions"
+)]
 
 use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
 use readylog_lang::check::{check, load};

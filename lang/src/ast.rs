@@ -156,7 +156,7 @@ pub enum ActionItemKind {
     /// `effect { ... }`
     Effect(Vec<Effect>),
     /// `outcome o prob p [requires c] [observe c] { ... }`
-    Outcome(Outcome),
+    Outcome(Box<Outcome>),
     /// `duration e;`
     Duration(Expr),
 }

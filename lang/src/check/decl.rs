@@ -17,7 +17,7 @@ impl Checker {
             }
             None if f.kind != FluentKind::Sensed && !f.is_extern => {
                 self.error(Code::MissingDefinition, f.name.span, format!("fluent `{}` has no initial value", f.name.node))
-                    .hint(format!("write `= value` after the type, or declare it `sensed` if the environment writes it"));
+                    .hint("write `= value` after the type, or declare it `sensed` if the environment writes it");
             }
             None => {}
         }

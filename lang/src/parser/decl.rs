@@ -220,7 +220,7 @@ impl Builder {
                     .map(|b| self.effect_block(b))
                     .unwrap_or_default(),
             ),
-            _ => ActionItemKind::Outcome(self.outcome(item)),
+            _ => ActionItemKind::Outcome(Box::new(self.outcome(item))),
         };
         ActionItem::new(kind, s)
     }
