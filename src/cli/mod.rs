@@ -4,6 +4,7 @@ mod bench;
 mod bench_continuous;
 mod bench_grid;
 mod check;
+mod fmt;
 mod plan;
 mod plan_continuous;
 mod plan_grid;
@@ -40,6 +41,14 @@ enum Command {
     ///
     /// Exits 0 when every file is clean, 2 when any file has an error.
     Check(check::CheckArgs),
+    /// Rewrite .rlg programs in the canonical style, keeping their comments.
+    ///
+    /// Two-space indentation, one statement per line, spaces around operators, parentheses
+    /// only where written or needed (docs/formatting.md has the rules). A file is rewritten in
+    /// place only when it changes. With --check nothing is written: the files not yet
+    /// formatted are listed and the exit code is 1. A file with a syntax error is reported as
+    /// `check` reports it and left untouched (exit 2).
+    Fmt(fmt::FmtArgs),
     /// Plan a path on a grid map (.map) or in a continuous world (.toml).
     Plan(plan::PlanArgs),
     /// Benchmarks that check every answer while they time it.
@@ -62,6 +71,7 @@ pub fn main() -> ExitCode {
     };
     match &cli.command {
         Command::Check(a) => check::run(a),
+        Command::Fmt(a) => fmt::run(a),
         Command::Plan(a) => plan::run(a),
         Command::Bench(a) => bench::run(a),
     }

@@ -5,6 +5,9 @@ use super::expr::expr;
 use super::printer::Printer;
 use crate::ast::{ActionDecl, ActionItem, ActionItemKind, Effect, EffectKind, Expr};
 
+/// The widest line an effect block is joined onto.
+const MAX_WIDTH: usize = 100;
+
 impl Printer<'_> {
     /// Prints an action's header and body; `close` is the body's closing brace.
     pub(super) fn action(&mut self, a: &ActionDecl, close: usize) {
@@ -30,7 +33,7 @@ impl Printer<'_> {
             ActionItemKind::Duration(e) => self.push(&format!("duration {};", expr(e))),
             ActionItemKind::Effect(effects) => {
                 self.push("effect");
-                self.braced(effects, close, Self::effect);
+                self.effects(effects, close);
             }
             ActionItemKind::Outcome(o) => {
                 self.push(&format!("outcome {} prob {}", o.name.node, expr(&o.prob)));
@@ -40,7 +43,7 @@ impl Printer<'_> {
                 if let Some(c) = &o.observe {
                     self.push(&format!(" observe {}", expr(c)));
                 }
-                self.braced(&o.effects, close, Self::effect);
+                self.effects(&o.effects, close);
             }
         }
         self.end(item.span);
@@ -55,14 +58,7 @@ impl Printer<'_> {
     fn effect_kind(&mut self, e: &Effect) {
         let close = self.trim_end(e.span).saturating_sub(1);
         match &e.node {
-            EffectKind::Assign {
-                target,
-                args,
-                value,
-            } => {
-                let args = call_args(args);
-                self.push(&format!("{}{args} := {};", target.node, expr(value)));
-            }
+            EffectKind::Assign { .. } => self.push(&assignment(&e.node).unwrap_or_default()),
             EffectKind::For {
                 var,
                 domain,
@@ -73,7 +69,7 @@ impl Printer<'_> {
                 if let Some(c) = cond {
                     self.push(&format!(" where {}", expr(c)));
                 }
-                self.braced(body, close, Self::effect);
+                self.effects(body, close);
             }
             EffectKind::If {
                 cond,
@@ -83,7 +79,7 @@ impl Printer<'_> {
             } => {
                 self.push(&format!("if {}", expr(cond)));
                 let then_close = self.then_close(cond, then);
-                self.braced(then, then_close, Self::effect);
+                self.effects(then, then_close);
                 match otherwise.as_slice() {
                     [] => {}
                     [inner] if *else_if && matches!(inner.node, EffectKind::If { .. }) => {
@@ -92,11 +88,29 @@ impl Printer<'_> {
                     }
                     _ => {
                         self.push(" else");
-                        self.braced(otherwise, close, Self::effect);
+                        self.effects(otherwise, close);
                     }
                 }
             }
         }
+    }
+
+    /// Prints a block of effects: on the current line when it holds only assignments, no
+    /// comments and fits in [`MAX_WIDTH`] columns, otherwise one effect per line.
+    fn effects(&mut self, effects: &[Effect], close: usize) {
+        match self.one_line(effects, close) {
+            Some(line) => self.push(&line),
+            None => self.braced(effects, close, Self::effect),
+        }
+    }
+
+    fn one_line(&self, effects: &[Effect], close: usize) -> Option<String> {
+        if effects.is_empty() || self.has_comment_before(close) {
+            return None;
+        }
+        let parts: Option<Vec<String>> = effects.iter().map(|e| assignment(&e.node)).collect();
+        let line = format!(" {{ {} }}", parts?.join(" "));
+        (self.column() + line.chars().count() <= MAX_WIDTH).then_some(line)
     }
 
     /// Where the `}` of an effect `if`'s first block is: the first token after its last
@@ -107,4 +121,22 @@ impl Printer<'_> {
             None => self.next_token(self.next_token(cond.span.end) + 1),
         }
     }
+}
+
+/// `f(args) := e;`, or `None` for an effect that is not an assignment.
+fn assignment(e: &EffectKind) -> Option<String> {
+    let EffectKind::Assign {
+        target,
+        args,
+        value,
+    } = e
+    else {
+        return None;
+    };
+    Some(format!(
+        "{}{} := {};",
+        target.node,
+        call_args(args),
+        expr(value)
+    ))
 }

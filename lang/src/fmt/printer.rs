@@ -39,6 +39,12 @@ impl<'a> Printer<'a> {
         self.out
     }
 
+    /// The number of characters on the current output line.
+    pub(super) fn column(&self) -> usize {
+        let start = self.out.rfind('\n').map_or(0, |i| i + 1);
+        self.out[start..].chars().count()
+    }
+
     /// Appends text to the current line.
     pub(super) fn push(&mut self, s: &str) {
         self.out.push_str(s);

@@ -63,7 +63,7 @@ fn action_item() -> impl Strategy<Value = ActionItem> {
         expr().prop_map(ActionItemKind::Requires),
         expr().prop_map(ActionItemKind::Duration),
         effects().prop_map(ActionItemKind::Effect),
-        outcome.prop_map(ActionItemKind::Outcome),
+        outcome.prop_map(|o| ActionItemKind::Outcome(o.into())),
     ]
     .prop_map(sp)
 }

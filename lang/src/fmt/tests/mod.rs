@@ -31,9 +31,7 @@ init f(north) = [2];
 reward leaves = 1;
 action move(d: Dir) {
   requires rx > 0;
-  outcome moved prob 0.8 {
-    rx := rx + 1;
-  }
+  outcome moved prob 0.8 { rx := rx + 1; }
   outcome stuck prob 0.2 { }
 }
 proc main() {
@@ -69,13 +67,33 @@ proc p() {
 }
 action a {
   effect {
-    if c {
-      f := 1;
-    } else if d {
-      f := 2;
-    } else {
-      f := 3;
-    }
+    if c { f := 1; } else if d { f := 2; } else { f := 3; }
+  }
+}
+";
+    assert_eq!(fmt(src), want);
+}
+
+#[test]
+fn effect_blocks_of_assignments_share_a_line_when_they_fit() {
+    let long = "a_rather_long_fluent_name := another_long_name + yet_another_long_name;";
+    let src = format!(
+        "action a {{ effect {{ x := 1; y := 2; }} outcome o prob 1.0 {{ {long} {long} }} }}"
+    );
+    let want = format!(
+        "action a {{\n  effect {{ x := 1; y := 2; }}\n  outcome o prob 1.0 {{\n    {long}\n    \
+         {long}\n  }}\n}}\n"
+    );
+    assert_eq!(fmt(&src), want);
+    // A comment or a nested `if`/`for` keeps one effect per line.
+    let src = "action a { effect { x := 1; /* c */ } effect { for r in R { f(r) := 0; } } }";
+    let want = "\
+action a {
+  effect {
+    x := 1; /* c */
+  }
+  effect {
+    for r in R { f(r) := 0; }
   }
 }
 ";

@@ -1,0 +1,136 @@
+//! `readylog fmt` end to end: `--check`, rewriting in place, and the files it must not touch.
+
+use std::fs;
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+use std::time::{Duration, SystemTime};
+
+const UNFORMATTED: &str = "fluent n: int = 0;\nproc main() { n_up; // count\n}\n\
+                           action n_up { effect { n := n+1; } }\n";
+const FORMATTED: &str = "fluent n: int = 0\nproc main() {\n  n_up; // count\n}\n\
+                         action n_up {\n  effect { n := n + 1; }\n}\n";
+
+/// A fresh directory for one test.
+fn scratch(name: &str) -> PathBuf {
+    let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join(format!("cli_fmt_{name}"));
+    let _ = fs::remove_dir_all(&dir);
+    fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+fn readylog(args: &[&Path], extra: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_readylog"))
+        .args(extra)
+        .args(args)
+        .env("NO_COLOR", "1")
+        .output()
+        .unwrap()
+}
+
+fn fmt(files: &[&Path], extra: &[&str]) -> Output {
+    let mut all = vec!["fmt"];
+    all.extend_from_slice(extra);
+    readylog(files, &all)
+}
+
+fn stdout(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stdout).into_owned()
+}
+
+fn stderr(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stderr).into_owned()
+}
+
+#[test]
+fn check_lists_only_the_files_that_would_change() {
+    let dir = scratch("check");
+    let (good, bad) = (dir.join("good.rlg"), dir.join("bad.rlg"));
+    fs::write(&good, FORMATTED).unwrap();
+    fs::write(&bad, UNFORMATTED).unwrap();
+    let out = fmt(&[&good, &bad], &["--check"]);
+    assert_eq!(out.status.code(), Some(1), "{}", stderr(&out));
+    assert_eq!(stdout(&out), format!("{}\n", bad.display()));
+    assert_eq!(
+        fs::read_to_string(&bad).unwrap(),
+        UNFORMATTED,
+        "--check wrote"
+    );
+    let out = fmt(&[&good], &["--check"]);
+    assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
+    assert_eq!(stdout(&out), "");
+}
+
+#[test]
+fn rewrites_changed_files_in_place_and_leaves_formatted_ones_alone() {
+    let dir = scratch("rewrite");
+    let (good, bad) = (dir.join("good.rlg"), dir.join("bad.rlg"));
+    fs::write(&good, FORMATTED).unwrap();
+    fs::write(&bad, UNFORMATTED).unwrap();
+    let old = SystemTime::UNIX_EPOCH + Duration::from_secs(1_000_000);
+    fs::File::options()
+        .write(true)
+        .open(&good)
+        .unwrap()
+        .set_modified(old)
+        .unwrap();
+    let out = fmt(&[&good, &bad], &[]);
+    assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
+    assert_eq!(fs::read_to_string(&bad).unwrap(), FORMATTED);
+    assert_eq!(
+        fs::metadata(&good).unwrap().modified().unwrap(),
+        old,
+        "rewritten"
+    );
+    let names: Vec<_> = fs::read_dir(&dir)
+        .unwrap()
+        .map(|e| e.unwrap().file_name())
+        .collect();
+    assert_eq!(names.len(), 2, "temporary files left behind: {names:?}");
+    assert_eq!(fmt(&[&bad], &["--check"]).status.code(), Some(0));
+}
+
+#[test]
+fn a_syntax_error_is_reported_like_check_and_the_file_is_untouched() {
+    let dir = scratch("syntax");
+    let path = dir.join("broken.rlg");
+    let text = "fluent n: int = 0\nproc main() {\n  n := 1\n}\n";
+    fs::write(&path, text).unwrap();
+    let out = fmt(&[&path], &[]);
+    assert_eq!(out.status.code(), Some(2));
+    assert_eq!(fs::read_to_string(&path).unwrap(), text);
+    let err = stderr(&out);
+    assert!(err.contains("broken.rlg:3:"), "{err}");
+    assert!(!err.contains('\u{1b}'), "colour with NO_COLOR set: {err}");
+    let check = readylog(&[&path], &["check"]);
+    let diagnostics = |s: &str| {
+        s.lines()
+            .filter(|l| !l.starts_with("readylog:"))
+            .collect::<Vec<_>>()
+            .join("\n")
+    };
+    assert_eq!(diagnostics(&err), diagnostics(&stderr(&check)));
+    assert_eq!(fmt(&[&path], &["--check"]).status.code(), Some(2));
+}
+
+#[test]
+fn a_missing_file_is_an_error_naming_it() {
+    let dir = scratch("missing");
+    let path = dir.join("nowhere.rlg");
+    let out = fmt(&[&path], &[]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(stderr(&out).contains("nowhere.rlg"), "{}", stderr(&out));
+    assert!(!path.exists());
+}
+
+#[test]
+fn a_file_that_is_not_utf8_is_an_error_naming_it() {
+    let dir = scratch("utf8");
+    let path = dir.join("latin1.rlg");
+    let bytes = b"// caf\xe9\nfluent n: int = 0\n";
+    fs::write(&path, bytes).unwrap();
+    let out = fmt(&[&path], &[]);
+    assert_eq!(out.status.code(), Some(2));
+    let err = stderr(&out);
+    assert!(err.contains("latin1.rlg") && err.contains("UTF-8"), "{err}");
+    assert_eq!(fs::read(&path).unwrap(), bytes);
+}
