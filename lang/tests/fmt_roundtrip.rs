@@ -65,6 +65,59 @@ fn every_program_and_doc_example_round_trips() {
     assert!(failures.is_empty(), "{}", failures.join("\n\n"));
 }
 
+/// The code blocks marked `readylog` in a Markdown file.
+fn readylog_blocks(markdown: &str) -> Vec<String> {
+    let mut blocks = Vec::new();
+    let mut current: Option<String> = None;
+    for line in markdown.lines() {
+        match current.as_mut() {
+            None if line.trim_end() == "```readylog" => current = Some(String::new()),
+            None => {}
+            Some(_) if line.trim_end() == "```" => blocks.extend(current.take()),
+            Some(block) => {
+                block.push_str(line);
+                block.push('\n');
+            }
+        }
+    }
+    blocks
+}
+
+#[test]
+fn every_readylog_block_of_the_docs_round_trips() {
+    let docs = Path::new(env!("CARGO_MANIFEST_DIR")).join("../docs");
+    let mut failures = Vec::new();
+    let mut count = 0;
+    for entry in std::fs::read_dir(&docs).unwrap().flatten() {
+        let path = entry.path();
+        if path.extension().is_none_or(|e| e != "md") {
+            continue;
+        }
+        let text = std::fs::read_to_string(&path).unwrap();
+        for (i, block) in readylog_blocks(&text).iter().enumerate() {
+            count += 1;
+            if let Err(e) = check_round_trip(block) {
+                failures.push(format!("{} block {}: {e}", path.display(), i + 1));
+            }
+        }
+    }
+    assert!(count >= 2, "found only {count} readylog blocks in docs/");
+    assert!(failures.is_empty(), "{}", failures.join("\n\n"));
+}
+
+/// `docs/formatting.md` shows an input and its output: the formatter must agree.
+#[test]
+fn the_example_of_docs_formatting_md_is_what_fmt_prints() {
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../docs/formatting.md");
+    let doc = std::fs::read_to_string(path).unwrap();
+    let blocks = readylog_blocks(&doc);
+    let [before, after, ..] = blocks.as_slice() else {
+        panic!("docs/formatting.md has no input and output blocks");
+    };
+    assert_eq!(&check_round_trip(before).unwrap(), after);
+    assert_eq!(&check_round_trip(after).unwrap(), after);
+}
+
 /// A comment or blank line to insert into a formatted program.
 #[derive(Clone, Debug)]
 enum Noise {
