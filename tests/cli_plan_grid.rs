@@ -104,6 +104,29 @@ fn svg_shows_map_expanded_cells_and_path() {
 }
 
 #[test]
+fn smooth_adds_a_shorter_curve_with_the_same_ends() {
+    let o = readylog(&[
+        "plan",
+        &data("arena2.map"),
+        "--from",
+        "99,159",
+        "--to",
+        "120,140",
+        "--smooth",
+        "--json",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let v = json(&o);
+    let smoothed = v["smoothed"].as_array().unwrap();
+    assert_eq!(smoothed[0], serde_json::json!([99.5, 159.5]));
+    assert_eq!(
+        smoothed[smoothed.len() - 1],
+        serde_json::json!([120.5, 140.5])
+    );
+    assert!(v["smoothed_length"].as_f64().unwrap() < v["length"].as_f64().unwrap());
+}
+
+#[test]
 fn blocked_or_outside_endpoints_are_bad_input() {
     let map = temp_file("bad_ends.map", SMALL);
     let o = readylog(&["plan", &map, "--from", "1,1", "--to", "0,0"]);

@@ -194,7 +194,9 @@ fn report(args: &BenchGridArgs, planner: Planner, t: &mut Tally) -> ExitCode {
     let solved = t.queries - t.failed;
     let expansions_mean = t.expansions as f64 / (solved.max(1) as f64);
     let success_rate = solved as f64 / n;
-    let ratio = t.ratios.iter().sum::<f64>() / (t.ratios.len().max(1) as f64);
+    // None when no query was solved.
+    let ratio =
+        (!t.ratios.is_empty()).then(|| t.ratios.iter().sum::<f64>() / t.ratios.len() as f64);
     if args.json {
         let mut v = serde_json::json!({
             "queries": t.queries,
@@ -219,7 +221,12 @@ fn report(args: &BenchGridArgs, planner: Planner, t: &mut Tally) -> ExitCode {
         println!("p95_us:          {p95_us:.2}");
         println!("expansions_mean: {expansions_mean:.1}");
         if any_angle {
-            println!("length_ratio:    {ratio:.5} (mean length / optimum, solved queries)");
+            match ratio {
+                Some(r) => {
+                    println!("length_ratio:    {r:.5} (mean length / optimum, solved queries)")
+                }
+                None => println!("length_ratio:    none (no query solved)"),
+            }
             println!("success_rate:    {success_rate:.4}");
         }
     }

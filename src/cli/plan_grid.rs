@@ -67,15 +67,22 @@ pub fn run(args: &super::plan::PlanArgs) -> ExitCode {
         }
         Err(e) => return super::failed(format!("{}: {e}", args.map.display())),
     };
+    // --smooth: string pulling, then corner cutting that keeps at least one cell of
+    // clearance (or the clearance the path already had).
+    let smoothed = args.smooth.then(|| {
+        let pulled = grid::string_pull(&grid, &planned.path.cells);
+        grid::smooth(&grid, &grid::centres(&pulled), 1.0, 4)
+    });
     if let Some(out) = &args.svg {
-        if let Err(e) = std::fs::write(out, svg(&grid, &planned, start, goal)) {
+        let picture = svg(&grid, &planned, smoothed.as_deref(), start, goal);
+        if let Err(e) = std::fs::write(out, picture) {
             return super::failed(format!("cannot write {}: {e}", out.display()));
         }
     }
     let p = &planned.path;
     if args.json {
         let cells: Vec<[u32; 2]> = p.cells.iter().map(|&(x, y)| [x, y]).collect();
-        let v = serde_json::json!({
+        let mut v = serde_json::json!({
             "map": args.map.display().to_string(),
             "algo": algo.name(),
             "from": [start.0, start.1],
@@ -86,6 +93,11 @@ pub fn run(args: &super::plan::PlanArgs) -> ExitCode {
             "time_us": micros,
             "path": cells,
         });
+        if let Some(sm) = &smoothed {
+            v["smoothed_length"] = serde_json::json!(grid::polyline_length(sm));
+            let points: Vec<[f64; 2]> = sm.iter().map(|&(x, y)| [x, y]).collect();
+            v["smoothed"] = serde_json::json!(points);
+        }
         println!("{v}");
     } else {
         let kind = if algo.is_any_angle() {
@@ -104,6 +116,13 @@ pub fn run(args: &super::plan::PlanArgs) -> ExitCode {
         println!("length:     {:.6} ({} {kind})", p.length, p.cells.len());
         println!("expansions: {}", p.expansions);
         println!("time:       {micros:.1} us");
+        if let Some(sm) = &smoothed {
+            println!(
+                "smoothed:   {:.6} ({} points, cell units)",
+                grid::polyline_length(sm),
+                sm.len()
+            );
+        }
     }
     ExitCode::SUCCESS
 }
@@ -131,8 +150,15 @@ fn runs(width: u32, height: u32, mut on: impl FnMut(Cell) -> bool) -> Vec<Run> {
     out
 }
 
-/// An SVG in cell units: blocked cells dark, expanded cells pale blue, the path red.
-fn svg(grid: &Grid, planned: &Planned, start: Cell, goal: Cell) -> String {
+/// An SVG in cell units: blocked cells dark, expanded cells pale blue, the path red, the
+/// smoothed path (if any) purple.
+fn svg(
+    grid: &Grid,
+    planned: &Planned,
+    smoothed: Option<&[(f64, f64)]>,
+    start: Cell,
+    goal: Cell,
+) -> String {
     let (w, h) = (grid.width(), grid.height());
     let scale = (1024.0 / f64::from(w.max(h))).clamp(1.0, 24.0);
     let mut s = String::new();
@@ -173,6 +199,14 @@ fn svg(grid: &Grid, planned: &Planned, start: Cell, goal: Cell) -> String {
         r##"<polyline points="{}" fill="none" stroke="#d62728" stroke-width="{stroke:.2}" stroke-linejoin="round"/>"##,
         points.join(" ")
     );
+    if let Some(sm) = smoothed {
+        let points: Vec<String> = sm.iter().map(|(x, y)| format!("{x:.3},{y:.3}")).collect();
+        let _ = writeln!(
+            s,
+            r##"<polyline points="{}" fill="none" stroke="#9467bd" stroke-width="{stroke:.2}"/>"##,
+            points.join(" ")
+        );
+    }
     for ((x, y), colour) in [(start, "#2ca02c"), (goal, "#ff7f0e")] {
         let _ = writeln!(
             s,

@@ -6,8 +6,9 @@
 //! choosing a move with probability proportional to `tau(v)^alpha * eta^beta`, where
 //! `tau` is the pheromone on the cell entered and `eta = exp(progress)`, `progress` being
 //! the octile distance to the goal the move gains minus the move's length (0 for a move
-//! straight at the goal, negative otherwise). Ants that reach a dead end or their step
-//! limit die. After each iteration pheromone evaporates, and the iteration's best path
+//! straight at the goal, negative otherwise). An ant at a dead end steps back along its
+//! path and chooses again (the dead end stays visited), so its path never has loops; an ant
+//! that uses up its step limit, or backs up to the start with nothing left, dies. After each iteration pheromone evaporates, and the iteration's best path
 //! and the best so far deposit `1 / length`, within the max-min bounds. The best path is
 //! finally shortened by string pulling, so its segments are in line of sight.
 
@@ -33,8 +34,8 @@ pub struct AcoParams {
     pub beta: f64,
     /// Fraction of pheromone that evaporates per iteration. Default 0.1.
     pub evaporation: f64,
-    /// Step limit per ant, as a multiple of the octile start-goal distance plus 2 (width +
-    /// height). Default 4.0.
+    /// Step limit per ant (moves and steps back), as a multiple of the octile start-goal
+    /// distance plus 8 (width + height). Default 4.0.
     pub step_factor: f64,
     /// The RNG seed (ChaCha8). Default 1.
     pub seed: u64,
@@ -84,10 +85,12 @@ impl Colony<'_> {
         self.visited[start as usize] = stamp;
         let mut at = start;
         let mut options: Vec<(u32, f64)> = Vec::with_capacity(8);
+        let mut walked = 0usize;
         while at != goal {
-            if path.len() > limit {
+            if walked > limit {
                 return None;
             }
+            walked += 1;
             options.clear();
             let hu = self.h(at);
             let mut total = 0.0;
@@ -113,7 +116,11 @@ impl Colony<'_> {
                 options.push((v, w));
             });
             if options.is_empty() {
-                return None;
+                // A dead end: step back (the cell stays visited) and choose again there.
+                path.pop();
+                at = *path.last()?;
+                *steps += 1;
+                continue;
             }
             let mut pick = rng.random::<f64>() * total;
             let mut next = options[options.len() - 1].0;
@@ -158,7 +165,7 @@ pub fn aco(
     let direct = octile(start.0.abs_diff(goal.0), start.1.abs_diff(goal.1)) as f64
         / super::cost::SCALE as f64;
     let limit =
-        (params.step_factor * direct) as usize + 2 * (grid.width() + grid.height()) as usize;
+        (params.step_factor * direct) as usize + 8 * (grid.width() + grid.height()) as usize;
     let (tau_max, tau_min) = (1.0, 0.01);
     let mut colony = Colony {
         grid,

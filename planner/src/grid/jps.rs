@@ -13,6 +13,9 @@ use super::path::path_length;
 use super::search::{GridPath, Node, SearchSpace, budget_error, check_endpoints};
 use crate::error::PlanError;
 
+/// Cells a straight jump looks at one by one before it scans 64 at a time.
+const SHORT_SCAN: usize = 6;
+
 struct Jumper<'a> {
     grid: &'a Grid,
     free: &'a [u8],
@@ -29,10 +32,36 @@ impl Jumper<'_> {
         self.free[i as usize] != 0
     }
 
-    /// Jumps straight along `d` (±1 or ±stride) from `from`, 64 cells at a time: the first
-    /// cell that is the goal or has a forced neighbour, `None` at a dead end.
+    /// Jumps straight along `d` (±1 or ±stride) from `from`: the first cell that is the
+    /// goal or has a forced neighbour, `None` at a dead end. The first few cells are looked
+    /// at one by one (corridors are often short), the rest 64 at a time.
     #[inline]
     fn straight(&self, from: u32, d: i64) -> Option<u32> {
+        let p = if d == 1 || d == -1 {
+            i64::from(self.grid.stride())
+        } else {
+            1
+        };
+        let mut x = i64::from(from);
+        for _ in 0..SHORT_SCAN {
+            let n = x + d;
+            if !self.ok(n) {
+                return None;
+            }
+            if n as u32 == self.goal
+                || (self.ok(n + p) && !self.ok(x + p))
+                || (self.ok(n - p) && !self.ok(x - p))
+            {
+                return Some(n as u32);
+            }
+            x = n;
+        }
+        self.straight_by_bits(x as u32, d)
+    }
+
+    /// [`Self::straight`] 64 cells at a time.
+    #[inline]
+    fn straight_by_bits(&self, from: u32, d: i64) -> Option<u32> {
         let (x, y) = self.grid.cell(from);
         let (col, row) = (x + 1, y + 1);
         let stride = self.grid.stride();
@@ -67,8 +96,8 @@ impl Jumper<'_> {
         })
     }
 
-    /// The cell-by-cell form of [`Self::straight`] (`p` the perpendicular offset), kept
-    /// as the reference the bit-parallel one is tested against.
+    /// The cell-by-cell form of [`Self::straight`] (`p` the perpendicular offset), the
+    /// reference the bit-parallel one is tested against.
     #[cfg(test)]
     fn straight_by_cells(&self, from: u32, d: i64, p: i64) -> Option<u32> {
         let mut x = i64::from(from);
