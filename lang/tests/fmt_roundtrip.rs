@@ -118,12 +118,19 @@ fn the_example_of_docs_formatting_md_is_what_fmt_prints() {
     assert_eq!(&check_round_trip(after).unwrap(), after);
 }
 
-/// A comment or blank line to insert into a formatted program.
+/// A change to the layout of a formatted program that keeps its meaning.
 #[derive(Clone, Debug)]
 enum Noise {
+    /// A block comment between two tokens.
     Block(&'static str),
+    /// A line comment at the end of a line.
     Line(&'static str),
+    /// A line comment and a line break between two tokens (inside an expression, say).
+    Break(&'static str),
+    /// An extra empty line.
     BlankLine,
+    /// Two lines joined into one.
+    Join,
 }
 
 fn noise() -> impl Strategy<Value = Noise> {
@@ -137,13 +144,23 @@ fn noise() -> impl Strategy<Value = Noise> {
         .prop_map(Noise::Block),
         prop::sample::select(vec!["// l", "// with /* inside", "//", "/// doc"])
             .prop_map(Noise::Line),
+        prop::sample::select(vec!["// broken", "// b /* c */"]).prop_map(Noise::Break),
         Just(Noise::BlankLine),
+        Just(Noise::Join),
     ]
 }
 
 /// Inserts noise between tokens of `text`, which has no comments and no raw spaces or
 /// newlines inside its text literals: every space and newline separates tokens.
 fn insert_noise(text: &str, noise: &[(Index, Noise)]) -> String {
+    let mut joined = text.to_string();
+    let newlines: Vec<usize> = text.match_indices('\n').map(|(i, _)| i).collect();
+    for (at, n) in noise {
+        if matches!(n, Noise::Join) && !newlines.is_empty() {
+            joined.replace_range(*at.get(&newlines)..=*at.get(&newlines), " ");
+        }
+    }
+    let text = joined.as_str();
     let spaces: Vec<usize> = text.match_indices([' ', '\n']).map(|(i, _)| i).collect();
     let newlines: Vec<usize> = text.match_indices('\n').map(|(i, _)| i).collect();
     // At one place, the last insert comes first: a line comment must stay last on its line.
@@ -152,7 +169,9 @@ fn insert_noise(text: &str, noise: &[(Index, Noise)]) -> String {
         let (places, rank, insert) = match n {
             Noise::BlankLine => (&newlines, 0, "\n".to_string()),
             Noise::Line(c) => (&newlines, 1, format!(" {c}")),
-            Noise::Block(c) => (&spaces, 2, format!(" {c}")),
+            Noise::Break(c) => (&spaces, 2, format!(" {c}\n")),
+            Noise::Block(c) => (&spaces, 3, format!(" {c}")),
+            Noise::Join => continue,
         };
         if !places.is_empty() {
             edits.push((*at.get(places), rank, insert));

@@ -23,6 +23,16 @@ use printer::Printer;
 /// Prints `file` in canonical form. `source` is the text `file` was parsed from: the spans
 /// of the AST and of its comments point into it, and it tells where the blank lines were.
 /// For a tree built without source, pass `""` (it has no comments).
+///
+/// ```
+/// use readylog_lang::{fmt::format_file, parse};
+///
+/// let src = "proc main() { a; // first\n  b; }";
+/// let file = parse(0, src).unwrap();
+/// let out = format_file(&file, src);
+/// assert_eq!(out, "proc main() {\n  a; // first\n  b;\n}\n");
+/// assert_eq!(parse(0, &out).unwrap(), file);
+/// ```
 #[must_use]
 pub fn format_file(file: &File, source: &str) -> String {
     let mut p = Printer::new(source, &file.comments);
