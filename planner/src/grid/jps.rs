@@ -10,6 +10,7 @@ use super::bits::LineBits;
 use super::cost::{Cost, octile};
 use super::map::{Cell, Grid};
 use super::path::path_length;
+use super::radix::RadixHeap;
 use super::search::{GridPath, Node, SearchSpace, budget_error, check_endpoints};
 use crate::error::PlanError;
 
@@ -198,37 +199,26 @@ pub fn jps(
         goal_at: (goal.0 + 1, goal.1 + 1),
     };
     space.begin(grid.padded_len());
-    let generation = space.generation;
     let h = |(x, y): Cell| octile(x.abs_diff(goal.0), y.abs_diff(goal.1));
-    space.nodes[s as usize] = Node {
-        g: 0,
-        parent: s,
-        mark: generation,
-    };
-    // Seen and closed flags as bitsets: they stay in cache, so a jump point far away
-    // costs a node-array access only when it is new or may improve.
-    let words = grid.padded_len() / 64 + 1;
-    let mut seen = std::mem::take(&mut space.seen);
+    // Closed flags as a bitset that stays in cache. The open list carries each entry's
+    // parent, and g is its key minus h, so a jump point far away is touched in the node
+    // array only once, when it is expanded; an entry whose node is already closed is stale.
     let mut shut = std::mem::take(&mut space.shut);
-    seen.clear();
-    seen.resize(words, 0);
     shut.clear();
-    shut.resize(words, 0);
-    let bit = |i: u32| (i as usize / 64, 1u64 << (i % 64));
-    let (w, b) = bit(s);
-    seen[w] |= b;
-    space.radix.clear();
-    space.radix.push(h(start), s);
-    let result = search(grid, space, &jumper, t, budget, &h, &mut seen, &mut shut);
-    space.seen = seen;
+    shut.resize(grid.padded_len() / 64 + 1, 0);
+    let mut open = std::mem::take(&mut space.jump_open);
+    open.clear();
+    open.push(h(start), (s, s));
+    let result = search(grid, space, &jumper, t, budget, &h, &mut open, &mut shut);
     space.shut = shut;
+    space.jump_open = open;
     result
 }
 
-/// The main loop of [`jps`] over the flag bitsets.
+/// The main loop of [`jps`].
 #[expect(
     clippy::too_many_arguments,
-    reason = "the loop's state, split out only to restore the bitsets"
+    reason = "the loop's state, split out only so the caller can keep the buffers"
 )]
 fn search(
     grid: &Grid,
@@ -237,25 +227,27 @@ fn search(
     t: u32,
     budget: Option<u64>,
     h: &impl Fn(Cell) -> Cost,
-    seen: &mut [u64],
+    open: &mut RadixHeap<(u32, u32)>,
     shut: &mut [u64],
 ) -> Result<GridPath, PlanError> {
-    let generation = space.generation;
-    let closed = generation + 1;
+    let closed = space.generation + 1;
     let bit = |i: u32| (i as usize / 64, 1u64 << (i % 64));
     let mut expansions = 0u64;
     let limit = budget.unwrap_or(u64::MAX);
     let mut found = Vec::with_capacity(8);
-    while let Some((_, u)) = space.radix.pop() {
+    while let Some((key, (u, parent))) = open.pop() {
         let (w, b) = bit(u);
         if shut[w] & b != 0 {
             continue;
         }
         shut[w] |= b;
-        let n = &mut space.nodes[u as usize];
-        n.mark = closed;
-        let g = n.g;
-        let parent = n.parent;
+        let uc = grid.cell(u);
+        let g = key - h(uc);
+        space.nodes[u as usize] = Node {
+            g,
+            parent,
+            mark: closed,
+        };
         expansions += 1;
         if u == t {
             let cells = expand_segments(&space.trace(grid, t));
@@ -270,26 +262,14 @@ fn search(
         }
         found.clear();
         successors(grid, jumper, u, parent, &mut found);
-        let uc = grid.cell(u);
         for &v in &found {
-            let vc = grid.cell(v);
-            let ng = g + octile(uc.0.abs_diff(vc.0), uc.1.abs_diff(vc.1));
             let (w, b) = bit(v);
-            if seen[w] & b == 0 {
-                seen[w] |= b;
-                space.nodes[v as usize] = Node {
-                    g: ng,
-                    parent: u,
-                    mark: generation,
-                };
-            } else if shut[w] & b == 0 && ng < space.nodes[v as usize].g {
-                let nv = &mut space.nodes[v as usize];
-                nv.g = ng;
-                nv.parent = u;
-            } else {
+            if shut[w] & b != 0 {
                 continue;
             }
-            space.radix.push(ng + h(vc), v);
+            let vc = grid.cell(v);
+            let ng = g + octile(uc.0.abs_diff(vc.0), uc.1.abs_diff(vc.1));
+            open.push(ng + h(vc), (v, u));
         }
     }
     Err(PlanError::NoPath)

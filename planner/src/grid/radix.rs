@@ -7,17 +7,17 @@
 
 use super::cost::Cost;
 
-/// A monotone min-queue of `(key, node)` pairs.
+/// A monotone min-queue of `(key, item)` pairs (the item is a node, or a node and more).
 #[derive(Debug)]
-pub struct RadixHeap {
-    buckets: Vec<Vec<(Cost, u32)>>,
+pub struct RadixHeap<T = u32> {
+    buckets: Vec<Vec<(Cost, T)>>,
     /// Bit `i` set when bucket `i` may be non-empty.
     used: u128,
     last: Cost,
     len: usize,
 }
 
-impl Default for RadixHeap {
+impl<T> Default for RadixHeap<T> {
     fn default() -> Self {
         RadixHeap {
             buckets: (0..65).map(|_| Vec::new()).collect(),
@@ -33,7 +33,7 @@ fn bucket(key: Cost, last: Cost) -> usize {
     (64 - (key ^ last).leading_zeros()) as usize
 }
 
-impl RadixHeap {
+impl<T: Copy> RadixHeap<T> {
     /// Empties the queue and resets its floor to 0.
     pub fn clear(&mut self) {
         for b in &mut self.buckets {
@@ -59,18 +59,18 @@ impl RadixHeap {
     /// Adds an entry; `key` must be at least the last key popped (debug-checked; in release
     /// a smaller key is treated as equal to it).
     #[inline]
-    pub fn push(&mut self, key: Cost, node: u32) {
+    pub fn push(&mut self, key: Cost, item: T) {
         debug_assert!(key >= self.last, "radix heap keys must not decrease");
         let key = key.max(self.last);
         let b = bucket(key, self.last);
-        self.buckets[b].push((key, node));
+        self.buckets[b].push((key, item));
         self.used |= 1 << b;
         self.len += 1;
     }
 
     /// Removes an entry with the smallest key.
     #[inline]
-    pub fn pop(&mut self) -> Option<(Cost, u32)> {
+    pub fn pop(&mut self) -> Option<(Cost, T)> {
         if self.len == 0 {
             return None;
         }

@@ -32,9 +32,10 @@ pub struct SearchSpace {
     pub(crate) nodes: Vec<Node>,
     pub(crate) heap: BinaryHeap<Open>,
     pub(crate) radix: super::radix::RadixHeap,
-    /// Seen and closed flags as bitsets, for planners that visit far-apart nodes.
-    pub(crate) seen: Vec<u64>,
+    /// Closed flags as a bitset, for planners that visit far-apart nodes (JPS).
     pub(crate) shut: Vec<u64>,
+    /// JPS's open list: entries carry their parent.
+    pub(crate) jump_open: super::radix::RadixHeap<(u32, u32)>,
     pub(crate) generation: u32,
 }
 
