@@ -2,9 +2,11 @@
 //! fine-resolution sweep, seeded reproducibility, typed errors, visibility-graph optima and
 //! RRT*'s monotone, converging cost.
 
-mod common;
+mod continuous_common;
 
-use common::{ALGOS, Algo, bench_world_exact, corridor_world, mixed_world, run, sweep_valid};
+use continuous_common::{
+    ALGOS, Algo, bench_world_exact, corridor_world, mixed_world, run, sweep_valid,
+};
 use readylog_planner::continuous::*;
 use readylog_planner::math::{Point2, length_polyline2};
 use readylog_planner::{Endpoint, PlanError};

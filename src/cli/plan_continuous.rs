@@ -1,8 +1,200 @@
-//! Placeholder: replaced by the planner work in progress.
+//! `readylog plan WORLD.toml`: plan in a continuous 2D world file with a sampling planner or
+//! the visibility graph; optionally shortcut and spline the path; text, JSON or SVG out.
 
+use super::plan::PlanArgs;
+use readylog_planner::continuous::smoothing::{shortcut, spline_path};
+use readylog_planner::continuous::{Algorithm, Solution, World2d, load_world};
+use readylog_planner::math::{Point2, length_polyline2};
+use std::fmt::Write as _;
 use std::process::ExitCode;
 
-/// Runs this form of `readylog plan`.
-pub fn run(_args: &super::plan::PlanArgs) -> ExitCode {
-    super::bad_input("this kind of planning is not available yet")
+/// The spline's sample spacing in world units.
+const SPLINE_STEP: f64 = 0.1;
+/// The largest curvature a smoothed path may have (1 / minimum turning radius).
+const SPLINE_MAX_CURVATURE: f64 = 2.0;
+
+/// Runs `readylog plan` on a world file.
+pub fn run(args: &PlanArgs) -> ExitCode {
+    if args.from.is_some() || args.to.is_some() {
+        return super::bad_input(
+            "a world file has its own start and goal; --from and --to are for grid maps",
+        );
+    }
+    let world = match load_world(&args.map) {
+        Ok(w) => w,
+        Err(e) => return super::bad_input(e),
+    };
+    let Some(algo) = Algorithm::from_name(&args.algo) else {
+        let names: Vec<&str> = Algorithm::ALL.iter().map(|a| a.name()).collect();
+        return super::bad_input(format!(
+            "unknown continuous algorithm `{}`; choose one of {}",
+            args.algo,
+            names.join(", ")
+        ));
+    };
+    let sol = match algo.plan(&world, args.seed, args.budget) {
+        Ok(s) => s,
+        Err(e) if e.is_bad_input() => {
+            return super::bad_input(format!("{}: {e}", args.map.display()));
+        }
+        Err(e) => return super::failed(format!("{}: {e}", algo.name())),
+    };
+    let smoothed = args.smooth.then(|| smooth(&world, &sol, args.seed));
+    if let Some(svg) = &args.svg {
+        let drawn = smoothed.as_ref().map_or(&sol.path, |s| &s.path);
+        if let Err(e) = std::fs::write(svg, render_svg(&world, &sol.path, drawn)) {
+            return super::failed(format!("cannot write {}: {e}", svg.display()));
+        }
+    }
+    if args.json {
+        println!("{}", to_json(algo, &sol, smoothed.as_ref()));
+    } else {
+        print_text(algo, &sol, smoothed.as_ref());
+    }
+    ExitCode::SUCCESS
+}
+
+/// A smoothed path and how it was made.
+struct Smooth {
+    path: Vec<Point2>,
+    shortcut_length: f64,
+    spline: Result<(), String>,
+}
+
+fn smooth(w: &World2d, sol: &Solution, seed: u64) -> Smooth {
+    let cut = shortcut(&w.workspace, &sol.path, seed);
+    let shortcut_length = length_polyline2(&cut.path);
+    match spline_path(
+        &w.workspace,
+        &cut.path,
+        SPLINE_STEP,
+        SPLINE_MAX_CURVATURE,
+        6,
+    ) {
+        Ok(s) => Smooth {
+            path: s.path,
+            shortcut_length,
+            spline: Ok(()),
+        },
+        Err(e) => Smooth {
+            path: cut.path,
+            shortcut_length,
+            spline: Err(e.to_string()),
+        },
+    }
+}
+
+fn print_text(algo: Algorithm, sol: &Solution, sm: Option<&Smooth>) {
+    let st = &sol.stats;
+    println!(
+        "{}: path of {} waypoints, length {:.4}",
+        algo.name(),
+        sol.path.len(),
+        sol.length()
+    );
+    println!(
+        "  iterations {}, vertices {}, state checks {}, motion checks {}",
+        st.iterations, st.vertices, st.checks.points, st.checks.motions
+    );
+    if let Some(s) = sm {
+        println!("  shortcut length {:.4}", s.shortcut_length);
+        match &s.spline {
+            Ok(()) => println!(
+                "  spline: {} samples, length {:.4}",
+                s.path.len(),
+                length_polyline2(&s.path)
+            ),
+            Err(e) => println!("  spline refused ({e}); keeping the shortcut path"),
+        }
+    }
+    for p in sm.map_or(&sol.path, |s| &s.path) {
+        println!("{:.4},{:.4}", p.x, p.y);
+    }
+}
+
+fn points_json(path: &[Point2]) -> serde_json::Value {
+    serde_json::Value::Array(path.iter().map(|p| serde_json::json!([p.x, p.y])).collect())
+}
+
+fn to_json(algo: Algorithm, sol: &Solution, sm: Option<&Smooth>) -> serde_json::Value {
+    let st = &sol.stats;
+    let mut v = serde_json::json!({
+        "algo": algo.name(),
+        "length": sol.length(),
+        "path": points_json(&sol.path),
+        "iterations": st.iterations,
+        "vertices": st.vertices,
+        "state_checks": st.checks.points,
+        "motion_checks": st.checks.motions,
+    });
+    if let Some(s) = sm {
+        v["smoothed"] = serde_json::json!({
+            "shortcut_length": s.shortcut_length,
+            "spline": s.spline.is_ok(),
+            "spline_error": s.spline.as_ref().err(),
+            "length": length_polyline2(&s.path),
+            "path": points_json(&s.path),
+        });
+    }
+    v
+}
+
+fn render_svg(w: &World2d, raw: &[Point2], drawn: &[Point2]) -> String {
+    let ws = &w.workspace;
+    let (width, height) = (ws.max.x - ws.min.x, ws.max.y - ws.min.y);
+    let scale = 800.0 / width.max(height);
+    let tx = |p: &Point2| ((p.x - ws.min.x) * scale, (ws.max.y - p.y) * scale);
+    let mut s = String::new();
+    let _ = writeln!(
+        s,
+        "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{:.0}\" height=\"{:.0}\">",
+        width * scale,
+        height * scale
+    );
+    let _ = writeln!(
+        s,
+        "<rect width=\"100%\" height=\"100%\" fill=\"white\" stroke=\"black\"/>"
+    );
+    for c in &ws.circles {
+        let (x, y) = tx(&c.center);
+        let _ = writeln!(
+            s,
+            "<circle cx=\"{x:.2}\" cy=\"{y:.2}\" r=\"{:.2}\" fill=\"#555\"/>",
+            c.radius * scale
+        );
+    }
+    for p in &ws.polygons {
+        let pts: Vec<String> = p
+            .vertices()
+            .iter()
+            .map(|v| {
+                let (x, y) = tx(v);
+                format!("{x:.2},{y:.2}")
+            })
+            .collect();
+        let _ = writeln!(s, "<polygon points=\"{}\" fill=\"#555\"/>", pts.join(" "));
+    }
+    for (path, colour, wdt) in [(raw, "#e08", 1.0), (drawn, "#08f", 2.0)] {
+        let pts: Vec<String> = path
+            .iter()
+            .map(|v| {
+                let (x, y) = tx(v);
+                format!("{x:.2},{y:.2}")
+            })
+            .collect();
+        let _ = writeln!(
+            s,
+            "<polyline points=\"{}\" fill=\"none\" stroke=\"{colour}\" stroke-width=\"{wdt}\"/>",
+            pts.join(" ")
+        );
+    }
+    for (p, colour) in [(&w.start, "green"), (&w.goal, "red")] {
+        let (x, y) = tx(p);
+        let _ = writeln!(
+            s,
+            "<circle cx=\"{x:.2}\" cy=\"{y:.2}\" r=\"4\" fill=\"{colour}\"/>"
+        );
+    }
+    s.push_str("</svg>\n");
+    s
 }

@@ -1,6 +1,7 @@
 //! Continuous planning: workspaces, the world file, nearest neighbours, sampling planners,
 //! the visibility graph and path smoothing.
 
+pub mod algorithm;
 pub mod kdtree;
 pub mod lazy_prm;
 pub mod prm;
@@ -8,10 +9,12 @@ pub mod rrt;
 pub mod rrt_connect;
 pub mod rrt_star;
 pub mod sampling;
+pub mod smoothing;
 pub mod visgraph;
 pub mod workspace2d;
 pub mod world;
 
+pub use algorithm::Algorithm;
 pub use lazy_prm::plan_lazy_prm;
 pub use prm::plan_prm;
 pub use rrt::plan_rrt;
