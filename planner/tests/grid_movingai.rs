@@ -121,3 +121,33 @@ fn theta_is_never_longer_on_random512() {
 fn theta_is_never_longer_on_maze512() {
     theta_on("maze512-1-0.map", 200, 5);
 }
+
+#[test]
+fn aco_on_arena2_is_legal_and_reports_success_and_ratio() {
+    let (g, queries) = load("arena2.map", 150, 0);
+    let params = grid::AcoParams {
+        ants: 8,
+        iterations: 6,
+        ..grid::AcoParams::default()
+    };
+    let mut space = SearchSpace::new();
+    let (mut solved, mut ratio) = (0u32, 0.0);
+    for q in &queries {
+        if let Ok(p) = grid::aco(&g, &mut space, q.start, q.goal, &params, None) {
+            check_any_angle_path(&g, &p.cells, q.start, q.goal)
+                .unwrap_or_else(|e| panic!("aco {q:?}: {e}"));
+            solved += 1;
+            ratio += if q.optimal > 0.0 {
+                p.length / q.optimal
+            } else {
+                1.0
+            };
+        }
+    }
+    let n = queries.len() as u32;
+    println!(
+        "ACO on arena2 ({n} queries, 8 ants x 6 iterations): success {solved}/{n}, mean ratio {:.3}",
+        ratio / f64::from(solved.max(1))
+    );
+    assert!(solved * 2 >= n, "ACO solved only {solved} of {n}");
+}

@@ -142,10 +142,21 @@ fn sign(a: u32, b: u32) -> i64 {
     i64::from(b > a) - i64::from(b < a)
 }
 
-/// The successors (jump points) of `node` reached from `parent`, pushed into `out`.
-fn successors(grid: &Grid, j: &Jumper<'_>, node: u32, parent: u32, out: &mut Vec<u32>) {
+/// The successors (jump points) of `node` (at cell `nc`) reached from `parent`, pushed
+/// into `out`.
+fn successors(
+    grid: &Grid,
+    j: &Jumper<'_>,
+    (node, nc): (u32, Cell),
+    parent: u32,
+    out: &mut Vec<u32>,
+) {
     let s = i64::from(grid.stride());
-    let mut push = |found: Option<u32>| out.extend(found);
+    let mut push = |found: Option<u32>| {
+        if let Some(v) = found {
+            out.push(v);
+        }
+    };
     if parent == node {
         for (dx, dy) in [(1, 0), (-1, 0), (0, s), (0, -s)] {
             push(j.straight(node, dx + dy));
@@ -155,7 +166,7 @@ fn successors(grid: &Grid, j: &Jumper<'_>, node: u32, parent: u32, out: &mut Vec
         }
         return;
     }
-    let (nc, pc) = (grid.cell(node), grid.cell(parent));
+    let pc = grid.cell(parent);
     let (dx, dy) = (sign(pc.0, nc.0), sign(pc.1, nc.1) * s);
     let n = i64::from(node);
     if dx != 0 && dy != 0 {
@@ -261,7 +272,7 @@ fn search(
             return Err(budget_error(limit));
         }
         found.clear();
-        successors(grid, jumper, u, parent, &mut found);
+        successors(grid, jumper, (u, uc), parent, &mut found);
         for &v in &found {
             let (w, b) = bit(v);
             if shut[w] & b != 0 {
