@@ -242,3 +242,43 @@ impl DStarLite {
         true
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::grid::{SearchSpace, astar};
+
+    #[test]
+    fn moving_along_and_blocking_ahead_replans_like_astar() {
+        let g = Grid::from_fn(30, 20, |x, y| !(x == 15 && y < 15));
+        let (s, t) = ((2, 2), (28, 2));
+        let mut d = DStarLite::new(&g, s, t).unwrap();
+        let first = d.plan(None).unwrap();
+        let mut space = SearchSpace::new();
+        let scratch = astar(&g, &mut space, s, t, None).unwrap();
+        assert!((first.length - scratch.length).abs() < 1e-9);
+        // The robot advances five cells, then sees the gap below the wall close.
+        let here = first.cells[5];
+        d.move_start(here).unwrap();
+        for y in 15..20 {
+            d.set_free((15, y), y != 17);
+        }
+        let again = d.plan(None).unwrap();
+        assert_eq!(again.cells[0], here);
+        let scratch = astar(d.grid(), &mut space, here, t, None).unwrap();
+        assert!((again.length - scratch.length).abs() < 1e-9);
+        // Closing the last gap leaves no path; reopening one brings it back.
+        for y in 15..20 {
+            d.set_free((15, y), false);
+        }
+        assert_eq!(d.plan(None), Err(PlanError::NoPath));
+        d.set_free((15, 19), true);
+        let reopened = d.plan(None).unwrap();
+        let scratch = astar(d.grid(), &mut space, here, t, None).unwrap();
+        assert!((reopened.length - scratch.length).abs() < 1e-9);
+        assert_eq!(
+            d.move_start((15, 0)),
+            Err(PlanError::InCollision(Endpoint::Start))
+        );
+    }
+}
