@@ -134,3 +134,26 @@ fn a_file_that_is_not_utf8_is_an_error_naming_it() {
     assert!(err.contains("latin1.rlg") && err.contains("UTF-8"), "{err}");
     assert_eq!(fs::read(&path).unwrap(), bytes);
 }
+
+#[cfg(unix)]
+#[test]
+fn a_rewrite_keeps_the_permissions_and_writes_through_a_symlink() {
+    use std::os::unix::fs::{PermissionsExt, symlink};
+    let dir = scratch("unix");
+    let real = dir.join("real.rlg");
+    let link = dir.join("link.rlg");
+    fs::write(&real, UNFORMATTED).unwrap();
+    fs::set_permissions(&real, fs::Permissions::from_mode(0o640)).unwrap();
+    symlink(&real, &link).unwrap();
+    let out = fmt(&[&link], &[]);
+    assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
+    assert!(
+        fs::symlink_metadata(&link)
+            .unwrap()
+            .file_type()
+            .is_symlink()
+    );
+    assert_eq!(fs::read_to_string(&real).unwrap(), FORMATTED);
+    let mode = fs::metadata(&real).unwrap().permissions().mode() & 0o777;
+    assert_eq!(mode, 0o640);
+}
