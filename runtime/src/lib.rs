@@ -1,1 +1,31 @@
-//! readylog-runtime: IR, state, transition semantics, search, decision-theoretic planning and the Environment trait (not yet implemented; see issue 3).
+//! readylog-runtime: the interpreter.
+//!
+//! [`compile`] turns a checked program into the IR ([`ir::Program`]); [`trans::Semantics`]
+//! gives every configuration's transitions and finality (ConGolog/IndiGolog); `search`
+//! plans offline ([`plan`]); [`online::Runner`] executes online against an
+//! [`env::Environment`], such as the [`symbolic::Symbolic`] environment that executes the
+//! program's own action models.
+
+pub mod act;
+pub mod compile;
+pub mod env;
+pub mod error;
+pub mod eval;
+pub mod event;
+mod final_;
+pub mod ir;
+pub mod node;
+pub mod online;
+pub mod plan;
+pub mod state;
+pub mod symbolic;
+pub mod trans;
+pub mod value;
+pub mod wait;
+
+pub use compile::compile;
+pub use env::{ActionCall, Environment, Report};
+pub use error::RunError;
+pub use online::{RunOptions, Runner, Summary};
+pub use state::State;
+pub use value::Value;

@@ -8,6 +8,7 @@ mod fmt;
 mod plan;
 mod plan_continuous;
 mod plan_grid;
+mod run;
 
 use clap::{Parser, Subcommand};
 use std::process::ExitCode;
@@ -49,6 +50,11 @@ enum Command {
     /// formatted are listed and the exit code is 1. A file with a syntax error is reported as
     /// `check` reports it and left untouched (exit 2).
     Fmt(fmt::FmtArgs),
+    /// Run a program online against the symbolic environment (its own action models).
+    ///
+    /// Prints the trace (time, action, outcome, exogenous events, reports, search and
+    /// replanning) and a summary. Exits 1 when the program has no legal execution.
+    Run(run::RunArgs),
     /// Plan a path on a grid map (.map) or in a continuous world (.toml).
     Plan(plan::PlanArgs),
     /// Benchmarks that check every answer while they time it.
@@ -71,6 +77,7 @@ pub fn main() -> ExitCode {
     };
     match &cli.command {
         Command::Check(a) => check::run(a),
+        Command::Run(a) => run::run(a),
         Command::Fmt(a) => fmt::run(a),
         Command::Plan(a) => plan::run(a),
         Command::Bench(a) => bench::run(a),

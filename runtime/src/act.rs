@@ -1,0 +1,195 @@
+//! Doing an action in a model: preconditions, outcomes and simultaneous effects.
+
+use crate::error::RunError;
+use crate::eval::Ctx;
+use crate::ir::*;
+use crate::state::State;
+use crate::value::Value;
+
+/// The frame of an action's body with its arguments bound.
+fn frame(a: &Action, args: &[Value]) -> Vec<Value> {
+    let mut f = args.to_vec();
+    f.resize(a.locals.max(a.arity as u16) as usize, Value::None);
+    f
+}
+
+/// Whether `requires` holds.
+pub fn possible(prog: &Program, s: &State, a: ActionId, args: &[Value]) -> Result<bool, RunError> {
+    let act = &prog.actions[a as usize];
+    match &act.requires {
+        Some(c) => Ctx::new(prog, s).truth(c, &mut frame(act, args)),
+        None => Ok(true),
+    }
+}
+
+/// The possible outcomes with their probabilities (checked to lie in [0, 1] and to sum to 1
+/// within 1e-9 over all outcomes, possible or not). Empty for a deterministic action.
+pub fn outcomes(
+    prog: &Program,
+    s: &State,
+    a: ActionId,
+    args: &[Value],
+) -> Result<Vec<(usize, f64)>, RunError> {
+    let act = &prog.actions[a as usize];
+    let ctx = Ctx::new(prog, s);
+    let mut f = frame(act, args);
+    let mut out = Vec::new();
+    let mut total = 0.0;
+    for (i, o) in act.outcomes.iter().enumerate() {
+        let p = ctx.eval(&o.prob, &mut f)?.as_f64().unwrap_or(f64::NAN);
+        if !(0.0..=1.0).contains(&p) {
+            return Err(RunError::new(format!(
+                "the probability of outcome `{}` of `{}` is {p}, outside [0, 1] in this state",
+                o.name, act.name
+            )));
+        }
+        total += p;
+        let ok = match &o.requires {
+            Some(r) => ctx.truth(r, &mut f)?,
+            None => true,
+        };
+        if ok && p > 0.0 {
+            out.push((i, p));
+        }
+    }
+    if !act.outcomes.is_empty() && (total - 1.0).abs() > 1e-9 {
+        return Err(RunError::new(format!(
+            "the outcome probabilities of `{}` sum to {total} in this state, not 1",
+            act.name
+        )));
+    }
+    Ok(out)
+}
+
+/// The state after doing `a` with `outcome` (an index into its outcomes) in `s`.
+pub fn apply(
+    prog: &Program,
+    s: &State,
+    a: ActionId,
+    args: &[Value],
+    outcome: Option<usize>,
+) -> Result<State, RunError> {
+    let act = &prog.actions[a as usize];
+    let ctx = Ctx::new(prog, s);
+    let mut f = frame(act, args);
+    let effs = match outcome {
+        Some(i) => &act.outcomes[i].effects,
+        None => &act.effects,
+    };
+    let mut writes = Vec::new();
+    collect(&ctx, effs, &mut f, &mut writes)?;
+    let mut next = s.clone();
+    for (fl, fargs, v) in writes {
+        if !next.set(prog, fl, &fargs, v) {
+            return Err(RunError::new(format!(
+                "`{}` assigns `{}` for arguments outside its domains",
+                act.name, prog.fluents[fl as usize].name
+            )));
+        }
+    }
+    if let Some(d) = &act.duration {
+        let secs = ctx.eval(d, &mut f)?.as_f64().unwrap_or(0.0);
+        if secs < 0.0 {
+            return Err(RunError::new(format!(
+                "`{}` has a negative duration ({secs})",
+                act.name
+            )));
+        }
+        next.time += secs;
+    }
+    Ok(next)
+}
+
+/// The duration of `a` in `s` (0 without a `duration`).
+pub fn duration(prog: &Program, s: &State, a: ActionId, args: &[Value]) -> Result<f64, RunError> {
+    let act = &prog.actions[a as usize];
+    match &act.duration {
+        Some(d) => Ok(Ctx::new(prog, s)
+            .eval(d, &mut frame(act, args))?
+            .as_f64()
+            .unwrap_or(0.0)),
+        None => Ok(0.0),
+    }
+}
+
+type Write = (FluentId, Vec<Value>, Value);
+
+fn collect(
+    ctx: &Ctx<'_>,
+    effs: &[Eff],
+    f: &mut Vec<Value>,
+    out: &mut Vec<Write>,
+) -> Result<(), RunError> {
+    for e in effs {
+        match e {
+            Eff::Assign(fl, args, v) => {
+                let args = ctx.args(args, f)?;
+                let v = ctx.eval(v, f)?;
+                out.push((*fl, args, v));
+            }
+            Eff::If(c, t, o) => {
+                let branch = if ctx.truth(c, f)? { t } else { o };
+                collect(ctx, branch, f, out)?;
+            }
+            Eff::For(slot, range, cond, body) => {
+                let s = *slot as usize;
+                if f.len() <= s {
+                    f.resize(s + 1, Value::None);
+                }
+                for item in ctx.range(range, f)? {
+                    f[s] = item;
+                    let ok = match cond {
+                        Some(c) => ctx.truth(c, f)?,
+                        None => true,
+                    };
+                    if ok {
+                        collect(ctx, body, f, out)?;
+                    }
+                }
+            }
+        }
+    }
+    Ok(())
+}
+
+/// The initial state: every fluent's default, then the `init` overrides.
+pub fn initial_state(prog: &Program) -> Result<State, RunError> {
+    let mut s = State::empty(prog);
+    for (i, fl) in prog.fluents.iter().enumerate() {
+        let Some(doms) = &fl.dense else { continue };
+        let lists: Vec<&[Value]> = doms
+            .iter()
+            .map(|d| prog.domains[*d as usize].members.as_slice())
+            .collect();
+        let mut args = Vec::with_capacity(lists.len());
+        for_each_tuple(&lists, &mut args, &mut |args| {
+            let v = Ctx::new(prog, &s.clone()).default(i as FluentId, args)?;
+            s.set(prog, i as FluentId, args, v);
+            Ok(())
+        })?;
+    }
+    for (f, args, v) in &prog.inits {
+        let ctx_state = s.clone();
+        let ctx = Ctx::new(prog, &ctx_state);
+        let a = ctx.args(args, &mut Vec::new())?;
+        let v = ctx.eval(v, &mut Vec::new())?;
+        s.set(prog, *f, &a, v);
+    }
+    Ok(s)
+}
+
+fn for_each_tuple(
+    lists: &[&[Value]],
+    args: &mut Vec<Value>,
+    k: &mut dyn FnMut(&[Value]) -> Result<(), RunError>,
+) -> Result<(), RunError> {
+    if args.len() == lists.len() {
+        return k(args);
+    }
+    for v in lists[args.len()] {
+        args.push(v.clone());
+        for_each_tuple(lists, args, k)?;
+        args.pop();
+    }
+    Ok(())
+}

@@ -1,0 +1,463 @@
+//! The projector: what an expression's value is in a state.
+
+use crate::error::RunError;
+use crate::ir::*;
+use crate::state::State;
+use crate::value::{Traj, Value};
+use readylog_lang::ast::{BinOp, QuantKind};
+use std::sync::Arc;
+
+/// Evaluates expressions of one program in one state.
+#[derive(Clone, Copy)]
+pub struct Ctx<'a> {
+    /// The program.
+    pub prog: &'a Program,
+    /// The state.
+    pub state: &'a State,
+}
+
+type R = Result<Value, RunError>;
+
+fn err(msg: impl Into<String>) -> RunError {
+    RunError::new(msg)
+}
+
+impl<'a> Ctx<'a> {
+    /// A context.
+    #[must_use]
+    pub fn new(prog: &'a Program, state: &'a State) -> Self {
+        Ctx { prog, state }
+    }
+
+    /// Evaluates `e` with locals in `frame`.
+    pub fn eval(&self, e: &Ex, frame: &mut Vec<Value>) -> R {
+        match e {
+            Ex::Const(v) => Ok(v.clone()),
+            Ex::Local(s) => Ok(frame.get(*s as usize).cloned().unwrap_or(Value::None)),
+            Ex::Fluent(f, args) => {
+                let args = self.args(args, frame)?;
+                self.fluent(*f, &args)
+            }
+            Ex::Fn(f, args) => {
+                let args = self.args(args, frame)?;
+                self.call(*f, args)
+            }
+            Ex::Builtin(b, args) => {
+                let args = self.args(args, frame)?;
+                builtin(*b, &args)
+            }
+            Ex::Not(x) => Ok(Value::Bool(!self.truth(x, frame)?)),
+            Ex::Neg(x) => match self.eval(x, frame)? {
+                Value::Int(i) => i
+                    .checked_neg()
+                    .map(Value::Int)
+                    .ok_or_else(|| err("integer overflow in `-`")),
+                Value::Real(r) => Ok(Value::Real(-r)),
+                Value::Vec2(x, y) => Ok(Value::Vec2(-x, -y)),
+                Value::Vec3(x, y, z) => Ok(Value::Vec3(-x, -y, -z)),
+                v => Err(err(format!("cannot negate {v:?}"))),
+            },
+            Ex::And(a, b) => Ok(Value::Bool(self.truth(a, frame)? && self.truth(b, frame)?)),
+            Ex::Or(a, b) => Ok(Value::Bool(self.truth(a, frame)? || self.truth(b, frame)?)),
+            Ex::Bin(op, a, b) => {
+                let (x, y) = (self.eval(a, frame)?, self.eval(b, frame)?);
+                binary(*op, &x, &y)
+            }
+            Ex::If(c, a, b) => {
+                if self.truth(c, frame)? {
+                    self.eval(a, frame)
+                } else {
+                    self.eval(b, frame)
+                }
+            }
+            Ex::Quant(kind, slot, range, body) => self.quant(*kind, *slot, range, body, frame),
+            Ex::List(items) => Ok(Value::List(Arc::from(self.args(items, frame)?))),
+            Ex::Field(x, f) => field(self.eval(x, frame)?, *f),
+            Ex::Index(l, i) => {
+                let (l, i) = (self.eval(l, frame)?, self.eval(i, frame)?);
+                match (l, i) {
+                    (Value::List(items), Value::Int(i)) => usize::try_from(i)
+                        .ok()
+                        .and_then(|i| items.get(i).cloned())
+                        .ok_or_else(|| {
+                            err(format!(
+                                "list index {i} is out of range (length {})",
+                                items.len()
+                            ))
+                        }),
+                    _ => Err(err("indexing needs a list and an integer")),
+                }
+            }
+            Ex::Unwrap(x, loc) => match self.eval(x, frame)? {
+                Value::None => Err(err("`!` found `none`").at(*loc)),
+                v => Ok(v),
+            },
+            Ex::Coalesce(a, b) => match self.eval(a, frame)? {
+                Value::None => self.eval(b, frame),
+                v => Ok(v),
+            },
+            Ex::Now => Ok(Value::Real(self.state.time)),
+            Ex::SelfRef => Ok(self.prog.self_value.clone()),
+            Ex::Traj(linear, args) => self.traj(*linear, args, frame),
+        }
+    }
+
+    /// Evaluates a condition.
+    pub fn truth(&self, e: &Ex, frame: &mut Vec<Value>) -> Result<bool, RunError> {
+        match self.eval(e, frame)? {
+            Value::Bool(b) => Ok(b),
+            v => Err(err(format!("a condition evaluated to {v:?}, not a bool"))),
+        }
+    }
+
+    /// Evaluates a list of arguments.
+    pub fn args(&self, args: &[Ex], frame: &mut Vec<Value>) -> Result<Vec<Value>, RunError> {
+        args.iter().map(|a| self.eval(a, frame)).collect()
+    }
+
+    /// The value of a fluent instance now (continuous fluents at the current time).
+    pub fn fluent(&self, f: FluentId, args: &[Value]) -> R {
+        let v = match self.state.get(self.prog, f, args) {
+            Some(Value::None) | None if self.prog.fluents[f as usize].dense.is_none() => {
+                self.default(f, args)?
+            }
+            Some(v) => v.clone(),
+            None => {
+                return Err(err(format!(
+                    "`{}` has no instance for these arguments",
+                    self.prog.fluents[f as usize].name
+                )));
+            }
+        };
+        Ok(match v {
+            Value::Traj(t) => Value::Real(t.at(self.state.time)),
+            v => v,
+        })
+    }
+
+    /// The declared default of a fluent instance.
+    pub fn default(&self, f: FluentId, args: &[Value]) -> R {
+        let fl = &self.prog.fluents[f as usize];
+        match &fl.init {
+            Some(init) => {
+                let mut frame = args.to_vec();
+                frame.resize(fl.locals as usize, Value::None);
+                self.eval(init, &mut frame)
+            }
+            None => Ok(Value::None),
+        }
+    }
+
+    /// Calls a function.
+    pub fn call(&self, f: FnId, args: Vec<Value>) -> R {
+        let func = &self.prog.fns[f as usize];
+        let Some(body) = &func.body else {
+            return Err(err(format!(
+                "extern fn `{}` has no definition here: give it one (`extern fn {}(...): T = e`) for the symbolic environment, or run it in a world that provides it",
+                func.name, func.name
+            )));
+        };
+        let mut frame = args;
+        frame.resize(func.locals as usize, Value::None);
+        self.eval(body, &mut frame)
+    }
+
+    /// The members of a range.
+    pub fn range(&self, r: &Range, frame: &mut Vec<Value>) -> Result<Vec<Value>, RunError> {
+        match r {
+            Range::Domain(d) => Ok(self.prog.domains[*d as usize].members.clone()),
+            Range::List(e) => match self.eval(e, frame)? {
+                Value::List(items) => Ok(items.to_vec()),
+                v => Err(err(format!("cannot range over {v:?}"))),
+            },
+        }
+    }
+
+    fn quant(
+        &self,
+        kind: QuantKind,
+        slot: u16,
+        range: &Range,
+        body: &Ex,
+        frame: &mut Vec<Value>,
+    ) -> R {
+        let items = self.range(range, frame)?;
+        let s = slot as usize;
+        if frame.len() <= s {
+            frame.resize(s + 1, Value::None);
+        }
+        let mut acc: Option<(Value, Value)> = None;
+        let mut count = 0i64;
+        let mut sum = Value::Int(0);
+        for item in items {
+            frame[s] = item.clone();
+            match kind {
+                QuantKind::Exists if self.truth(body, frame)? => return Ok(Value::Bool(true)),
+                QuantKind::Forall if !self.truth(body, frame)? => return Ok(Value::Bool(false)),
+                QuantKind::Exists | QuantKind::Forall => {}
+                QuantKind::Count => count += i64::from(self.truth(body, frame)?),
+                QuantKind::Sum => sum = binary(BinOp::Add, &sum, &self.eval(body, frame)?)?,
+                _ => {
+                    let v = self.eval(body, frame)?;
+                    let better = match &acc {
+                        None => true,
+                        Some((best, _)) => {
+                            let lt = binary(BinOp::Lt, &v, best)? == Value::Bool(true);
+                            let gt = binary(BinOp::Gt, &v, best)? == Value::Bool(true);
+                            if matches!(kind, QuantKind::Min | QuantKind::Argmin) {
+                                lt
+                            } else {
+                                gt
+                            }
+                        }
+                    };
+                    if better {
+                        acc = Some((v, item));
+                    }
+                }
+            }
+        }
+        Ok(match kind {
+            QuantKind::Exists => Value::Bool(false),
+            QuantKind::Forall => Value::Bool(true),
+            QuantKind::Count => Value::Int(count),
+            QuantKind::Sum => sum,
+            QuantKind::Min | QuantKind::Max => acc.map_or(Value::None, |(v, _)| v),
+            QuantKind::Argmin | QuantKind::Argmax => acc.map_or(Value::None, |(_, i)| i),
+        })
+    }
+
+    fn traj(&self, linear: bool, args: &[Ex], frame: &mut Vec<Value>) -> R {
+        let vals = self.args(args, frame)?;
+        let num = |i: usize| {
+            vals.get(i)
+                .and_then(Value::as_f64)
+                .ok_or_else(|| err("a trajectory needs numbers"))
+        };
+        let t0 = self.state.time;
+        Ok(Value::Traj(if linear {
+            Traj::Linear {
+                v0: num(0)?,
+                rate: num(1)?,
+                t0,
+            }
+        } else {
+            Traj::Toward {
+                from: num(0)?,
+                to: num(1)?,
+                speed: num(2)?.abs(),
+                t0,
+            }
+        }))
+    }
+}
+
+fn field(v: Value, f: Field) -> R {
+    match (v, f) {
+        (Value::Vec2(x, _) | Value::Vec3(x, _, _) | Value::Pose(x, _, _), Field::X) => {
+            Ok(Value::Real(x))
+        }
+        (Value::Vec2(_, y) | Value::Vec3(_, y, _) | Value::Pose(_, y, _), Field::Y) => {
+            Ok(Value::Real(y))
+        }
+        (Value::Vec3(_, _, z), Field::Z) => Ok(Value::Real(z)),
+        (Value::Pose(_, _, t), Field::Theta) => Ok(Value::Real(t)),
+        (Value::Pose(x, y, _), Field::Pos) => Ok(Value::Vec2(x, y)),
+        (Value::None, _) => Err(err("field of `none`")),
+        (v, f) => Err(err(format!("{v:?} has no field {f:?}"))),
+    }
+}
+
+fn nums(args: &[Value]) -> Result<Vec<f64>, RunError> {
+    args.iter()
+        .map(|a| {
+            a.as_f64()
+                .ok_or_else(|| err(format!("expected a number, found {a:?}")))
+        })
+        .collect()
+}
+
+fn builtin(b: Builtin, args: &[Value]) -> R {
+    use Builtin::*;
+    let all_int = args.iter().all(|a| matches!(a, Value::Int(_)));
+    match b {
+        Vec2 | Vec3 | Pose | Sqrt | Sin | Cos | Exp | Log | Atan2 | Floor | Ceil | Round => {
+            let n = nums(args)?;
+            Ok(match b {
+                Vec2 => Value::Vec2(n[0], n[1]),
+                Vec3 => Value::Vec3(n[0], n[1], n[2]),
+                Pose => Value::Pose(n[0], n[1], n[2]),
+                Sqrt => Value::Real(n[0].sqrt()),
+                Sin => Value::Real(n[0].sin()),
+                Cos => Value::Real(n[0].cos()),
+                Exp => Value::Real(n[0].exp()),
+                Log => Value::Real(n[0].ln()),
+                Atan2 => Value::Real(n[0].atan2(n[1])),
+                Floor => Value::Int(n[0].floor() as i64),
+                Ceil => Value::Int(n[0].ceil() as i64),
+                _ => Value::Int(n[0].round() as i64),
+            })
+        }
+        Abs => match &args[0] {
+            Value::Int(i) => Ok(Value::Int(i.abs())),
+            v => Ok(Value::Real(nums(std::slice::from_ref(v))?[0].abs())),
+        },
+        Min | Max | Clamp if all_int => {
+            let i: Vec<i64> = args
+                .iter()
+                .filter_map(|a| {
+                    if let Value::Int(i) = a {
+                        Some(*i)
+                    } else {
+                        None
+                    }
+                })
+                .collect();
+            Ok(Value::Int(match b {
+                Min => i[0].min(i[1]),
+                Max => i[0].max(i[1]),
+                _ => i[0].max(i[1]).min(i[2]),
+            }))
+        }
+        Min | Max | Clamp => {
+            let n = nums(args)?;
+            Ok(Value::Real(match b {
+                Min => n[0].min(n[1]),
+                Max => n[0].max(n[1]),
+                _ => n[0].max(n[1]).min(n[2]),
+            }))
+        }
+        Len => match &args[0] {
+            Value::List(l) => Ok(Value::Int(l.len() as i64)),
+            Value::Text(t) => Ok(Value::Int(t.chars().count() as i64)),
+            v => Err(err(format!("len of {v:?}"))),
+        },
+        Dist | Dot | Norm | Angle => vector(b, args),
+    }
+}
+
+fn comps(v: &Value) -> Option<[f64; 3]> {
+    match v {
+        Value::Vec2(x, y) => Some([*x, *y, 0.0]),
+        Value::Vec3(x, y, z) => Some([*x, *y, *z]),
+        _ => None,
+    }
+}
+
+fn vector(b: Builtin, args: &[Value]) -> R {
+    let a = comps(&args[0]).ok_or_else(|| err("expected a vector"))?;
+    let second = args
+        .get(1)
+        .map(|v| comps(v).ok_or_else(|| err("expected a vector")))
+        .transpose()?;
+    let dot = |p: [f64; 3], q: [f64; 3]| p[0] * q[0] + p[1] * q[1] + p[2] * q[2];
+    Ok(Value::Real(match (b, second) {
+        (Builtin::Dist, Some(c)) => {
+            let d = [a[0] - c[0], a[1] - c[1], a[2] - c[2]];
+            dot(d, d).sqrt()
+        }
+        (Builtin::Dot, Some(c)) => dot(a, c),
+        (Builtin::Angle, Some(c)) => (c[1] - a[1]).atan2(c[0] - a[0]),
+        (Builtin::Angle, None) => a[1].atan2(a[0]),
+        _ => dot(a, a).sqrt(),
+    }))
+}
+
+/// Applies a binary operator (not `and`, `or`, `??`).
+pub fn binary(op: BinOp, x: &Value, y: &Value) -> R {
+    use Value::*;
+    match op {
+        BinOp::Eq => return Ok(Bool(equal(x, y))),
+        BinOp::Ne => return Ok(Bool(!equal(x, y))),
+        BinOp::In => {
+            return match y {
+                List(items) => Ok(Bool(items.iter().any(|i| equal(i, x)))),
+                _ => Err(err("`in` needs a list")),
+            };
+        }
+        _ => {}
+    }
+    match (x, y) {
+        (Int(a), Int(b)) => int_op(op, *a, *b),
+        (Text(a), Text(b)) if op == BinOp::Add => Ok(Text(Arc::from(format!("{a}{b}").as_str()))),
+        (Vec2(a, b), Vec2(c, d)) => match op {
+            BinOp::Add => Ok(Vec2(a + c, b + d)),
+            BinOp::Sub => Ok(Vec2(a - c, b - d)),
+            _ => Err(err("vectors add and subtract")),
+        },
+        (Vec3(a, b, c), Vec3(d, e, f)) => match op {
+            BinOp::Add => Ok(Vec3(a + d, b + e, c + f)),
+            BinOp::Sub => Ok(Vec3(a - d, b - e, c - f)),
+            _ => Err(err("vectors add and subtract")),
+        },
+        (Vec2(..) | Vec3(..), s) | (s, Vec2(..) | Vec3(..)) if s.as_f64().is_some() => {
+            scale(op, x, y)
+        }
+        _ => {
+            let (a, b) = (x.as_f64(), y.as_f64());
+            let (Some(a), Some(b)) = (a, b) else {
+                return Err(err(format!(
+                    "`{}` cannot combine {x:?} and {y:?}",
+                    op.symbol()
+                )));
+            };
+            real_op(op, a, b)
+        }
+    }
+}
+
+fn scale(op: BinOp, x: &Value, y: &Value) -> R {
+    let (v, s) = if comps(x).is_some() { (x, y) } else { (y, x) };
+    let s = s.as_f64().unwrap_or(0.0);
+    let k = match op {
+        BinOp::Mul => s,
+        BinOp::Div if comps(x).is_some() => 1.0 / s,
+        _ => return Err(err("a vector scales by `*` and `/`")),
+    };
+    Ok(match v {
+        Value::Vec2(a, b) => Value::Vec2(a * k, b * k),
+        Value::Vec3(a, b, c) => Value::Vec3(a * k, b * k, c * k),
+        _ => Value::None,
+    })
+}
+
+fn int_op(op: BinOp, a: i64, b: i64) -> R {
+    let overflow = || err(format!("integer overflow in `{a} {} {b}`", op.symbol()));
+    Ok(match op {
+        BinOp::Add => Value::Int(a.checked_add(b).ok_or_else(overflow)?),
+        BinOp::Sub => Value::Int(a.checked_sub(b).ok_or_else(overflow)?),
+        BinOp::Mul => Value::Int(a.checked_mul(b).ok_or_else(overflow)?),
+        BinOp::IntDiv | BinOp::Rem if b == 0 => return Err(err("integer division by zero")),
+        BinOp::IntDiv => Value::Int(a.div_euclid(b)),
+        BinOp::Rem => Value::Int(a.rem_euclid(b)),
+        BinOp::Lt => Value::Bool(a < b),
+        BinOp::Le => Value::Bool(a <= b),
+        BinOp::Gt => Value::Bool(a > b),
+        BinOp::Ge => Value::Bool(a >= b),
+        _ => return real_op(op, a as f64, b as f64),
+    })
+}
+
+fn real_op(op: BinOp, a: f64, b: f64) -> R {
+    Ok(match op {
+        BinOp::Add => Value::Real(a + b),
+        BinOp::Sub => Value::Real(a - b),
+        BinOp::Mul => Value::Real(a * b),
+        BinOp::Div => Value::Real(a / b),
+        BinOp::Lt => Value::Bool(a < b),
+        BinOp::Le => Value::Bool(a <= b),
+        BinOp::Gt => Value::Bool(a > b),
+        BinOp::Ge => Value::Bool(a >= b),
+        _ => return Err(err(format!("`{}` needs integers", op.symbol()))),
+    })
+}
+
+/// Equality as the language defines it: numbers by value, `int` and `real` alike.
+#[must_use]
+pub fn equal(x: &Value, y: &Value) -> bool {
+    match (x, y) {
+        (Value::Int(a), Value::Real(b)) | (Value::Real(b), Value::Int(a)) => (*a as f64) == *b,
+        (Value::Real(a), Value::Real(b)) => a == b,
+        _ => x == y,
+    }
+}

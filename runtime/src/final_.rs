@@ -1,0 +1,124 @@
+//! Final: whether a configuration may legally stop here.
+
+use crate::error::RunError;
+use crate::ir::*;
+use crate::node::{EnvId, Node, NodeId};
+use crate::state::State;
+use crate::trans::Semantics;
+
+impl Semantics<'_> {
+    /// Whether `n` is final in `s`.
+    pub fn is_final(&mut self, n: NodeId, s: &State) -> Result<bool, RunError> {
+        match self.nodes.get(n) {
+            Node::Nil => Ok(true),
+            Node::List { list, pos, env } => {
+                let sid = self.prog.lists[list as usize][pos as usize];
+                if let Stmt::Let(..) = &self.prog.stmts[sid as usize].0 {
+                    // A `let` never blocks; what follows decides.
+                    let rest = self.list(list, pos + 1, env);
+                    return self.is_final(rest, s);
+                }
+                let head = self.nodes.intern(Node::Stmt { stmt: sid, env });
+                let rest = self.list(list, pos + 1, env);
+                Ok(self.is_final(head, s)? && self.is_final(rest, s)?)
+            }
+            Node::Stmt { stmt, env } => self.final_stmt(stmt, env, s),
+            Node::Seq(a, b) | Node::Conc(a, b) => Ok(self.is_final(a, s)? && self.is_final(b, s)?),
+            Node::PConc(a, b) => Ok((self.is_interrupt(a) || self.is_final(a, s)?)
+                && (self.is_interrupt(b) || self.is_final(b, s)?)),
+            Node::WithCtrl { body, .. } => self.is_final(body, s),
+            Node::Planned { plan, pos, .. } => {
+                let p = &self.plans[plan as usize];
+                Ok(pos as usize >= p.steps.len())
+            }
+        }
+    }
+
+    /// A branch that is only `whenever`s waiting for their conditions.
+    pub(crate) fn is_interrupt(&self, n: NodeId) -> bool {
+        match self.nodes.get(n) {
+            Node::Stmt { stmt, .. } => {
+                matches!(self.prog.stmts[stmt as usize].0, Stmt::Whenever(..))
+            }
+            Node::List { list, pos, .. } => self.prog.lists[list as usize][pos as usize..]
+                .iter()
+                .all(|s| matches!(self.prog.stmts[*s as usize].0, Stmt::Whenever(..))),
+            Node::PConc(a, b) | Node::Conc(a, b) => self.is_interrupt(a) && self.is_interrupt(b),
+            _ => false,
+        }
+    }
+
+    fn final_stmt(&mut self, sid: StmtId, env: EnvId, s: &State) -> Result<bool, RunError> {
+        let prog = self.prog;
+        let (stmt, loc) = &prog.stmts[sid as usize];
+        let at = |e: RunError| e.at(*loc);
+        match stmt {
+            Stmt::Nil | Stmt::Star(_) => Ok(true),
+            Stmt::Action(..)
+            | Stmt::Test(_)
+            | Stmt::WaitFor(_)
+            | Stmt::Prob(..)
+            | Stmt::Report(_)
+            | Stmt::Fail => Ok(false),
+            Stmt::Whenever(..) | Stmt::Solve(..) => Ok(false),
+            Stmt::Let(..) => Ok(true),
+            Stmt::Call(p, args) => {
+                let args = crate::eval::Ctx::new(prog, s)
+                    .args(args, &mut self.frame(env))
+                    .map_err(at)?;
+                let body = self.call_node(*p, args);
+                self.is_final(body, s)
+            }
+            Stmt::If(c, t, e) => {
+                let branch = if self.cond(c, env, s).map_err(at)? {
+                    Some(*t)
+                } else {
+                    *e
+                };
+                match branch {
+                    Some(l) => {
+                        let n = self.list(l, 0, env);
+                        self.is_final(n, s)
+                    }
+                    None => Ok(true),
+                }
+            }
+            Stmt::While(c, body) => {
+                if !self.cond(c, env, s).map_err(at)? {
+                    return Ok(true);
+                }
+                let n = self.list(*body, 0, env);
+                self.is_final(n, s)
+            }
+            Stmt::Loop(body) | Stmt::Search(_, body) => {
+                let n = self.list(*body, 0, env);
+                self.is_final(n, s)
+            }
+            Stmt::Choose(bs) => {
+                for b in bs {
+                    let n = self.list(*b, 0, env);
+                    if self.is_final(n, s)? {
+                        return Ok(true);
+                    }
+                }
+                Ok(false)
+            }
+            Stmt::Pick(slot, range, cond, body) => {
+                for env2 in self
+                    .pick_envs(*slot, range, cond.as_ref(), env, s)
+                    .map_err(at)?
+                {
+                    let n = self.list(*body, 0, env2);
+                    if self.is_final(n, s)? {
+                        return Ok(true);
+                    }
+                }
+                Ok(false)
+            }
+            Stmt::Conc(_) | Stmt::PConc(_) | Stmt::WithCtrl(..) => {
+                let n = self.lift(sid, env);
+                self.is_final(n, s)
+            }
+        }
+    }
+}

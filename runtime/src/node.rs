@@ -1,0 +1,136 @@
+//! Program remainders: hash-consed nodes, so equal remainders are equal ids.
+
+use crate::ir::{ListId, StmtId};
+use crate::value::Value;
+use std::collections::HashMap;
+use std::sync::Arc;
+
+/// A hash-consed program remainder.
+pub type NodeId = u32;
+/// A hash-consed frame of local values.
+pub type EnvId = u32;
+
+/// What remains of a program.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Node {
+    /// Nothing: final.
+    Nil,
+    /// The statements of a list from `pos` on, with a frame.
+    List {
+        /// The list.
+        list: ListId,
+        /// The first statement still to run.
+        pos: u32,
+        /// The frame.
+        env: EnvId,
+    },
+    /// One statement with a frame.
+    Stmt {
+        /// The statement.
+        stmt: StmtId,
+        /// The frame.
+        env: EnvId,
+    },
+    /// The first, then the second.
+    Seq(NodeId, NodeId),
+    /// Interleaving.
+    Conc(NodeId, NodeId),
+    /// The first has priority over the second.
+    PConc(NodeId, NodeId),
+    /// The body may step only while the condition of `with_ctrl` statement `stmt` holds.
+    WithCtrl {
+        /// The `with_ctrl` statement (for its condition).
+        stmt: StmtId,
+        /// The frame of the condition.
+        env: EnvId,
+        /// What remains of the body.
+        body: NodeId,
+    },
+    /// A `search` whose plan is being executed: plan `plan`, step `pos` next.
+    Planned {
+        /// The search statement (for its budget and place).
+        stmt: StmtId,
+        /// The frame of the statement.
+        env: EnvId,
+        /// The plan.
+        plan: u32,
+        /// The next step of the plan.
+        pos: u32,
+    },
+}
+
+/// The tables of nodes and frames.
+#[derive(Debug, Default)]
+pub struct Nodes {
+    nodes: Vec<Node>,
+    ids: HashMap<Node, NodeId>,
+    envs: Vec<Arc<[Value]>>,
+    env_ids: HashMap<Arc<[Value]>, EnvId>,
+}
+
+impl Nodes {
+    /// Empty tables.
+    #[must_use]
+    pub fn new() -> Self {
+        let mut n = Nodes::default();
+        n.intern(Node::Nil);
+        n.env(Vec::new());
+        n
+    }
+
+    /// The id of a node (the same id for equal nodes).
+    pub fn intern(&mut self, node: Node) -> NodeId {
+        if let Some(id) = self.ids.get(&node) {
+            return *id;
+        }
+        let id = self.nodes.len() as NodeId;
+        self.nodes.push(node);
+        self.ids.insert(node, id);
+        id
+    }
+
+    /// The node with this id.
+    #[must_use]
+    pub fn get(&self, id: NodeId) -> Node {
+        self.nodes[id as usize]
+    }
+
+    /// The id of a frame.
+    pub fn env(&mut self, values: Vec<Value>) -> EnvId {
+        let values: Arc<[Value]> = Arc::from(values);
+        if let Some(id) = self.env_ids.get(&values) {
+            return *id;
+        }
+        let id = self.envs.len() as EnvId;
+        self.envs.push(values.clone());
+        self.env_ids.insert(values, id);
+        id
+    }
+
+    /// The values of a frame.
+    #[must_use]
+    pub fn env_values(&self, id: EnvId) -> &Arc<[Value]> {
+        &self.envs[id as usize]
+    }
+
+    /// `a` then `b`, simplified when either is `Nil`.
+    pub fn seq(&mut self, a: NodeId, b: NodeId) -> NodeId {
+        match (self.get(a), self.get(b)) {
+            (Node::Nil, _) => b,
+            (_, Node::Nil) => a,
+            _ => self.intern(Node::Seq(a, b)),
+        }
+    }
+
+    /// How many nodes exist (for statistics).
+    #[must_use]
+    pub fn len(&self) -> usize {
+        self.nodes.len()
+    }
+
+    /// True when only `Nil` exists.
+    #[must_use]
+    pub fn is_empty(&self) -> bool {
+        self.nodes.len() <= 1
+    }
+}

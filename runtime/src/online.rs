@@ -1,0 +1,540 @@
+//! Online execution: commit to the first transition, act through the environment, fold its
+//! reports (completions, outcomes, exogenous events, sensing) into the state.
+
+use crate::act;
+use crate::env::{ActionCall, Environment, Report};
+use crate::error::RunError;
+use crate::event::{Event, call_text, line_of};
+use crate::ir::*;
+use crate::node::{Node, NodeId};
+use crate::state::State;
+use crate::trans::{Note, Semantics, Step, Tr};
+use crate::value::{Shown, Value};
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+use readylog_lang::SourceMap;
+
+/// Limits of one run.
+#[derive(Clone, Copy, Debug)]
+pub struct RunOptions {
+    /// Stop at this simulated time (seconds).
+    pub until: f64,
+    /// Stop after this many transitions.
+    pub max_steps: u64,
+    /// The seed of the run's RNG (`prob` choices).
+    pub seed: u64,
+}
+
+impl Default for RunOptions {
+    fn default() -> Self {
+        RunOptions {
+            until: 3600.0,
+            max_steps: 1_000_000,
+            seed: 1,
+        }
+    }
+}
+
+/// How a run ended.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Summary {
+    /// Transitions taken.
+    pub steps: u64,
+    /// Actions done.
+    pub actions: u64,
+    /// Simulated time at the end.
+    pub time: f64,
+    /// Why it stopped: "final", or the limit reached.
+    pub ended: String,
+}
+
+/// An online run of one program.
+pub struct Runner<'p> {
+    /// The semantics (node tables, plans).
+    pub sem: Semantics<'p>,
+    /// The engine's view of the world.
+    pub state: State,
+    /// What remains of the program.
+    pub node: NodeId,
+    opts: RunOptions,
+    rng: ChaCha8Rng,
+    sources: &'p SourceMap,
+    steps: u64,
+    actions: u64,
+}
+
+impl<'p> Runner<'p> {
+    /// A run of procedure `proc` from `state`.
+    #[must_use]
+    pub fn new(
+        prog: &'p Program,
+        sources: &'p SourceMap,
+        proc: ProcId,
+        state: State,
+        opts: RunOptions,
+    ) -> Self {
+        let mut sem = Semantics::new(prog);
+        sem.time_limit = opts.until;
+        let node = sem.call_node(proc, Vec::new());
+        Runner {
+            sem,
+            state,
+            node,
+            opts,
+            rng: ChaCha8Rng::seed_from_u64(opts.seed),
+            sources,
+            steps: 0,
+            actions: 0,
+        }
+    }
+
+    fn prog(&self) -> &'p Program {
+        self.sem.prog
+    }
+
+    /// Runs to the end, giving every event to `sink`.
+    pub fn run(
+        &mut self,
+        env: &mut dyn Environment,
+        sink: &mut dyn FnMut(&Event),
+    ) -> Result<Summary, RunError> {
+        loop {
+            if self.steps >= self.opts.max_steps {
+                return Err(RunError::new(format!(
+                    "the run used up its budget of {} steps",
+                    self.opts.max_steps
+                ))
+                .with_hint("raise it with `--max-steps N`"));
+            }
+            if self.state.time > self.opts.until {
+                return Ok(self.summary("time limit"));
+            }
+            let mut trs = Vec::new();
+            self.sem.trans(self.node, &self.state, &mut trs)?;
+            self.flush_notes(sink);
+            if let Some(i) = trs.iter().position(|t| !matches!(t.step, Step::Wait(..))) {
+                let i = self.choose(&trs, i);
+                self.take(trs[i].clone(), env, sink)?;
+                continue;
+            }
+            if trs.is_empty() && self.sem.is_final(self.node, &self.state)? {
+                let s = self.summary("final");
+                sink(&Event::End {
+                    time: s.time,
+                    steps: s.steps,
+                    actions: s.actions,
+                });
+                return Ok(s);
+            }
+            if !self.wait(&trs, env, sink)? {
+                return Err(self.stuck(&trs));
+            }
+        }
+    }
+
+    /// For a `prob`, flip the coin; otherwise the first transition.
+    fn choose(&mut self, trs: &[Tr], i: usize) -> usize {
+        if let Step::Chance { p, heads: true } = trs[i].step {
+            if self.rng.random::<f64>() >= p && i + 1 < trs.len() {
+                return i + 1;
+            }
+        }
+        i
+    }
+
+    fn take(
+        &mut self,
+        t: Tr,
+        env: &mut dyn Environment,
+        sink: &mut dyn FnMut(&Event),
+    ) -> Result<(), RunError> {
+        self.steps += 1;
+        match &t.step {
+            Step::Action(a, args) => return self.act(*a, args.clone(), t.next, env, sink),
+            Step::Report(vals) => {
+                let prog = self.prog();
+                let text: Vec<String> = vals
+                    .iter()
+                    .map(|v| match v {
+                        Value::Text(s) => s.to_string(),
+                        v => Shown {
+                            value: v,
+                            symbols: &prog.symbols,
+                        }
+                        .to_string(),
+                    })
+                    .collect();
+                let mut joined = String::new();
+                for part in text {
+                    if !joined.is_empty() && !joined.ends_with(char::is_whitespace) {
+                        joined.push(' ');
+                    }
+                    joined.push_str(&part);
+                }
+                sink(&Event::Report {
+                    time: self.state.time,
+                    text: joined,
+                });
+            }
+            Step::Chance { p, heads } => sink(&Event::Chance {
+                time: self.state.time,
+                p: *p,
+                first: *heads,
+            }),
+            Step::Tau | Step::Wait(..) => {}
+        }
+        self.node = t.next;
+        Ok(())
+    }
+
+    fn act(
+        &mut self,
+        a: ActionId,
+        args: std::sync::Arc<[Value]>,
+        next: NodeId,
+        env: &mut dyn Environment,
+        sink: &mut dyn FnMut(&Event),
+    ) -> Result<(), RunError> {
+        let prog = self.prog();
+        let call = ActionCall {
+            action: a,
+            args: args.clone(),
+        };
+        let started = self.state.time;
+        let before = self.node;
+        env.start(prog, &self.state, &call)?;
+        loop {
+            for r in env.advance(prog, None)? {
+                match r {
+                    Report::Done { outcome, sensed } => {
+                        self.done(
+                            a,
+                            &args,
+                            outcome.as_deref(),
+                            sensed,
+                            started,
+                            env.now(),
+                            sink,
+                        )?;
+                        self.node = next;
+                        return Ok(());
+                    }
+                    Report::Exog(ev) => {
+                        self.exog(&ev, env.now(), sink)?;
+                        if self.preempted(before, &call)? {
+                            env.halt()?;
+                            sink(&Event::Halted {
+                                time: self.state.time,
+                                action: call_text(&prog.actions[a as usize].name, &args, prog),
+                            });
+                            return Ok(());
+                        }
+                    }
+                    Report::Sensed(f, fargs, v) => {
+                        self.state.set(prog, f, &fargs, v);
+                    }
+                }
+            }
+        }
+    }
+
+    /// Whether, after an event, a higher-priority branch can act instead of the action in
+    /// flight (its first transition is no longer this action).
+    fn preempted(&mut self, before: NodeId, call: &ActionCall) -> Result<bool, RunError> {
+        let mut trs = Vec::new();
+        self.sem.trans(before, &self.state, &mut trs)?;
+        Ok(match trs.first() {
+            Some(t) => {
+                !matches!(&t.step, Step::Action(a, args) if *a == call.action && *args == call.args)
+            }
+            None => false,
+        })
+    }
+
+    #[allow(clippy::too_many_arguments)]
+    fn done(
+        &mut self,
+        a: ActionId,
+        args: &[Value],
+        outcome: Option<&str>,
+        sensed: Option<Value>,
+        started: f64,
+        now: f64,
+        sink: &mut dyn FnMut(&Event),
+    ) -> Result<(), RunError> {
+        let prog = self.prog();
+        let action = &prog.actions[a as usize];
+        let idx = self.outcome_index(a, args, outcome)?;
+        let mut s = act::apply(prog, &self.state, a, args, idx)?;
+        s.time = now;
+        self.state = s;
+        self.actions += 1;
+        let name = call_text(&action.name, args, prog);
+        let outcome = idx.map(|i| action.outcomes[i].name.clone());
+        sink(&Event::Action {
+            time: started,
+            end: now,
+            action: name,
+            outcome,
+        });
+        if let (Some(v), Some((f, fargs))) = (sensed, &action.senses) {
+            let mut frame = args.to_vec();
+            frame.resize(action.locals as usize, Value::None);
+            let fargs = crate::eval::Ctx::new(prog, &self.state).args(fargs, &mut frame)?;
+            let shown = Shown {
+                value: &v,
+                symbols: &prog.symbols,
+            }
+            .to_string();
+            sink(&Event::Sensed {
+                time: now,
+                fluent: call_text(&prog.fluents[*f as usize].name, &fargs, prog),
+                value: shown,
+            });
+            self.state.set(prog, *f, &fargs, v);
+        }
+        Ok(())
+    }
+
+    /// The outcome that happened: named by the environment, or recognised by the outcomes'
+    /// `observe` conditions (an outcome without one is the fallback).
+    fn outcome_index(
+        &self,
+        a: ActionId,
+        args: &[Value],
+        named: Option<&str>,
+    ) -> Result<Option<usize>, RunError> {
+        let action = &self.prog().actions[a as usize];
+        if action.outcomes.is_empty() {
+            return Ok(None);
+        }
+        if let Some(n) = named {
+            return action
+                .outcomes
+                .iter()
+                .position(|o| o.name == n)
+                .map(Some)
+                .ok_or_else(|| {
+                    RunError::new(format!(
+                        "the environment reported outcome `{n}`, which `{}` does not declare",
+                        action.name
+                    ))
+                });
+        }
+        let ctx = crate::eval::Ctx::new(self.prog(), &self.state);
+        let mut fallback = None;
+        for (i, o) in action.outcomes.iter().enumerate() {
+            match &o.observe {
+                Some(c) => {
+                    let mut frame = args.to_vec();
+                    frame.resize(action.locals as usize, Value::None);
+                    if ctx.truth(c, &mut frame)? {
+                        return Ok(Some(i));
+                    }
+                }
+                None => fallback = fallback.or(Some(i)),
+            }
+        }
+        fallback.map(Some).ok_or_else(|| {
+            RunError::new(format!(
+                "no outcome of `{}` matches what was observed",
+                action.name
+            ))
+        })
+    }
+
+    fn exog(
+        &mut self,
+        ev: &ActionCall,
+        now: f64,
+        sink: &mut dyn FnMut(&Event),
+    ) -> Result<(), RunError> {
+        let prog = self.prog();
+        let mut s = act::apply(prog, &self.state, ev.action, &ev.args, None)?;
+        s.time = now;
+        self.state = s;
+        sink(&Event::Exog {
+            time: now,
+            action: call_text(&prog.actions[ev.action as usize].name, &ev.args, prog),
+        });
+        Ok(())
+    }
+
+    /// Blocked or waiting: advance time to the earliest `wait_for` instant or the next event.
+    fn wait(
+        &mut self,
+        trs: &[Tr],
+        env: &mut dyn Environment,
+        sink: &mut dyn FnMut(&Event),
+    ) -> Result<bool, RunError> {
+        let prog = self.prog();
+        let mut target = env.next_event().unwrap_or(f64::INFINITY);
+        for t in trs {
+            if let Step::Wait(stmt, env_id) = &t.step {
+                let Stmt::WaitFor(c) = &prog.stmts[*stmt as usize].0 else {
+                    continue;
+                };
+                let frame = self.sem.frame(*env_id);
+                if let Some(at) =
+                    crate::wait::earliest(prog, &self.state, c, &frame, self.opts.until)?
+                {
+                    target = target.min(at);
+                }
+            }
+        }
+        if !target.is_finite() {
+            return Ok(false);
+        }
+        let from = self.state.time;
+        let target = target.min(self.opts.until + 1e-9);
+        for r in env.advance(prog, Some(target))? {
+            match r {
+                Report::Exog(ev) => self.exog(&ev, env.now(), sink)?,
+                Report::Sensed(f, a, v) => {
+                    self.state.set(prog, f, &a, v);
+                }
+                Report::Done { .. } => {}
+            }
+        }
+        self.state.time = env.now().max(self.state.time);
+        if self.state.time > from {
+            sink(&Event::Wait {
+                time: from,
+                until: self.state.time,
+            });
+        }
+        if self.state.time > self.opts.until {
+            return Ok(true);
+        }
+        Ok(true)
+    }
+
+    fn flush_notes(&mut self, sink: &mut dyn FnMut(&Event)) {
+        let time = self.state.time;
+        for n in std::mem::take(&mut self.sem.notes) {
+            sink(&match n {
+                Note::Planned { loc, steps, nodes } => Event::Plan {
+                    time,
+                    line: line_of(loc, self.sources),
+                    steps,
+                    nodes,
+                },
+                Note::Replan { loc, reason } => Event::Replan {
+                    time,
+                    line: line_of(loc, self.sources),
+                    reason,
+                },
+            });
+        }
+    }
+
+    fn summary(&self, ended: &str) -> Summary {
+        Summary {
+            steps: self.steps,
+            actions: self.actions,
+            time: self.state.time,
+            ended: ended.to_string(),
+        }
+    }
+
+    /// The error for a program with no legal step: where it is and why.
+    fn stuck(&mut self, trs: &[Tr]) -> RunError {
+        let prog = self.prog();
+        let (loc, why) = self.frontier(self.node);
+        let mut e = RunError::new(format!(
+            "no legal execution: the program is stuck{}",
+            why.map_or(String::new(), |w| format!(": {w}"))
+        ));
+        if let Some(loc) = loc {
+            e = e.at(loc);
+        }
+        e.backtrace = self.owners(self.node);
+        if !trs.is_empty() {
+            e = e.with_hint(
+                "a `wait_for` condition never becomes true within the time limit (`--until`)",
+            );
+        } else if e.hint.is_none() {
+            e = e.with_hint(
+                "a `requires`, `test` or `pick` found nothing true and no exogenous event is due",
+            );
+        }
+        let _ = prog;
+        e
+    }
+
+    /// The first statement of a remainder and, when it is an action or test, why it cannot go.
+    fn frontier(&mut self, n: NodeId) -> (Option<Loc>, Option<String>) {
+        let prog = self.prog();
+        match self.sem.nodes.get(n) {
+            Node::List { list, pos, env } => {
+                let sid = prog.lists[list as usize][pos as usize];
+                let head = self.sem.nodes.intern(Node::Stmt { stmt: sid, env });
+                self.frontier(head)
+            }
+            Node::Stmt { stmt, env } => {
+                let (s, loc) = &prog.stmts[stmt as usize];
+                let why = match s {
+                    Stmt::Action(a, args) => {
+                        let frame = &mut self.sem.frame(env);
+                        let args = crate::eval::Ctx::new(prog, &self.state)
+                            .args(args, frame)
+                            .unwrap_or_default();
+                        Some(format!(
+                            "the `requires` of `{}` is false",
+                            call_text(&prog.actions[*a as usize].name, &args, prog)
+                        ))
+                    }
+                    Stmt::Test(_) => Some("the `test` is false".to_string()),
+                    Stmt::Fail => Some("`fail` reached".to_string()),
+                    Stmt::Search(..) => {
+                        Some("`search` found no execution to a final state".to_string())
+                    }
+                    _ => None,
+                };
+                (Some(*loc), why)
+            }
+            Node::Seq(a, _)
+            | Node::Conc(a, _)
+            | Node::PConc(a, _)
+            | Node::WithCtrl { body: a, .. } => self.frontier(a),
+            Node::Planned { stmt, .. } => (Some(prog.stmts[stmt as usize].1), None),
+            Node::Nil => (None, None),
+        }
+    }
+
+    /// The procedures a remainder is inside, outermost last.
+    fn owners(&self, n: NodeId) -> Vec<String> {
+        let prog = self.prog();
+        let owner = |l: ListId| {
+            prog.list_owner
+                .get(l as usize)
+                .copied()
+                .flatten()
+                .map(|p| prog.procs[p as usize].name.clone())
+        };
+        let mut out = Vec::new();
+        let mut cur = n;
+        loop {
+            match self.sem.nodes.get(cur) {
+                Node::Seq(a, b) => {
+                    let mut inner = self.owners(a);
+                    out.append(&mut inner);
+                    if let Node::List { list, .. } = self.sem.nodes.get(b) {
+                        out.extend(owner(list));
+                    }
+                    cur = 0;
+                }
+                Node::List { list, .. } => {
+                    out.extend(owner(list));
+                    cur = 0;
+                }
+                _ => {}
+            }
+            if cur == 0 {
+                break;
+            }
+        }
+        out.dedup();
+        out
+    }
+}

@@ -1,0 +1,108 @@
+//! States by progression: fluent values indexed by fluent id, shared copy-on-write.
+
+use crate::ir::{FluentId, Program};
+use crate::value::Value;
+use std::hash::{Hash, Hasher};
+use std::sync::Arc;
+
+/// A fluent instance stored outside the dense vector: fluent, arguments, value.
+type SparseEntry = (FluentId, Arc<[Value]>, Value);
+
+/// The values of all fluents at one point, and the time.
+///
+/// Fluents whose parameters are finite domains live in a dense vector; the rest (parameters
+/// of type `int`, `real`...) in a small sparse list. Both are shared between states and
+/// copied only when an action writes them.
+#[derive(Clone, Debug)]
+pub struct State {
+    dense: Arc<Vec<Value>>,
+    sparse: Arc<Vec<SparseEntry>>,
+    /// The simulated time in seconds.
+    pub time: f64,
+}
+
+impl PartialEq for State {
+    fn eq(&self, other: &Self) -> bool {
+        self.time.to_bits() == other.time.to_bits()
+            && (Arc::ptr_eq(&self.dense, &other.dense) || self.dense == other.dense)
+            && self.sparse == other.sparse
+    }
+}
+
+impl Eq for State {}
+
+impl Hash for State {
+    fn hash<H: Hasher>(&self, h: &mut H) {
+        self.time.to_bits().hash(h);
+        self.dense.hash(h);
+        self.sparse.hash(h);
+    }
+}
+
+impl State {
+    /// A state with every dense slot set to `none`, at time 0.
+    #[must_use]
+    pub fn empty(prog: &Program) -> Self {
+        State {
+            dense: Arc::new(vec![Value::None; prog.slots]),
+            sparse: Arc::new(Vec::new()),
+            time: 0.0,
+        }
+    }
+
+    /// The dense slot of a fluent instance, if the fluent is dense and the arguments are
+    /// members of its domains.
+    #[must_use]
+    pub fn slot(prog: &Program, f: FluentId, args: &[Value]) -> Option<usize> {
+        let fl = &prog.fluents[f as usize];
+        let doms = fl.dense.as_ref()?;
+        let mut idx = 0usize;
+        for (d, a) in doms.iter().zip(args) {
+            let dom = &prog.domains[*d as usize];
+            idx = idx * dom.members.len() + dom.position(a)?;
+        }
+        Some(fl.base + idx)
+    }
+
+    /// The stored value of a fluent instance, if one was stored (`None` means: use the
+    /// fluent's default).
+    #[must_use]
+    pub fn get(&self, prog: &Program, f: FluentId, args: &[Value]) -> Option<&Value> {
+        if prog.fluents[f as usize].dense.is_some() {
+            return State::slot(prog, f, args).map(|s| &self.dense[s]);
+        }
+        self.sparse
+            .iter()
+            .find(|(g, a, _)| *g == f && a.as_ref() == args)
+            .map(|(_, _, v)| v)
+    }
+
+    /// Stores the value of a fluent instance. Returns false when the arguments are outside
+    /// the fluent's domains.
+    pub fn set(&mut self, prog: &Program, f: FluentId, args: &[Value], v: Value) -> bool {
+        if prog.fluents[f as usize].dense.is_some() {
+            let Some(s) = State::slot(prog, f, args) else {
+                return false;
+            };
+            Arc::make_mut(&mut self.dense)[s] = v;
+            return true;
+        }
+        let sparse = Arc::make_mut(&mut self.sparse);
+        match sparse
+            .iter_mut()
+            .find(|(g, a, _)| *g == f && a.as_ref() == args)
+        {
+            Some(entry) => entry.2 = v,
+            None => sparse.push((f, Arc::from(args), v)),
+        }
+        true
+    }
+
+    /// A cheap 64-bit digest of the state, for memo tables and golden digests.
+    #[must_use]
+    pub fn digest(&self) -> u64 {
+        let mut h = std::collections::hash_map::DefaultHasher::new();
+        self.hash(&mut h);
+        h.finish()
+    }
+}

@@ -1,0 +1,516 @@
+//! Trans and Final (ConGolog/IndiGolog transition semantics) for every statement.
+//!
+//! A transition is a step (an action, a silent step, a report, a wait, a coin flip) and the
+//! remainder after it. Transitions are enumerated in the order online execution prefers
+//! them: the first is what the online interpreter commits to.
+
+use crate::error::RunError;
+use crate::eval::Ctx;
+use crate::ir::*;
+use crate::node::{EnvId, Node, NodeId, Nodes};
+use crate::plan::Plan;
+use crate::state::State;
+use crate::value::Value;
+use std::sync::Arc;
+
+/// One step of a transition.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Step {
+    /// A primitive action with its arguments.
+    Action(ActionId, Arc<[Value]>),
+    /// A silent step (`test`, a search that starts...).
+    Tau,
+    /// `report`: values for the trace.
+    Report(Arc<[Value]>),
+    /// `wait_for`: block until the condition of the statement holds.
+    Wait(StmtId, EnvId),
+    /// `prob p`: `heads` is taken with probability `p`.
+    Chance {
+        /// The probability of heads.
+        p: f64,
+        /// Which side this transition takes.
+        heads: bool,
+    },
+}
+
+/// A transition: the step and the remainder after it.
+#[derive(Clone, Debug)]
+pub struct Tr {
+    /// The step.
+    pub step: Step,
+    /// The remainder.
+    pub next: NodeId,
+}
+
+/// Something to record in the trace that happened while computing transitions.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Note {
+    /// A search found a plan.
+    Planned {
+        /// Where the search is.
+        loc: Loc,
+        /// Number of steps.
+        steps: usize,
+        /// Nodes expanded.
+        nodes: u64,
+    },
+    /// A plan no longer fits the world; searching again.
+    Replan {
+        /// Where the search is.
+        loc: Loc,
+        /// Why.
+        reason: String,
+    },
+}
+
+/// The transition semantics of one program, with its node tables and plans.
+pub struct Semantics<'p> {
+    /// The program.
+    pub prog: &'p Program,
+    /// Hash-consed remainders.
+    pub nodes: Nodes,
+    /// Plans found by `search`.
+    pub plans: Vec<Plan>,
+    /// True while a search explores (nested searches are then plain bodies).
+    pub searching: bool,
+    /// Trace notes produced since the last call to `take_notes`.
+    pub notes: Vec<Note>,
+    /// The time limit for `wait_for` look-ahead.
+    pub time_limit: f64,
+    depth: u32,
+}
+
+const MAX_DEPTH: u32 = 2_000;
+
+impl<'p> Semantics<'p> {
+    /// Semantics for a program.
+    #[must_use]
+    pub fn new(prog: &'p Program) -> Self {
+        Semantics {
+            prog,
+            nodes: Nodes::new(),
+            plans: Vec::new(),
+            searching: false,
+            notes: Vec::new(),
+            time_limit: 3600.0,
+            depth: 0,
+        }
+    }
+
+    /// The node that runs procedure `p` with arguments.
+    pub fn call_node(&mut self, p: ProcId, args: Vec<Value>) -> NodeId {
+        let pr = &self.prog.procs[p as usize];
+        let mut frame = args;
+        frame.resize(pr.locals as usize, Value::None);
+        let (body, env) = (pr.body, self.nodes.env(frame));
+        self.list(body, 0, env)
+    }
+
+    /// The node for a list from `pos`.
+    pub fn list(&mut self, list: ListId, pos: u32, env: EnvId) -> NodeId {
+        if pos as usize >= self.prog.lists[list as usize].len() {
+            return 0;
+        }
+        self.nodes.intern(Node::List { list, pos, env })
+    }
+
+    pub(crate) fn frame(&self, env: EnvId) -> Vec<Value> {
+        self.nodes.env_values(env).to_vec()
+    }
+
+    pub(crate) fn cond(&self, e: &Ex, env: EnvId, s: &State) -> Result<bool, RunError> {
+        Ctx::new(self.prog, s).truth(e, &mut self.frame(env))
+    }
+
+    fn loc(&self, stmt: StmtId) -> Loc {
+        self.prog.stmts[stmt as usize].1
+    }
+
+    /// Appends every transition of `n` in `s` to `out`, in online preference order.
+    pub fn trans(&mut self, n: NodeId, s: &State, out: &mut Vec<Tr>) -> Result<(), RunError> {
+        self.depth += 1;
+        if self.depth > MAX_DEPTH {
+            self.depth = 0;
+            return Err(RunError::new(
+                "procedures call each other without doing anything (unbounded recursion)",
+            )
+            .with_hint(
+                "make sure every recursive call comes after an action or a test that can fail",
+            ));
+        }
+        let r = self.trans_node(n, s, out);
+        self.depth -= 1;
+        r
+    }
+
+    fn wrap(&mut self, out: &mut [Tr], f: impl Fn(&mut Nodes, NodeId) -> NodeId) {
+        for t in out {
+            t.next = f(&mut self.nodes, t.next);
+        }
+    }
+
+    fn trans_node(&mut self, n: NodeId, s: &State, out: &mut Vec<Tr>) -> Result<(), RunError> {
+        match self.nodes.get(n) {
+            Node::Nil => Ok(()),
+            Node::List { list, pos, env } => self.trans_list(list, pos, env, s, out),
+            Node::Stmt { stmt, env } => self.trans_stmt(stmt, env, s, out),
+            Node::Seq(a, b) => {
+                let start = out.len();
+                self.trans(a, s, out)?;
+                self.wrap(&mut out[start..], |ns, x| ns.seq(x, b));
+                if self.is_final(a, s)? {
+                    self.trans(b, s, out)?;
+                }
+                Ok(())
+            }
+            Node::Conc(a, b) => {
+                let start = out.len();
+                self.trans(a, s, out)?;
+                self.wrap(&mut out[start..], |ns, x| conc(ns, x, b));
+                let mid = out.len();
+                self.trans(b, s, out)?;
+                self.wrap(&mut out[mid..], |ns, x| conc(ns, a, x));
+                Ok(())
+            }
+            Node::PConc(a, b) => {
+                let start = out.len();
+                self.trans(a, s, out)?;
+                self.wrap(&mut out[start..], |ns, x| pconc(ns, x, b));
+                if out.len() == start {
+                    self.trans(b, s, out)?;
+                    self.wrap(&mut out[start..], |ns, x| pconc(ns, a, x));
+                }
+                Ok(())
+            }
+            Node::WithCtrl { stmt, env, body } => {
+                let Stmt::WithCtrl(c, _) = &self.prog.stmts[stmt as usize].0 else {
+                    return Ok(());
+                };
+                if self.cond(c, env, s).map_err(|e| e.at(self.loc(stmt)))? {
+                    let start = out.len();
+                    self.trans(body, s, out)?;
+                    self.wrap(&mut out[start..], |ns, x| {
+                        if ns.get(x) == Node::Nil {
+                            0
+                        } else {
+                            ns.intern(Node::WithCtrl { stmt, env, body: x })
+                        }
+                    });
+                }
+                Ok(())
+            }
+            Node::Planned {
+                stmt,
+                env,
+                plan,
+                pos,
+            } => self.trans_planned(stmt, env, plan, pos, s, out),
+        }
+    }
+
+    fn trans_list(
+        &mut self,
+        list: ListId,
+        pos: u32,
+        env: EnvId,
+        s: &State,
+        out: &mut Vec<Tr>,
+    ) -> Result<(), RunError> {
+        let sid = self.prog.lists[list as usize][pos as usize];
+        if let Stmt::Let(slot, e) = &self.prog.stmts[sid as usize].0 {
+            let env2 = self
+                .bind_let(*slot, e, env, s)
+                .map_err(|e| e.at(self.loc(sid)))?;
+            let rest = self.list(list, pos + 1, env2);
+            return self.trans(rest, s, out);
+        }
+        let head = self.nodes.intern(Node::Stmt { stmt: sid, env });
+        let rest = self.list(list, pos + 1, env);
+        let start = out.len();
+        self.trans(head, s, out)?;
+        self.wrap(&mut out[start..], |ns, x| ns.seq(x, rest));
+        if rest != 0 && self.is_final(head, s)? {
+            self.trans(rest, s, out)?;
+        }
+        Ok(())
+    }
+
+    fn bind_let(&mut self, slot: u16, e: &Ex, env: EnvId, s: &State) -> Result<EnvId, RunError> {
+        let mut frame = self.frame(env);
+        let v = Ctx::new(self.prog, s).eval(e, &mut frame)?;
+        let mut frame = self.frame(env);
+        if frame.len() <= slot as usize {
+            frame.resize(slot as usize + 1, Value::None);
+        }
+        frame[slot as usize] = v;
+        Ok(self.nodes.env(frame))
+    }
+
+    fn trans_stmt(
+        &mut self,
+        sid: StmtId,
+        env: EnvId,
+        s: &State,
+        out: &mut Vec<Tr>,
+    ) -> Result<(), RunError> {
+        let prog = self.prog;
+        let (stmt, loc) = &prog.stmts[sid as usize];
+        let at = |e: RunError| e.at(*loc);
+        match stmt {
+            Stmt::Action(a, args) => {
+                let args = Ctx::new(prog, s)
+                    .args(args, &mut self.frame(env))
+                    .map_err(at)?;
+                if self.possible(*a, &args, s).map_err(at)? {
+                    out.push(Tr {
+                        step: Step::Action(*a, Arc::from(args)),
+                        next: 0,
+                    });
+                }
+                Ok(())
+            }
+            Stmt::Call(p, args) => {
+                let args = Ctx::new(prog, s)
+                    .args(args, &mut self.frame(env))
+                    .map_err(at)?;
+                let body = self.call_node(*p, args);
+                self.trans(body, s, out).map_err(|e| backtrace(e, prog, *p))
+            }
+            Stmt::Test(c) => {
+                if self.cond(c, env, s).map_err(at)? {
+                    out.push(Tr {
+                        step: Step::Tau,
+                        next: 0,
+                    });
+                }
+                Ok(())
+            }
+            Stmt::If(c, t, e) => {
+                let branch = if self.cond(c, env, s).map_err(at)? {
+                    Some(*t)
+                } else {
+                    *e
+                };
+                match branch {
+                    Some(l) => {
+                        let n = self.list(l, 0, env);
+                        self.trans(n, s, out)
+                    }
+                    None => Ok(()),
+                }
+            }
+            Stmt::While(c, body) => {
+                if self.cond(c, env, s).map_err(at)? {
+                    self.repeat(sid, *body, env, s, out)?;
+                }
+                Ok(())
+            }
+            Stmt::Loop(body) | Stmt::Star(body) => self.repeat(sid, *body, env, s, out),
+            Stmt::Whenever(c, body) => {
+                if self.cond(c, env, s).map_err(at)? {
+                    self.repeat(sid, *body, env, s, out)?;
+                }
+                Ok(())
+            }
+            Stmt::Choose(bs) => {
+                for b in bs {
+                    let n = self.list(*b, 0, env);
+                    self.trans(n, s, out)?;
+                }
+                Ok(())
+            }
+            Stmt::Pick(slot, range, cond, body) => self
+                .trans_pick(*slot, range, cond.as_ref(), *body, env, s, out)
+                .map_err(at),
+            Stmt::Conc(_) | Stmt::PConc(_) | Stmt::WithCtrl(..) => {
+                let n = self.lift(sid, env);
+                self.trans(n, s, out)
+            }
+            Stmt::WaitFor(c) => {
+                if self.cond(c, env, s).map_err(at)? {
+                    out.push(Tr {
+                        step: Step::Tau,
+                        next: 0,
+                    });
+                } else {
+                    let me = self.nodes.intern(Node::Stmt { stmt: sid, env });
+                    out.push(Tr {
+                        step: Step::Wait(sid, env),
+                        next: me,
+                    });
+                }
+                Ok(())
+            }
+            Stmt::Prob(p, t, e) => {
+                let p = Ctx::new(prog, s)
+                    .eval(p, &mut self.frame(env))
+                    .map_err(at)?
+                    .as_f64()
+                    .unwrap_or(f64::NAN);
+                if !(0.0..=1.0).contains(&p) {
+                    return Err(at(RunError::new(format!(
+                        "the probability of `prob` is {p}, outside [0, 1]"
+                    ))));
+                }
+                let heads = self.list(*t, 0, env);
+                let tails = e.map_or(0, |l| self.list(l, 0, env));
+                out.push(Tr {
+                    step: Step::Chance { p, heads: true },
+                    next: heads,
+                });
+                out.push(Tr {
+                    step: Step::Chance { p, heads: false },
+                    next: tails,
+                });
+                Ok(())
+            }
+            Stmt::Search(budget, body) => {
+                self.trans_search(sid, budget.as_ref(), *body, env, s, out)
+            }
+            Stmt::Solve(..) => Err(at(RunError::new(
+                "`solve` is not supported by this interpreter yet",
+            )
+            .with_hint(
+                "decision-theoretic planning arrives with the `solve` work; use `search` meanwhile",
+            ))),
+            Stmt::Report(es) => {
+                let vals = Ctx::new(prog, s)
+                    .args(es, &mut self.frame(env))
+                    .map_err(at)?;
+                out.push(Tr {
+                    step: Step::Report(Arc::from(vals)),
+                    next: 0,
+                });
+                Ok(())
+            }
+            Stmt::Let(..) | Stmt::Fail | Stmt::Nil => Ok(()),
+        }
+    }
+
+    /// Whether action `a` can be done: `requires` holds and, for a stochastic action, some
+    /// outcome is possible.
+    pub fn possible(&self, a: ActionId, args: &[Value], s: &State) -> Result<bool, RunError> {
+        if !crate::act::possible(self.prog, s, a, args)? {
+            return Ok(false);
+        }
+        if self.prog.actions[a as usize].outcomes.is_empty() {
+            return Ok(true);
+        }
+        Ok(!crate::act::outcomes(self.prog, s, a, args)?.is_empty())
+    }
+
+    /// The body once more, then the statement again (`while`, `loop`, `star`, `whenever`).
+    fn repeat(
+        &mut self,
+        sid: StmtId,
+        body: ListId,
+        env: EnvId,
+        s: &State,
+        out: &mut Vec<Tr>,
+    ) -> Result<(), RunError> {
+        let again = self.nodes.intern(Node::Stmt { stmt: sid, env });
+        let n = self.list(body, 0, env);
+        let start = out.len();
+        self.trans(n, s, out)?;
+        self.wrap(&mut out[start..], |ns, x| ns.seq(x, again));
+        Ok(())
+    }
+
+    #[allow(clippy::too_many_arguments)]
+    fn trans_pick(
+        &mut self,
+        slot: u16,
+        range: &Range,
+        cond: Option<&Ex>,
+        body: ListId,
+        env: EnvId,
+        s: &State,
+        out: &mut Vec<Tr>,
+    ) -> Result<(), RunError> {
+        for env2 in self.pick_envs(slot, range, cond, env, s)? {
+            let n = self.list(body, 0, env2);
+            self.trans(n, s, out)?;
+        }
+        Ok(())
+    }
+
+    /// The frames of a `pick`, one per value that passes the filter, in domain order.
+    pub(crate) fn pick_envs(
+        &mut self,
+        slot: u16,
+        range: &Range,
+        cond: Option<&Ex>,
+        env: EnvId,
+        s: &State,
+    ) -> Result<Vec<EnvId>, RunError> {
+        let ctx = Ctx::new(self.prog, s);
+        let mut frame = self.frame(env);
+        if frame.len() <= slot as usize {
+            frame.resize(slot as usize + 1, Value::None);
+        }
+        let items = ctx.range(range, &mut frame)?;
+        let mut envs = Vec::new();
+        for v in items {
+            frame[slot as usize] = v;
+            if let Some(c) = cond {
+                if !ctx.truth(c, &mut frame.clone())? {
+                    continue;
+                }
+            }
+            envs.push(self.nodes.env(frame.clone()));
+        }
+        Ok(envs)
+    }
+
+    /// The node form of a `conc`, `pconc` or `with_ctrl` statement.
+    pub(crate) fn lift(&mut self, sid: StmtId, env: EnvId) -> NodeId {
+        match &self.prog.stmts[sid as usize].0 {
+            Stmt::Conc(bs) | Stmt::PConc(bs) => {
+                let pri = matches!(self.prog.stmts[sid as usize].0, Stmt::PConc(_));
+                let nodes: Vec<NodeId> = bs.iter().map(|b| self.list(*b, 0, env)).collect();
+                let mut acc = *nodes.last().unwrap_or(&0);
+                for n in nodes.iter().rev().skip(1) {
+                    acc = self.nodes.intern(if pri {
+                        Node::PConc(*n, acc)
+                    } else {
+                        Node::Conc(*n, acc)
+                    });
+                }
+                acc
+            }
+            Stmt::WithCtrl(_, body) => {
+                let body = self.list(*body, 0, env);
+                self.nodes.intern(Node::WithCtrl {
+                    stmt: sid,
+                    env,
+                    body,
+                })
+            }
+            _ => self.nodes.intern(Node::Stmt { stmt: sid, env }),
+        }
+    }
+}
+
+fn conc(ns: &mut Nodes, a: NodeId, b: NodeId) -> NodeId {
+    match (ns.get(a), ns.get(b)) {
+        (Node::Nil, _) => b,
+        (_, Node::Nil) => a,
+        _ => ns.intern(Node::Conc(a, b)),
+    }
+}
+
+fn pconc(ns: &mut Nodes, a: NodeId, b: NodeId) -> NodeId {
+    match (ns.get(a), ns.get(b)) {
+        (Node::Nil, _) => b,
+        (_, Node::Nil) => a,
+        _ => ns.intern(Node::PConc(a, b)),
+    }
+}
+
+/// Adds a procedure to an error's backtrace.
+pub(crate) fn backtrace(mut e: RunError, prog: &Program, p: ProcId) -> RunError {
+    if e.backtrace.len() < 64 {
+        e.backtrace.push(prog.procs[p as usize].name.clone());
+    }
+    e
+}

@@ -1,0 +1,143 @@
+//! `wait_for` over continuous fluents: the earliest time a condition holds, in closed form
+//! on the linear pieces of the trajectories.
+
+use crate::error::RunError;
+use crate::eval::Ctx;
+use crate::ir::*;
+use crate::state::State;
+use crate::value::Value;
+use readylog_lang::ast::BinOp;
+
+/// The earliest time at or after `s.time` and at most `limit` when `c` holds, assuming the
+/// state changes only with time (no actions or events). `None` when it never holds by then.
+pub fn earliest(
+    prog: &Program,
+    s: &State,
+    c: &Ex,
+    frame: &[Value],
+    limit: f64,
+) -> Result<Option<f64>, RunError> {
+    let holds = |t: f64| -> Result<bool, RunError> {
+        let mut st = s.clone();
+        st.time = t;
+        Ctx::new(prog, &st).truth(c, &mut frame.to_vec())
+    };
+    if holds(s.time)? {
+        return Ok(Some(s.time));
+    }
+    let mut breaks = vec![s.time];
+    for_each_traj(prog, s, &mut |t| {
+        for (start, _, _) in t.pieces(s.time) {
+            if start > s.time && start <= limit {
+                breaks.push(start);
+            }
+        }
+    });
+    breaks.sort_by(f64::total_cmp);
+    breaks.dedup();
+    let mut comparisons = Vec::new();
+    collect_comparisons(c, &mut comparisons);
+    let mut candidates = breaks.clone();
+    for (i, b) in breaks.iter().enumerate() {
+        let end = breaks.get(i + 1).copied().unwrap_or(limit);
+        for (l, r) in &comparisons {
+            if let Some(t) = crossing(prog, s, l, r, frame, *b, end) {
+                candidates.push(t);
+                candidates.push(next_up(t));
+            }
+        }
+    }
+    candidates.retain(|t| *t >= s.time && *t <= limit);
+    candidates.sort_by(f64::total_cmp);
+    candidates.dedup();
+    for t in candidates {
+        if holds(t)? {
+            return Ok(Some(t));
+        }
+    }
+    Ok(None)
+}
+
+/// Where `l - r`, linear on `[from, to)`, crosses zero.
+fn crossing(
+    prog: &Program,
+    s: &State,
+    l: &Ex,
+    r: &Ex,
+    frame: &[Value],
+    from: f64,
+    to: f64,
+) -> Option<f64> {
+    let diff = |t: f64| -> Option<f64> {
+        let mut st = s.clone();
+        st.time = t;
+        let ctx = Ctx::new(prog, &st);
+        let a = ctx.eval(l, &mut frame.to_vec()).ok()?.as_f64()?;
+        let b = ctx.eval(r, &mut frame.to_vec()).ok()?.as_f64()?;
+        Some(a - b)
+    };
+    let d0 = diff(from)?;
+    let probe = if to.is_finite() && to > from {
+        ((to - from) / 2.0).min(1.0)
+    } else {
+        1.0
+    };
+    let k = (diff(from + probe)? - d0) / probe;
+    if k == 0.0 {
+        return None;
+    }
+    let t = from - d0 / k;
+    (t >= from && t <= to).then_some(t)
+}
+
+fn collect_comparisons<'a>(e: &'a Ex, out: &mut Vec<(&'a Ex, &'a Ex)>) {
+    match e {
+        Ex::Bin(op, l, r) => {
+            if matches!(
+                op,
+                BinOp::Lt | BinOp::Le | BinOp::Gt | BinOp::Ge | BinOp::Eq | BinOp::Ne
+            ) {
+                out.push((l, r));
+            }
+            collect_comparisons(l, out);
+            collect_comparisons(r, out);
+        }
+        Ex::And(a, b) | Ex::Or(a, b) | Ex::Coalesce(a, b) => {
+            collect_comparisons(a, out);
+            collect_comparisons(b, out);
+        }
+        Ex::Not(a) | Ex::Neg(a) => collect_comparisons(a, out),
+        Ex::If(c, a, b) => {
+            collect_comparisons(c, out);
+            collect_comparisons(a, out);
+            collect_comparisons(b, out);
+        }
+        Ex::Fn(f, _) => {
+            let _ = f;
+        }
+        _ => {}
+    }
+}
+
+fn for_each_traj(prog: &Program, s: &State, k: &mut dyn FnMut(&crate::value::Traj)) {
+    for f in 0..prog.fluents.len() {
+        if prog.fluents[f].kind != readylog_lang::ast::FluentKind::Continuous {
+            continue;
+        }
+        if let Some(Value::Traj(t)) = s.get(prog, f as FluentId, &[]) {
+            k(t);
+        }
+    }
+}
+
+fn next_up(t: f64) -> f64 {
+    if t == 0.0 {
+        f64::MIN_POSITIVE
+    } else {
+        f64::from_bits(if t > 0.0 {
+            t.to_bits() + 1
+        } else {
+            t.to_bits() - 1
+        })
+    }
+}

@@ -1,0 +1,279 @@
+//! `readylog run`: execute a program online against the symbolic environment.
+
+use clap::Args;
+use readylog_lang::ast::{ExprKind, UnOp};
+use readylog_lang::check::{Env, Ty, check, load, read_from_disk};
+use readylog_lang::{SourceMap, parse_expr};
+use readylog_runtime::event::Event;
+use readylog_runtime::ir::{Named, Program};
+use readylog_runtime::symbolic::{Scheduled, Symbolic};
+use readylog_runtime::{ActionCall, RunError, RunOptions, Runner, Value, act, compile};
+use std::io::Write;
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+use std::sync::Arc;
+
+/// The seed used when `--seed` is not given.
+pub const DEFAULT_SEED: u64 = 1;
+
+/// Arguments of `readylog run`.
+#[derive(Args, Debug)]
+pub struct RunArgs {
+    /// The `.rlg` program to run.
+    pub file: PathBuf,
+    /// The procedure to run (without parameters).
+    #[arg(long, default_value = "main")]
+    pub proc: String,
+    /// Seed of the run's random choices (outcomes, `prob`); printed at the start.
+    #[arg(long, default_value_t = DEFAULT_SEED)]
+    pub seed: u64,
+    /// Stop at this simulated time, in seconds.
+    #[arg(long, default_value_t = 3600.0, value_name = "T")]
+    pub until: f64,
+    /// Stop with an error after this many transitions.
+    #[arg(long, default_value_t = 1_000_000, value_name = "N")]
+    pub max_steps: u64,
+    /// An exogenous event: "TIME action(args)", for example "5.0 request(3, lab, hall)". Repeatable.
+    #[arg(long, value_name = "EVENT")]
+    pub exog: Vec<String>,
+    /// A file of exogenous events, one "TIME action(args)" per line (`#` starts a comment).
+    #[arg(long, value_name = "FILE")]
+    pub exog_file: Option<PathBuf>,
+    /// Write the trace as JSON lines (schema in docs/trace.md) to this file.
+    #[arg(long, value_name = "FILE")]
+    pub trace: Option<PathBuf>,
+    /// Print only the summary.
+    #[arg(long)]
+    pub quiet: bool,
+}
+
+/// Loads and checks a program; prints diagnostics and returns `None` on any error.
+pub fn load_checked(path: &Path) -> Option<(SourceMap, Env, Program)> {
+    let (sources, diags) = super::check::check_path(path);
+    if !diags.is_empty() {
+        let color = super::check::use_color();
+        for d in &diags {
+            eprint!("{}", d.render(&sources, color));
+        }
+        return None;
+    }
+    let text = read_from_disk(path).ok()?;
+    let (loaded, _) = load(&path.display().to_string(), text, &mut read_from_disk);
+    let (env, _) = check(&loaded);
+    let prog = compile(&loaded, &env);
+    Some((loaded.sources, env, prog))
+}
+
+/// Runs `readylog run`.
+pub fn run(args: &RunArgs) -> ExitCode {
+    let Some((sources, env, prog)) = load_checked(&args.file) else {
+        return ExitCode::from(super::EXIT_BAD_INPUT);
+    };
+    let Some(proc) = prog.proc_named(&args.proc) else {
+        return super::bad_input(format!(
+            "`{}` has no procedure `{}`",
+            args.file.display(),
+            args.proc
+        ));
+    };
+    if prog.procs[proc as usize].arity > 0 {
+        return super::bad_input(format!(
+            "procedure `{}` takes parameters; `run` starts a procedure without any",
+            args.proc
+        ));
+    }
+    let mut schedule = Vec::new();
+    for spec in &args.exog {
+        match parse_event(spec, &prog, &env) {
+            Ok(e) => schedule.push(e),
+            Err(msg) => return super::bad_input(format!("--exog \"{spec}\": {msg}")),
+        }
+    }
+    if let Some(f) = &args.exog_file {
+        match read_event_file(f, &prog, &env) {
+            Ok(mut evs) => schedule.append(&mut evs),
+            Err(msg) => return super::bad_input(msg),
+        }
+    }
+    if args.until.is_nan() || args.until < 0.0 {
+        return super::bad_input("--until must be a non-negative number of seconds");
+    }
+    let state = match act::initial_state(&prog) {
+        Ok(s) => s,
+        Err(e) => return report_failure(&e, &sources, &[]),
+    };
+    let opts = RunOptions {
+        until: args.until,
+        max_steps: args.max_steps,
+        seed: args.seed,
+    };
+    let mut world = Symbolic::new(state.clone(), args.seed, schedule);
+    let mut runner = Runner::new(&prog, &sources, proc, state, opts);
+    let mut lines: Vec<String> = Vec::new();
+    let quiet = args.quiet;
+    let mut out = std::io::stdout().lock();
+    let result = {
+        let mut sink = |e: &Event| {
+            if args.trace.is_some() {
+                lines.push(e.to_json().to_string());
+            }
+            if !quiet {
+                let _ = writeln!(out, "{}", e.text());
+            }
+        };
+        sink(&Event::Start {
+            proc: args.proc.clone(),
+            seed: args.seed,
+        });
+        runner.run(&mut world, &mut sink)
+    };
+    drop(out);
+    if let Some(path) = &args.trace {
+        if let Err(e) = write_atomic(path, &lines) {
+            return super::bad_input(format!(
+                "cannot write the trace to `{}`: {e}",
+                path.display()
+            ));
+        }
+    }
+    match result {
+        Ok(s) => {
+            println!(
+                "summary: {} after {} actions, {} steps, at t = {}",
+                s.ended,
+                s.actions,
+                s.steps,
+                readylog_runtime::value::real(s.time)
+            );
+            ExitCode::from(super::EXIT_OK)
+        }
+        Err(e) => report_failure(&e, &sources, &e.backtrace),
+    }
+}
+
+/// Prints a run-time failure with its place and backtrace; exit code 1.
+pub fn report_failure(e: &RunError, sources: &SourceMap, backtrace: &[String]) -> ExitCode {
+    eprintln!("readylog: run failed: {}", e.message);
+    if let Some(loc) = e.loc {
+        if loc.file < sources.files().len() {
+            let f = sources.get(loc.file);
+            let (line, col) = f.line_col(loc.span.start);
+            let text = f.text.lines().nth(line - 1).unwrap_or("");
+            eprintln!(
+                "  --> {}:{line}:{col}\n   |\n{line:>3}| {text}\n   | {}^",
+                f.path,
+                " ".repeat(col - 1)
+            );
+        }
+    }
+    if !backtrace.is_empty() {
+        eprintln!("  in procedure {}", backtrace.join(", called from "));
+    }
+    if let Some(h) = &e.hint {
+        eprintln!("  hint: {h}");
+    }
+    ExitCode::from(super::EXIT_FAILED)
+}
+
+fn write_atomic(path: &Path, lines: &[String]) -> std::io::Result<()> {
+    let tmp = path.with_extension("jsonl.tmp");
+    let mut text = lines.join("\n");
+    text.push('\n');
+    std::fs::write(&tmp, text)?;
+    std::fs::rename(&tmp, path)
+}
+
+fn read_event_file(path: &Path, prog: &Program, env: &Env) -> Result<Vec<Scheduled>, String> {
+    let text =
+        read_from_disk(path).map_err(|e| format!("cannot read `{}`: {e}", path.display()))?;
+    let mut out = Vec::new();
+    for (i, line) in text.lines().enumerate() {
+        let line = line.split('#').next().unwrap_or("").trim();
+        if line.is_empty() {
+            continue;
+        }
+        let ev = parse_event(line, prog, env)
+            .map_err(|m| format!("{}:{}: {m}", path.display(), i + 1))?;
+        out.push(ev);
+    }
+    Ok(out)
+}
+
+/// Parses "TIME action(args)" into a scheduled exogenous event.
+pub fn parse_event(spec: &str, prog: &Program, env: &Env) -> Result<Scheduled, String> {
+    let spec = spec.trim();
+    let (time, call) = spec
+        .split_once(char::is_whitespace)
+        .ok_or("expected \"TIME action(args)\"")?;
+    let time: f64 = time
+        .parse()
+        .map_err(|_| format!("`{time}` is not a time in seconds"))?;
+    if time.is_nan() || time < 0.0 {
+        return Err("the time must be non-negative".into());
+    }
+    let expr = parse_expr(0, call.trim())
+        .map_err(|_| format!("`{}` is not an action call", call.trim()))?;
+    let (name, args) = match &expr.node {
+        ExprKind::Call { name, args } => (name.node.clone(), args.clone()),
+        ExprKind::Name(n) => (n.clone(), Vec::new()),
+        _ => return Err(format!("`{}` is not an action call", call.trim())),
+    };
+    let Some(Named::Action(a)) = prog.names.get(&name).copied() else {
+        return Err(format!("`{name}` is not an action of this program"));
+    };
+    if !prog.actions[a as usize].is_exogenous {
+        return Err(format!("`{name}` is not an exogenous action"));
+    }
+    let params = &env.actions[a as usize].params;
+    if params.len() != args.len() {
+        return Err(format!(
+            "`{name}` takes {} arguments, not {}",
+            params.len(),
+            args.len()
+        ));
+    }
+    let mut vals = Vec::new();
+    for ((pname, ty), e) in params.iter().zip(&args) {
+        let v = literal(&e.node, prog)
+            .ok_or_else(|| format!("argument `{pname}` must be a constant"))?;
+        if let Ty::Domain(d, dname) = ty {
+            let dom = &prog.domains[*d];
+            if dom.position(&v).is_none() && !dom.members.is_empty() {
+                return Err(format!(
+                    "argument `{pname}` is not a member of domain `{dname}`"
+                ));
+            }
+        }
+        vals.push(v);
+    }
+    Ok(Scheduled {
+        time,
+        call: ActionCall {
+            action: a,
+            args: Arc::from(vals),
+        },
+    })
+}
+
+fn literal(e: &ExprKind, prog: &Program) -> Option<Value> {
+    Some(match e {
+        ExprKind::Int(i) => Value::Int(*i),
+        ExprKind::Real(r) => Value::Real(*r),
+        ExprKind::Bool(b) => Value::Bool(*b),
+        ExprKind::Text(t) => Value::Text(Arc::from(t.as_str())),
+        ExprKind::None => Value::None,
+        ExprKind::Unary {
+            op: UnOp::Neg,
+            expr,
+        } => match literal(&expr.node, prog)? {
+            Value::Int(i) => Value::Int(-i),
+            Value::Real(r) => Value::Real(-r),
+            _ => return None,
+        },
+        ExprKind::Name(n) => match prog.names.get(n) {
+            Some(Named::Symbol(s)) => Value::Sym(*s),
+            _ => return None,
+        },
+        _ => return None,
+    })
+}
