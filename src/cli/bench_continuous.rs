@@ -103,7 +103,7 @@ pub fn run(args: &BenchContinuousArgs) -> ExitCode {
         f.smooth_ms.push(t1.elapsed().as_secs_f64() * 1e3);
         f.smoothed.push(length_polyline2(&cut.path));
     }
-    report(args, algo, &f, optimum);
+    report(args, algo, &f, optimum, (world.goal - world.start).norm());
     if f.invalid > 0 {
         return super::failed(format!(
             "{} of {} paths failed the validity re-check",
@@ -151,7 +151,7 @@ fn run_anytime(
     (r, first.unwrap_or(t0.elapsed()))
 }
 
-fn report(args: &BenchContinuousArgs, algo: Algorithm, f: &Figures, optimum: f64) {
+fn report(args: &BenchContinuousArgs, algo: Algorithm, f: &Figures, optimum: f64, straight: f64) {
     let m = |v: &[f64]| percentile(v, 0.5);
     if args.json {
         let mut v = serde_json::json!({
@@ -172,6 +172,7 @@ fn report(args: &BenchContinuousArgs, algo: Algorithm, f: &Figures, optimum: f64
             v["length_over_optimum"] = serde_json::json!({
                 "10ms": m(&f.anytime[0]), "100ms": m(&f.anytime[1]), "1s": m(&f.anytime[2]),
             });
+            v["straight_line"] = serde_json::json!(straight);
         }
         println!("{v}");
         return;
@@ -211,6 +212,13 @@ fn report(args: &BenchContinuousArgs, algo: Algorithm, f: &Figures, optimum: f64
             m(&f.anytime[0]),
             m(&f.anytime[1]),
             m(&f.anytime[2])
+        );
+        let k = optimum / straight;
+        println!(
+            "  length / straight line ({straight:.3}): {:.4} at 10 ms, {:.4} at 100 ms, {:.4} at 1 s",
+            m(&f.anytime[0]) * k,
+            m(&f.anytime[1]) * k,
+            m(&f.anytime[2]) * k
         );
     }
     if f.invalid > 0 {

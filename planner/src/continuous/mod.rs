@@ -2,6 +2,7 @@
 //! the visibility graph and path smoothing.
 
 pub mod algorithm;
+pub mod broadphase;
 pub mod kdtree;
 pub mod lazy_prm;
 pub mod prm;

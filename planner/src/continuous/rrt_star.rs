@@ -1,5 +1,5 @@
 //! RRT* (Karaman and Frazzoli 2011): an anytime, asymptotically optimal RRT that chooses the
-//! cheapest parent among the k-nearest (k = e(1 + 1/d) ln n) and rewires them.
+//! cheapest parent among the k-nearest (k = 1.1 e (1 + 1/d) ln n, as OMPL) and rewires them.
 
 use super::sampling::{PlanStats, SamplingParams, Solution, Tree, sample_uniform, steer};
 use super::workspace2d::{Checker, Workspace2d};
@@ -43,7 +43,8 @@ pub fn plan_rrt_star_observed(
     let ck = Checker::new(ws);
     let mut rng = ChaCha8Rng::seed_from_u64(params.seed);
     let range = params.range_for(ws);
-    let k_rrt = std::f64::consts::E * (1.0 + 1.0 / 2.0);
+    // OMPL's default: a rewire factor of 1.1 over the bound e (1 + 1/d).
+    let k_rrt = 1.1 * std::f64::consts::E * (1.0 + 1.0 / 2.0);
     let mut tree = Tree::new(start);
     let mut cost = vec![0.0f64];
     let mut children: Vec<Vec<usize>> = vec![Vec::new()];

@@ -1,6 +1,7 @@
 //! A 2D workspace of convex polygons and circles for a disc robot, with point, segment and
 //! swept-disc validity (parry for polygons, closed-form distances for circles).
 
+use super::broadphase::CircleGrid;
 use crate::error::{Endpoint, PlanError};
 use crate::math::parry2d::query::{self, PointQuery};
 use crate::math::parry2d::shape::{ConvexPolygon, Segment, Shape};
@@ -291,6 +292,7 @@ pub struct CheckCounts {
 pub struct Checker<'a> {
     /// The workspace checked against.
     pub ws: &'a Workspace2d,
+    grid: CircleGrid,
     points: Cell<u64>,
     motions: Cell<u64>,
 }
@@ -301,6 +303,7 @@ impl<'a> Checker<'a> {
     pub fn new(ws: &'a Workspace2d) -> Self {
         Checker {
             ws,
+            grid: CircleGrid::new(ws, 32),
             points: Cell::new(0),
             motions: Cell::new(0),
         }
@@ -310,7 +313,21 @@ impl<'a> Checker<'a> {
     #[must_use]
     pub fn point_valid(&self, p: &Point2) -> bool {
         self.points.set(self.points.get() + 1);
-        self.ws.point_valid(p)
+        let ws = self.ws;
+        if !ws.in_bounds(p) {
+            return false;
+        }
+        let r = ws.robot_radius;
+        for &i in self.grid.candidates(p) {
+            let c = &ws.circles[i as usize];
+            let reach = c.radius + r;
+            if (p - c.center).norm_squared() <= reach * reach {
+                return false;
+            }
+        }
+        ws.polygons
+            .iter()
+            .all(|poly| poly.aabb_distance(p) > r || poly.distance_to_point(p) > r)
     }
 
     /// Checks the motion from `a` (assumed valid) to `b` by the workspace's [`MotionCheck`].
@@ -421,6 +438,21 @@ mod tests {
                 motions: 1
             }
         );
+    }
+
+    #[test]
+    fn checker_with_broad_phase_agrees_with_the_workspace() {
+        let w = crate::continuous::world::random_circles_world(5, 60);
+        let mut ws = w.workspace.with_polygon(square(40.0, 40.0, 55.0, 48.0));
+        ws.robot_radius = 0.8;
+        let ck = Checker::new(&ws);
+        for i in 0..20_000 {
+            let p = Point2::new(
+                f64::from(i % 200) * 0.51 - 1.0,
+                f64::from(i / 200) * 1.03 - 1.0,
+            );
+            assert_eq!(ck.point_valid(&p), ws.point_valid(&p), "{p:?}");
+        }
     }
 
     #[test]
