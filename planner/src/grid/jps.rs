@@ -15,7 +15,7 @@ use super::search::{GridPath, Node, SearchSpace, budget_error, check_endpoints};
 use crate::error::PlanError;
 
 /// Cells a straight jump looks at one by one before it scans 64 at a time.
-const SHORT_SCAN: usize = 6;
+const SHORT_SCAN: usize = 3;
 
 struct Jumper<'a> {
     grid: &'a Grid,

@@ -13,7 +13,8 @@ pub fn path_length(path: &[Cell]) -> f64 {
         .map(|w| {
             let dx = f64::from(w[0].0) - f64::from(w[1].0);
             let dy = f64::from(w[0].1) - f64::from(w[1].1);
-            dx.hypot(dy)
+            // Exact for cell coordinates (integers below 2^26), and faster than hypot.
+            (dx * dx + dy * dy).sqrt()
         })
         .sum()
 }
