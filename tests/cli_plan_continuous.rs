@@ -149,3 +149,23 @@ fn bench_continuous_reports_every_figure() {
     assert!(v["smoothed_length_median"].as_f64().unwrap() < v["length_median"].as_f64().unwrap());
     assert!(v["state_checks_median"].as_f64().unwrap() > 0.0);
 }
+
+#[test]
+fn apf_is_trapped_in_the_u_where_harmonic_gets_out() {
+    let w = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("planner/data/worlds/utrap.toml")
+        .display()
+        .to_string();
+    let out = readylog(&["plan", &w, "--algo", "apf"]);
+    assert_eq!(out.status.code(), Some(1));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("local minimum"));
+    let out = readylog(&["plan", &w, "--algo", "harmonic", "--json"]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let path = v["path"].as_array().unwrap();
+    assert_eq!(path[path.len() - 1], serde_json::json!([17.0, 10.0]));
+}

@@ -2,10 +2,12 @@
 //! the visibility graph; optionally shortcut and spline the path; text, JSON or SVG out.
 
 use super::plan::PlanArgs;
+use readylog_planner::PlanError;
 use readylog_planner::continuous::smoothing::{shortcut, spline_path};
 use readylog_planner::continuous::{Algorithm, Solution, World2d, load_world};
 use readylog_planner::math::{Point2, length_polyline2};
 use std::fmt::Write as _;
+use std::io::Write as _;
 use std::process::ExitCode;
 
 /// The spline's sample spacing in world units.
@@ -36,6 +38,11 @@ pub fn run(args: &PlanArgs) -> ExitCode {
         Ok(s) => s,
         Err(e) if e.is_bad_input() => {
             return super::bad_input(format!("{}: {e}", args.map.display()));
+        }
+        Err(PlanError::NoPath) if algo == Algorithm::Apf => {
+            return super::failed(
+                "apf: the field descent stopped in a local minimum (potential fields are incomplete; try harmonic)",
+            );
         }
         Err(e) => return super::failed(format!("{}: {e}", algo.name())),
     };
@@ -85,30 +92,35 @@ fn smooth(w: &World2d, sol: &Solution, seed: u64) -> Smooth {
 }
 
 fn print_text(algo: Algorithm, sol: &Solution, sm: Option<&Smooth>) {
+    // Written to a locked handle, ignoring errors: a closed pipe (`| head`) is not a bug.
+    let mut out = std::io::stdout().lock();
     let st = &sol.stats;
-    println!(
+    let _ = writeln!(
+        out,
         "{}: path of {} waypoints, length {:.4}",
         algo.name(),
         sol.path.len(),
         sol.length()
     );
-    println!(
+    let _ = writeln!(
+        out,
         "  iterations {}, vertices {}, state checks {}, motion checks {}",
         st.iterations, st.vertices, st.checks.points, st.checks.motions
     );
     if let Some(s) = sm {
-        println!("  shortcut length {:.4}", s.shortcut_length);
-        match &s.spline {
-            Ok(()) => println!(
+        let _ = writeln!(out, "  shortcut length {:.4}", s.shortcut_length);
+        let _ = match &s.spline {
+            Ok(()) => writeln!(
+                out,
                 "  spline: {} samples, length {:.4}",
                 s.path.len(),
                 length_polyline2(&s.path)
             ),
-            Err(e) => println!("  spline refused ({e}); keeping the shortcut path"),
-        }
+            Err(e) => writeln!(out, "  spline refused ({e}); keeping the shortcut path"),
+        };
     }
     for p in sm.map_or(&sol.path, |s| &s.path) {
-        println!("{:.4},{:.4}", p.x, p.y);
+        let _ = writeln!(out, "{:.4},{:.4}", p.x, p.y);
     }
 }
 

@@ -1,5 +1,7 @@
 //! The continuous planners by name, as the command line and benchmarks choose them.
 
+use super::apf::{ApfParams, plan_apf};
+use super::harmonic::{HarmonicParams, plan_harmonic};
 use super::sampling::{SamplingParams, Solution};
 use super::visgraph::{VisGraphParams, plan_visgraph};
 use super::world::World2d;
@@ -21,21 +23,27 @@ pub enum Algorithm {
     RrtStar,
     /// Reduced visibility graph (no randomness, no budget).
     VisGraph,
+    /// Attractive/repulsive potential field descent (budget in steps; incomplete).
+    Apf,
+    /// Harmonic potential on a grid (budget in relaxation sweeps).
+    Harmonic,
 }
 
 impl Algorithm {
     /// Every algorithm, in the order the command line lists them.
-    pub const ALL: [Algorithm; 6] = [
+    pub const ALL: [Algorithm; 8] = [
         Algorithm::Prm,
         Algorithm::LazyPrm,
         Algorithm::Rrt,
         Algorithm::RrtConnect,
         Algorithm::RrtStar,
         Algorithm::VisGraph,
+        Algorithm::Apf,
+        Algorithm::Harmonic,
     ];
 
     /// The algorithm with this command-line name (`prm`, `lazyprm`, `rrt`, `rrtconnect`,
-    /// `rrtstar`, `visgraph`).
+    /// `rrtstar`, `visgraph`, `apf`, `harmonic`).
     #[must_use]
     pub fn from_name(name: &str) -> Option<Self> {
         Algorithm::ALL.into_iter().find(|a| a.name() == name)
@@ -51,17 +59,22 @@ impl Algorithm {
             Algorithm::RrtConnect => "rrtconnect",
             Algorithm::RrtStar => "rrtstar",
             Algorithm::VisGraph => "visgraph",
+            Algorithm::Apf => "apf",
+            Algorithm::Harmonic => "harmonic",
         }
     }
 
-    /// The default budget in iterations: 5 000 for RRT* (which spends all of it), 100 000 for
-    /// the others (which stop at their first solution).
+    /// The default budget in the planner's own unit: 5 000 iterations for RRT* (which spends
+    /// all of it), 100 000 iterations for the other sampling planners (which stop at their
+    /// first solution), 20 000 steps for the field descent, 50 000 sweeps for the harmonic
+    /// potential.
     #[must_use]
     pub fn default_budget(self) -> u64 {
-        if self == Algorithm::RrtStar {
-            5_000
-        } else {
-            100_000
+        match self {
+            Algorithm::RrtStar => 5_000,
+            Algorithm::Apf => ApfParams::default().budget,
+            Algorithm::Harmonic => HarmonicParams::default().budget,
+            _ => 100_000,
         }
     }
 
@@ -76,6 +89,26 @@ impl Algorithm {
             Algorithm::RrtConnect => plan_rrt_connect(ws, s, g, &p),
             Algorithm::RrtStar => plan_rrt_star(ws, s, g, &p),
             Algorithm::VisGraph => plan_visgraph(ws, s, g, &VisGraphParams::default()),
+            Algorithm::Apf => plan_apf(
+                ws,
+                s,
+                g,
+                &ApfParams {
+                    budget: p.budget,
+                    ..ApfParams::default()
+                },
+            ),
+            Algorithm::Harmonic => {
+                // Cells of 0.25, or coarser so the grid has at most 200 cells a side.
+                let side = (ws.max.x - ws.min.x).max(ws.max.y - ws.min.y);
+                let cell = HarmonicParams::default().cell.max(side / 200.0);
+                let hp = HarmonicParams {
+                    cell,
+                    budget: p.budget,
+                    ..HarmonicParams::default()
+                };
+                plan_harmonic(ws, s, g, &hp)
+            }
         }
     }
 }

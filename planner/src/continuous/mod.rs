@@ -1,8 +1,10 @@
 //! Continuous planning: workspaces, the world file, nearest neighbours, sampling planners,
-//! the visibility graph and path smoothing.
+//! the visibility graph, potential fields and path smoothing.
 
 pub mod algorithm;
+pub mod apf;
 pub mod broadphase;
+pub mod harmonic;
 pub mod kdtree;
 pub mod lazy_prm;
 pub mod prm;
@@ -16,6 +18,8 @@ pub mod workspace2d;
 pub mod world;
 
 pub use algorithm::Algorithm;
+pub use apf::{ApfParams, plan_apf};
+pub use harmonic::{HarmonicParams, plan_harmonic};
 pub use lazy_prm::plan_lazy_prm;
 pub use prm::plan_prm;
 pub use rrt::plan_rrt;
