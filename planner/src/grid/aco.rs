@@ -8,9 +8,12 @@
 //! the octile distance to the goal the move gains minus the move's length (0 for a move
 //! straight at the goal, negative otherwise). An ant at a dead end steps back along its
 //! path and chooses again (the dead end stays visited), so its path never has loops; an ant
-//! that uses up its step limit, or backs up to the start with nothing left, dies. After each iteration pheromone evaporates, and the iteration's best path
-//! and the best so far deposit `1 / length`, within the max-min bounds. The best path is
-//! finally shortened by string pulling, so its segments are in line of sight.
+//! that uses up its step limit, or backs up to the start with nothing left, dies.
+//!
+//! After each iteration pheromone evaporates; the best path so far deposits what
+//! evaporates (so its cells settle at the upper bound) and the iteration's best deposits
+//! that times `best length / its length`, within the max-min bounds [0.01, 1]. The best
+//! path is finally shortened by string pulling, so its segments are in line of sight.
 
 use super::cost::octile;
 use super::map::{Cell, Grid};
@@ -197,13 +200,18 @@ pub fn aco(
             if best.as_ref().is_none_or(|(b, _)| l < *b) {
                 best = Some((l, path.clone()));
             }
+            // Deposits in units of tau_max: the best-so-far path gains what evaporates, so
+            // its cells settle at tau_max; the iteration's best gains that scaled by
+            // best length / its length.
+            let best_len = best.as_ref().map_or(l, |(b, _)| *b);
+            let gain = params.evaporation * best_len / l.max(f64::MIN_POSITIVE);
             for &i in &path {
-                colony.tau[i as usize] = (colony.tau[i as usize] + 1.0 / l.max(1.0)).min(tau_max);
+                colony.tau[i as usize] = (colony.tau[i as usize] + gain).min(tau_max);
             }
         }
-        if let Some((l, path)) = &best {
+        if let Some((_, path)) = &best {
             for &i in path {
-                colony.tau[i as usize] = (colony.tau[i as usize] + 1.0 / l.max(1.0)).min(tau_max);
+                colony.tau[i as usize] = (colony.tau[i as usize] + params.evaporation).min(tau_max);
             }
         }
     }
