@@ -305,6 +305,46 @@ fn bench_grid_rejects_a_malformed_or_mismatched_scenario() {
 }
 
 #[test]
+fn bench_grid_runs_several_planners_side_by_side() {
+    let o = readylog(&[
+        "bench",
+        "grid",
+        "--map",
+        &data("arena2.map"),
+        "--scen",
+        &data("arena2.map.scen"),
+        "--algo",
+        "astar,jps,pathfinding",
+        "--last",
+        "4",
+        "--json",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let lines: Vec<serde_json::Value> = stdout(&o)
+        .lines()
+        .map(|l| serde_json::from_str(l).unwrap())
+        .collect();
+    let names: Vec<&str> = lines.iter().map(|v| v["algo"].as_str().unwrap()).collect();
+    assert_eq!(names, ["astar", "jps", "pathfinding"]);
+    assert!(
+        lines
+            .iter()
+            .all(|v| v["queries"] == 4 && v["mismatches"] == 0)
+    );
+    let o = readylog(&[
+        "bench",
+        "grid",
+        "--map",
+        &data("arena2.map"),
+        "--scen",
+        &data("arena2.map.scen"),
+        "--algo",
+        "astar,astar",
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+}
+
+#[test]
 fn bench_grid_text_output_lists_the_figures() {
     let o = readylog(&[
         "bench",

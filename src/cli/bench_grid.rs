@@ -7,6 +7,9 @@
 //! longer than the optimum, and the mean length ratio and success rate are reported too.
 //! Exit code 1 when a path is illegal, or when an exact planner or theta mismatches or
 //! fails a query; fmm and aco are approximate, so their mismatches are reported only.
+//! With several planners (`--algo astar,jps,pathfinding`) each query is run by each in
+//! turn, each planner's figures are printed (JSON: one object a line, with an `algo` key)
+//! and the text adds each one's speedup over the first.
 
 use clap::Args;
 use readylog_planner::PlanError;
@@ -27,7 +30,8 @@ pub struct BenchGridArgs {
     #[arg(long)]
     scen: PathBuf,
     /// The planner: astar, dijkstra, jps, theta, dstar, fmm, aco, or pathfinding (the
-    /// `pathfinding` crate's A* under the same move rules, as a baseline).
+    /// `pathfinding` crate's A* under the same move rules, as a baseline). Several,
+    /// separated by commas, run side by side: each query by each planner in turn.
     #[arg(long)]
     algo: String,
     /// Run only the last N queries of the scenario (default: all).
@@ -119,20 +123,35 @@ fn check(planner: Planner, g: &Grid, q: &Query, path: &GridPath, t: &mut Tally) 
     }
 }
 
+fn parse_planner(name: &str) -> Option<Planner> {
+    match name {
+        "pathfinding" => Some(Planner::Pathfinding),
+        name => Algo::from_name(name).map(Planner::Ours),
+    }
+}
+
+fn name_of(planner: Planner) -> &'static str {
+    match planner {
+        Planner::Pathfinding => "pathfinding",
+        Planner::Ours(a) => a.name(),
+    }
+}
+
 /// Runs `readylog bench grid`.
 pub fn run(args: &BenchGridArgs) -> ExitCode {
-    let planner = match args.algo.as_str() {
-        "pathfinding" => Planner::Pathfinding,
-        name => match Algo::from_name(name) {
-            Some(a) => Planner::Ours(a),
+    let mut planners = Vec::new();
+    for name in args.algo.split(',').map(str::trim) {
+        match parse_planner(name) {
+            Some(p) if !planners.contains(&p) => planners.push(p),
+            Some(_) => return super::bad_input(format!("`--algo`: `{name}` is listed twice")),
             None => {
                 return super::bad_input(format!(
                     "unknown grid planner `{name}`; choose one of astar, dijkstra, jps, theta, \
-                     dstar, fmm, aco, pathfinding"
+                     dstar, fmm, aco, pathfinding (or several, separated by commas)"
                 ));
             }
-        },
-    };
+        }
+    }
     let g = match grid::load_map(&args.map) {
         Ok(g) => g,
         Err(e) => return super::bad_input(e),
@@ -159,28 +178,54 @@ pub fn run(args: &BenchGridArgs) -> ExitCode {
         let skip = queries.len().saturating_sub(n);
         queries.drain(..skip);
     }
-    let mut space = SearchSpace::new();
-    let mut t = Tally::default();
+    let mut spaces: Vec<SearchSpace> = planners.iter().map(|_| SearchSpace::new()).collect();
+    let mut tallies: Vec<Tally> = planners.iter().map(|_| Tally::default()).collect();
+    // Side by side: every query is run by each planner in turn, so load on the machine
+    // affects them alike.
     for q in &queries {
-        let clock = Instant::now();
-        let result = run_one(planner, &g, &mut space, q, args.seed);
-        t.micros.push(clock.elapsed().as_secs_f64() * 1e6);
-        t.queries += 1;
-        match result {
-            Ok(path) => {
-                t.expansions += path.expansions;
-                check(planner, &g, q, &path, &mut t);
+        for (i, &planner) in planners.iter().enumerate() {
+            let t = &mut tallies[i];
+            let clock = Instant::now();
+            let result = run_one(planner, &g, &mut spaces[i], q, args.seed);
+            t.micros.push(clock.elapsed().as_secs_f64() * 1e6);
+            t.queries += 1;
+            match result {
+                Ok(path) => {
+                    t.expansions += path.expansions;
+                    check(planner, &g, q, &path, t);
+                }
+                Err(e) if e.is_bad_input() => {
+                    return super::bad_input(format!("{}: query {q:?}: {e}", args.scen.display()));
+                }
+                Err(_) => t.failed += 1,
             }
-            Err(e) if e.is_bad_input() => {
-                return super::bad_input(format!("{}: query {q:?}: {e}", args.scen.display()));
-            }
-            Err(_) => t.failed += 1,
         }
     }
-    report(args, planner, &mut t)
+    let several = planners.len() > 1;
+    let mut code = ExitCode::SUCCESS;
+    let mut first_median = None;
+    for (planner, t) in planners.into_iter().zip(&mut tallies) {
+        let (ok, median_us) = report(args.json, several.then_some(planner), planner, t);
+        if several && !args.json {
+            let base = *first_median.get_or_insert(median_us);
+            println!(
+                "speedup:         {:.2} x (median of {} / median of {})",
+                base / median_us.max(1e-9),
+                args.algo.split(',').next().unwrap_or("").trim(),
+                name_of(planner)
+            );
+            println!();
+        }
+        if !ok {
+            code = ExitCode::from(super::EXIT_FAILED);
+        }
+    }
+    code
 }
 
-fn report(args: &BenchGridArgs, planner: Planner, t: &mut Tally) -> ExitCode {
+/// Prints one planner's figures (with its name when several run side by side); returns
+/// whether its answers passed and its median time per query.
+fn report(json: bool, named: Option<Planner>, planner: Planner, t: &mut Tally) -> (bool, f64) {
     let approximate = matches!(planner, Planner::Ours(Algo::Fmm | Algo::Aco));
     let any_angle = matches!(planner, Planner::Ours(a) if a.is_any_angle());
     if !any_angle {
@@ -197,7 +242,7 @@ fn report(args: &BenchGridArgs, planner: Planner, t: &mut Tally) -> ExitCode {
     // None when no query was solved.
     let ratio =
         (!t.ratios.is_empty()).then(|| t.ratios.iter().sum::<f64>() / t.ratios.len() as f64);
-    if args.json {
+    if json {
         let mut v = serde_json::json!({
             "queries": t.queries,
             "mismatches": t.mismatches,
@@ -211,8 +256,14 @@ fn report(args: &BenchGridArgs, planner: Planner, t: &mut Tally) -> ExitCode {
             v["length_ratio_mean"] = serde_json::json!(ratio);
             v["success_rate"] = serde_json::json!(success_rate);
         }
+        if let Some(p) = named {
+            v["algo"] = serde_json::json!(name_of(p));
+        }
         println!("{v}");
     } else {
+        if let Some(p) = named {
+            println!("== {}", name_of(p));
+        }
         println!("queries:         {}", t.queries);
         println!("mismatches:      {}", t.mismatches);
         println!("illegal:         {}", t.illegal);
@@ -231,9 +282,5 @@ fn report(args: &BenchGridArgs, planner: Planner, t: &mut Tally) -> ExitCode {
         }
     }
     let bad = t.illegal > 0 || (!approximate && (t.mismatches > 0 || t.failed > 0));
-    if bad {
-        ExitCode::from(super::EXIT_FAILED)
-    } else {
-        ExitCode::SUCCESS
-    }
+    (!bad, median_us)
 }
