@@ -44,18 +44,18 @@ impl Jumper<'_> {
             1
         };
         let mut x = i64::from(from);
+        // The side cells of the previous step, carried over rather than loaded again.
+        let (mut left, mut right) = (self.ok(x + p), self.ok(x - p));
         for _ in 0..SHORT_SCAN {
             let n = x + d;
             if !self.ok(n) {
                 return None;
             }
-            if n as u32 == self.goal
-                || (self.ok(n + p) && !self.ok(x + p))
-                || (self.ok(n - p) && !self.ok(x - p))
-            {
+            let (l, r) = (self.ok(n + p), self.ok(n - p));
+            if n as u32 == self.goal || (l && !left) || (r && !right) {
                 return Some(n as u32);
             }
-            x = n;
+            (left, right, x) = (l, r, n);
         }
         self.straight_by_bits(x as u32, d)
     }
