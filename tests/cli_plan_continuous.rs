@@ -169,3 +169,29 @@ fn apf_is_trapped_in_the_u_where_harmonic_gets_out() {
     let path = v["path"].as_array().unwrap();
     assert_eq!(path[path.len() - 1], serde_json::json!([17.0, 10.0]));
 }
+
+#[test]
+fn kinorrt_ends_within_its_tolerance_of_the_goal() {
+    let out = readylog(&[
+        "plan",
+        &bench_world(),
+        "--algo",
+        "kinorrt",
+        "--seed",
+        "2",
+        "--json",
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let path = v["path"].as_array().unwrap();
+    let last = path[path.len() - 1].as_array().unwrap();
+    let (x, y) = (last[0].as_f64().unwrap(), last[1].as_f64().unwrap());
+    assert!(
+        ((x - 99.0).powi(2) + (y - 99.0).powi(2)).sqrt() <= 1.0,
+        "ends at ({x}, {y})"
+    );
+}

@@ -187,3 +187,22 @@ fn a_spline_that_dips_into_an_obstacle_is_refined_or_refused() {
         Err(e) => assert_eq!(e, SplineError::Collision),
     }
 }
+
+#[test]
+fn shortcuts_stay_valid_under_the_worlds_discrete_checks() {
+    // bench50 checks motions every 0.71 units: a cut piece of a valid segment is checked at
+    // other states, so the shortcut must re-check the pieces it keeps.
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("data/worlds/bench50.toml");
+    let w = readylog_planner::continuous::load_world(&path).unwrap();
+    for seed in 0..20 {
+        let raw = readylog_planner::continuous::Algorithm::RrtConnect
+            .plan(&w, seed, None)
+            .unwrap()
+            .path;
+        let s = readylog_planner::continuous::smoothing::shortcut(&w.workspace, &raw, seed);
+        assert!(
+            readylog_planner::continuous::Checker::new(&w.workspace).path_valid(&s.path),
+            "seed {seed}"
+        );
+    }
+}

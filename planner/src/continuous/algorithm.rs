@@ -2,7 +2,8 @@
 
 use super::apf::{ApfParams, plan_apf};
 use super::harmonic::{HarmonicParams, plan_harmonic};
-use super::sampling::{SamplingParams, Solution};
+use super::kinorrt::{KinoParams, Model, plan_kino_rrt};
+use super::sampling::{PlanStats, SamplingParams, Solution};
 use super::visgraph::{VisGraphParams, plan_visgraph};
 use super::world::World2d;
 use super::{plan_lazy_prm, plan_prm, plan_rrt, plan_rrt_connect, plan_rrt_star};
@@ -27,11 +28,14 @@ pub enum Algorithm {
     Apf,
     /// Harmonic potential on a grid (budget in relaxation sweeps).
     Harmonic,
+    /// Kinodynamic RRT for a double integrator starting at rest, speed and acceleration
+    /// bounded by a twentieth of the workspace's longer side (per second, per second squared).
+    KinoRrt,
 }
 
 impl Algorithm {
     /// Every algorithm, in the order the command line lists them.
-    pub const ALL: [Algorithm; 8] = [
+    pub const ALL: [Algorithm; 9] = [
         Algorithm::Prm,
         Algorithm::LazyPrm,
         Algorithm::Rrt,
@@ -40,10 +44,11 @@ impl Algorithm {
         Algorithm::VisGraph,
         Algorithm::Apf,
         Algorithm::Harmonic,
+        Algorithm::KinoRrt,
     ];
 
     /// The algorithm with this command-line name (`prm`, `lazyprm`, `rrt`, `rrtconnect`,
-    /// `rrtstar`, `visgraph`, `apf`, `harmonic`).
+    /// `rrtstar`, `visgraph`, `apf`, `harmonic`, `kinorrt`).
     #[must_use]
     pub fn from_name(name: &str) -> Option<Self> {
         Algorithm::ALL.into_iter().find(|a| a.name() == name)
@@ -61,19 +66,21 @@ impl Algorithm {
             Algorithm::VisGraph => "visgraph",
             Algorithm::Apf => "apf",
             Algorithm::Harmonic => "harmonic",
+            Algorithm::KinoRrt => "kinorrt",
         }
     }
 
     /// The default budget in the planner's own unit: 5 000 iterations for RRT* (which spends
     /// all of it), 100 000 iterations for the other sampling planners (which stop at their
     /// first solution), 20 000 steps for the field descent, 50 000 sweeps for the harmonic
-    /// potential.
+    /// potential, 20 000 iterations for the kinodynamic RRT.
     #[must_use]
     pub fn default_budget(self) -> u64 {
         match self {
             Algorithm::RrtStar => 5_000,
             Algorithm::Apf => ApfParams::default().budget,
             Algorithm::Harmonic => HarmonicParams::default().budget,
+            Algorithm::KinoRrt => KinoParams::default().budget,
             _ => 100_000,
         }
     }
@@ -108,6 +115,28 @@ impl Algorithm {
                     ..HarmonicParams::default()
                 };
                 plan_harmonic(ws, s, g, &hp)
+            }
+            Algorithm::KinoRrt => {
+                let side = (ws.max.x - ws.min.x).max(ws.max.y - ws.min.y);
+                let model = Model::DoubleIntegrator {
+                    v_max: side / 20.0,
+                    a_max: side / 20.0,
+                };
+                let kp = KinoParams {
+                    seed,
+                    budget: p.budget,
+                    ..KinoParams::default()
+                };
+                let plan = plan_kino_rrt(ws, &model, s, g, &kp)?;
+                // The states' positions: the path ends within the goal tolerance of the goal.
+                let path = plan.path();
+                let stats = PlanStats {
+                    iterations: plan.iterations,
+                    first_solution: plan.iterations,
+                    checks: plan.checks,
+                    vertices: plan.states.len(),
+                };
+                Ok(Solution { path, stats })
             }
         }
     }

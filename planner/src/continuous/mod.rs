@@ -1,12 +1,14 @@
 //! Continuous planning: workspaces, the world file, nearest neighbours, sampling planners,
-//! the visibility graph, potential fields and path smoothing.
+//! the visibility graph, potential fields, kinodynamic RRT and path smoothing.
 
 pub mod algorithm;
 pub mod apf;
 pub mod broadphase;
 pub mod harmonic;
 pub mod kdtree;
+pub mod kinorrt;
 pub mod lazy_prm;
+pub mod multi;
 pub mod prm;
 pub mod rrt;
 pub mod rrt_connect;
@@ -20,6 +22,7 @@ pub mod world;
 pub use algorithm::Algorithm;
 pub use apf::{ApfParams, plan_apf};
 pub use harmonic::{HarmonicParams, plan_harmonic};
+pub use kinorrt::{KinoParams, Model, plan_kino_rrt};
 pub use lazy_prm::plan_lazy_prm;
 pub use prm::plan_prm;
 pub use rrt::plan_rrt;

@@ -1,7 +1,7 @@
 //! Path smoothing: random shortcutting (as OMPL's `shortcutPath`), greedy shortcutting, and
 //! natural cubic spline interpolation checked for collisions and curvature.
 
-use super::workspace2d::{CheckCounts, Checker, Workspace2d};
+use super::workspace2d::{CheckCounts, Checker, MotionCheck, Workspace2d};
 use crate::math::{Point2, length_polyline2};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
@@ -78,6 +78,13 @@ pub fn shortcut_random(ws: &Workspace2d, path: &[Point2], seed: u64, attempts: u
         }
         let ((i, p), (j, q)) = (point_at(&cur, &cum, a), point_at(&cur, &cum, b));
         if i == j || (q - p).norm() >= b - a - 1e-9 || !ck.motion_valid(&p, &q) {
+            continue;
+        }
+        // Under discrete motion checks a piece of a valid segment is checked at other states
+        // than the whole was, so the two cut pieces are checked too.
+        if matches!(ws.motion, MotionCheck::Discrete { .. })
+            && !(ck.motion_valid(&cur[i], &p) && ck.motion_valid(&q, &cur[j + 1]))
+        {
             continue;
         }
         let mut next = cur[..=i].to_vec();
