@@ -9,6 +9,7 @@ pub mod kdtree;
 pub mod kinorrt;
 pub mod lazy_prm;
 pub mod multi;
+pub mod multirotor;
 pub mod prm;
 pub mod rrt;
 pub mod rrt_connect;
@@ -17,6 +18,7 @@ pub mod sampling;
 pub mod smoothing;
 pub mod visgraph;
 pub mod workspace2d;
+pub mod workspace3d;
 pub mod world;
 
 pub use algorithm::Algorithm;
