@@ -178,7 +178,7 @@ int main(int argc, char **argv) {
     std::printf("  time to first solution: median %.4f ms, p10 %.4f ms, p90 %.4f ms\n", pct(first, .5), pct(first, .1), pct(first, .9));
     std::printf("  path length: median %.3f before smoothing, %.3f after\n", pct(len, .5), pct(slen, .5));
     std::printf("  shortcut smoothing: median %.4f ms, p10 %.4f ms, p90 %.4f ms\n", pct(sms, .5), pct(sms, .1), pct(sms, .9));
-    std::printf("  validity checks (states, to the first solution): median %.0f\n", pct(nchecks, .5));
+    std::printf("  validity checks (states%s): median %.0f\n", algo == "rrtstar" ? ", in the whole 1 s" : "", pct(nchecks, .5));
     if (algo == "rrtstar")
         std::printf("  length / straight line (%.3f): %.4f at 10 ms, %.4f at 100 ms, %.4f at 1 s (medians)\n", straight,
                     pct(at10, .5), pct(at100, .5), pct(at1000, .5));
