@@ -214,3 +214,73 @@ fn unreachable_goals_cannot_be_assigned() {
     let a = assign_goals(&g, &[0, 3], &[4, 1]).unwrap();
     assert_eq!(a.goal_of, vec![1, 0]);
 }
+
+use readylog_planner::continuous::multi::push_and_swap::{plan_push_and_swap, timed_paths};
+
+#[test]
+fn push_and_swap_solves_a_corridor_swap_that_prioritized_planning_cannot() {
+    // A corridor of seven cells with a one-cell pocket above the middle; the two robots at
+    // its ends must exchange places.
+    let g = Graph::from_grid(&["###.###", "......."]);
+    let (starts, goals) = ([7, 13], [13, 7]);
+    for order in [[0, 1], [1, 0]] {
+        let r = plan_prioritized(
+            &g,
+            &starts,
+            &goals,
+            Some(&order),
+            &PrioritizedParams::default(),
+        );
+        assert!(
+            r.is_err(),
+            "prioritized planning solved the swap in order {order:?}"
+        );
+    }
+    let moves = plan_push_and_swap(&g, &starts, &goals, 10_000).unwrap();
+    let paths = timed_paths(&starts, &moves);
+    assert_conflict_free(&g, &paths);
+    assert_eq!(first_conflict(&paths), None);
+    assert_eq!(
+        (*paths[0].last().unwrap(), *paths[1].last().unwrap()),
+        (13, 7)
+    );
+}
+
+#[test]
+fn push_and_swap_is_conflict_free_on_random_instances() {
+    let mut rng = ChaCha8Rng::seed_from_u64(23);
+    let mut solved = 0;
+    for _ in 0..40 {
+        let rows = random_grid(&mut rng, 10, 10, 0.15);
+        let refs: Vec<&str> = rows.iter().map(String::as_str).collect();
+        let g = Graph::from_grid(&refs);
+        let v = pick(&g, &mut rng, 20);
+        let (starts, goals) = v.split_at(10);
+        match plan_push_and_swap(&g, starts, goals, 200_000) {
+            Ok(moves) => {
+                solved += 1;
+                let paths = timed_paths(starts, &moves);
+                assert_conflict_free(&g, &paths);
+                for (i, p) in paths.iter().enumerate() {
+                    assert_eq!(*p.last().unwrap(), goals[i], "robot {i} did not arrive");
+                }
+            }
+            Err(e) => assert!(
+                matches!(e, PlanError::NoPath | PlanError::BudgetExhausted { .. }),
+                "{e}"
+            ),
+        }
+    }
+    assert!(solved >= 36, "push and swap solved only {solved} of 40");
+}
+
+#[test]
+fn push_and_swap_cannot_swap_on_a_line() {
+    let g = Graph::from_grid(&["......"]);
+    assert_eq!(
+        plan_push_and_swap(&g, &[0, 5], &[5, 0], 10_000),
+        Err(PlanError::NoPath)
+    );
+    let e = plan_push_and_swap(&g, &[0, 0], &[5, 4], 10_000).unwrap_err();
+    assert_eq!(e, PlanError::InCollision(readylog_planner::Endpoint::Start));
+}

@@ -1,8 +1,9 @@
 //! Multi-robot planning on graphs (robots move along edges or wait, one step per time unit):
-//! a graph type, conflict checking, prioritized planning and goal assignment.
+//! a graph type, conflict checking, prioritized planning, push and swap, goal assignment.
 
 pub mod assignment;
 pub mod prioritized;
+pub mod push_and_swap;
 
 use std::collections::VecDeque;
 
