@@ -340,8 +340,22 @@ impl<'a> Checker<'a> {
                 if !self.point_valid(b) {
                     return false;
                 }
+                // The interior states coarse to fine (odd multiples of halving strides), as
+                // OMPL's discrete validator bisects: the same states as a sweep, but a
+                // collision midway is found sooner.
                 let steps = ((b - a).norm() / resolution).ceil() as u64;
-                (1..steps).all(|i| self.point_valid(&(a + (b - a) * (i as f64 / steps as f64))))
+                let mut stride = steps.next_power_of_two() / 2;
+                while stride >= 1 {
+                    let mut i = stride;
+                    while i < steps {
+                        if !self.point_valid(&(a + (b - a) * (i as f64 / steps as f64))) {
+                            return false;
+                        }
+                        i += 2 * stride;
+                    }
+                    stride /= 2;
+                }
+                true
             }
         }
     }
@@ -452,6 +466,33 @@ mod tests {
                 f64::from(i / 200) * 1.03 - 1.0,
             );
             assert_eq!(ck.point_valid(&p), ws.point_valid(&p), "{p:?}");
+        }
+    }
+
+    #[test]
+    fn discrete_check_finds_a_midway_collision_first_and_agrees_with_a_sweep() {
+        let mut ws = Workspace2d::new(Point2::new(0.0, 0.0), Point2::new(100.0, 10.0), 0.0)
+            .with_circle(Point2::new(50.0, 5.0), 1.0);
+        ws.motion = MotionCheck::Discrete { resolution: 0.5 };
+        let ck = Checker::new(&ws);
+        assert!(!ck.motion_valid(&Point2::new(1.0, 5.0), &Point2::new(99.0, 5.0)));
+        // A sweep from the start would test 96 states before reaching the circle.
+        assert!(
+            ck.counts().points <= 10,
+            "coarse to fine finds it early: {:?}",
+            ck.counts()
+        );
+        let sweep = |a: Point2, b: Point2| {
+            let steps = ((b - a).norm() / 0.5).ceil() as u64;
+            (1..=steps).all(|i| ws.point_valid(&(a + (b - a) * (i as f64 / steps as f64))))
+        };
+        for i in 0..400 {
+            let a = Point2::new(f64::from(i % 20) * 5.0 + 0.3, f64::from(i % 7) * 1.4 + 0.2);
+            let b = Point2::new(
+                99.0 - f64::from(i % 13) * 7.0,
+                f64::from(i % 11) * 0.9 + 0.1,
+            );
+            assert_eq!(ck.motion_valid(&a, &b), sweep(a, b), "{a:?} {b:?}");
         }
     }
 
