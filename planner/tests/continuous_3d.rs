@@ -127,3 +127,21 @@ fn bad_3d_endpoints_are_typed_errors() {
         Err(PlanError::OutsideBounds(Endpoint::Goal))
     );
 }
+
+#[test]
+fn seeded_roadmaps_give_the_same_paths() {
+    let ws = city_block();
+    let (s, g) = (Point3::new(7.0, 3.0, 2.0), Point3::new(95.0, 95.0, 20.0));
+    let run = |seed| {
+        let mut map = Roadmap3d::build(
+            &ws,
+            &MultirotorParams {
+                seed,
+                ..MultirotorParams::default()
+            },
+        );
+        map.query(&ws, s, g).unwrap()
+    };
+    assert_eq!(run(4), run(4));
+    assert_ne!(run(4).raw, run(5).raw);
+}
