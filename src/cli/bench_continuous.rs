@@ -7,8 +7,8 @@
 use clap::Args;
 use readylog_planner::continuous::smoothing::shortcut;
 use readylog_planner::continuous::{
-    Algorithm, Checker, MotionCheck, SamplingParams, Solution, VisGraphParams, World2d, load_world,
-    plan_rrt_star_observed, plan_visgraph,
+    Algorithm, Checker, KinoParams, MotionCheck, SamplingParams, Solution, VisGraphParams, World2d,
+    load_world, plan_rrt_star_observed, plan_visgraph,
 };
 use readylog_planner::math::length_polyline2;
 use std::path::PathBuf;
@@ -20,7 +20,7 @@ use std::time::{Duration, Instant};
 pub struct BenchContinuousArgs {
     /// The world file (`.toml`).
     pub world: PathBuf,
-    /// The planner: prm, lazyprm, rrt, rrtconnect, rrtstar, visgraph.
+    /// The planner: prm, lazyprm, rrt, rrtconnect, rrtstar, visgraph, apf, harmonic, kinorrt.
     #[arg(long)]
     pub algo: String,
     /// Number of runs (seeds `seed` to `seed + runs - 1`).
@@ -91,7 +91,7 @@ pub fn run(args: &BenchContinuousArgs) -> ExitCode {
         };
         let Ok(sol) = result else { continue };
         f.successes += 1;
-        if !valid(&world, &sol) {
+        if !valid(&world, algo, &sol) {
             f.invalid += 1;
         }
         f.first_ms.push(first.as_secs_f64() * 1e3);
@@ -120,11 +120,20 @@ fn optimum(w: &World2d) -> f64 {
         .map_or(f64::NAN, |s| s.length())
 }
 
-fn valid(w: &World2d, sol: &Solution) -> bool {
+/// The path starts at the start, ends at the goal (within the kinodynamic planner's goal
+/// tolerance for `kinorrt`) and passes the world's own motion checks.
+fn valid(w: &World2d, algo: Algorithm, sol: &Solution) -> bool {
     let ck = Checker::new(&w.workspace);
-    sol.path.first() == Some(&w.start)
-        && sol.path.last() == Some(&w.goal)
-        && ck.path_valid(&sol.path)
+    let tolerance = if algo == Algorithm::KinoRrt {
+        KinoParams::default().goal_tolerance
+    } else {
+        0.0
+    };
+    let ends = sol
+        .path
+        .last()
+        .is_some_and(|p| (p - w.goal).norm() <= tolerance);
+    sol.path.first() == Some(&w.start) && ends && ck.path_valid(&sol.path)
 }
 
 fn run_anytime(
