@@ -19,10 +19,10 @@ pub enum Event {
     },
     /// A primitive action completed.
     Action {
-        /// When it started.
-        time: f64,
         /// When it ended.
-        end: f64,
+        time: f64,
+        /// When it started.
+        start: f64,
         /// `name(args)`.
         action: String,
         /// The outcome, for stochastic actions.
@@ -141,11 +141,11 @@ impl Event {
             Event::Start { proc, seed } => json!({"kind": "start", "proc": proc, "seed": seed}),
             Event::Action {
                 time,
-                end,
+                start,
                 action,
                 outcome,
             } => {
-                json!({"kind": "action", "t": time, "end": end, "action": action, "outcome": outcome})
+                json!({"kind": "action", "t": time, "start": start, "action": action, "outcome": outcome})
             }
             Event::Sensed {
                 time,
@@ -190,15 +190,15 @@ impl Event {
             Event::Start { proc, seed } => format!("{:>8}  start {proc} (seed {seed})", "0.0"),
             Event::Action {
                 time,
-                end,
+                start,
                 action,
                 outcome,
             } => {
                 let o = outcome
                     .as_ref()
                     .map_or(String::new(), |o| format!(" -> {o}"));
-                let d = if end > time {
-                    format!(" (until {})", real(*end))
+                let d = if time > start {
+                    format!(" (from {})", real(*start))
                 } else {
                     String::new()
                 };

@@ -166,7 +166,10 @@ impl<'p> Runner<'p> {
                     .collect();
                 let mut joined = String::new();
                 for part in text {
-                    if !joined.is_empty() && !joined.ends_with(char::is_whitespace) {
+                    if !joined.is_empty()
+                        && !joined.ends_with(char::is_whitespace)
+                        && !part.starts_with(char::is_whitespace)
+                    {
                         joined.push(' ');
                     }
                     joined.push_str(&part);
@@ -242,7 +245,10 @@ impl<'p> Runner<'p> {
     /// flight (its first transition is no longer this action).
     fn preempted(&mut self, before: NodeId, call: &ActionCall) -> Result<bool, RunError> {
         let mut trs = Vec::new();
+        let notes = self.sem.notes.len();
         self.sem.trans(before, &self.state, &mut trs)?;
+        // A look at what could run instead is not a plan to report.
+        self.sem.notes.truncate(notes);
         Ok(match trs.first() {
             Some(t) => {
                 !matches!(&t.step, Step::Action(a, args) if *a == call.action && *args == call.args)
@@ -272,8 +278,8 @@ impl<'p> Runner<'p> {
         let name = call_text(&action.name, args, prog);
         let outcome = idx.map(|i| action.outcomes[i].name.clone());
         sink(&Event::Action {
-            time: started,
-            end: now,
+            time: now,
+            start: started,
             action: name,
             outcome,
         });
@@ -383,7 +389,11 @@ impl<'p> Runner<'p> {
             }
         }
         if !target.is_finite() {
-            return Ok(false);
+            if trs.is_empty() {
+                return Ok(false);
+            }
+            // A `wait_for` that holds only after the time limit: the run ends at the limit.
+            target = self.opts.until + 1e-9;
         }
         let from = self.state.time;
         let target = target.min(self.opts.until + 1e-9);
@@ -440,7 +450,8 @@ impl<'p> Runner<'p> {
     /// The error for a program with no legal step: where it is and why.
     fn stuck(&mut self, trs: &[Tr]) -> RunError {
         let prog = self.prog();
-        let (loc, why) = self.frontier(self.node);
+        let mut callees = Vec::new();
+        let (loc, why) = self.frontier(self.node, &mut callees, 0);
         let mut e = RunError::new(format!(
             "no legal execution: the program is stuck{}",
             why.map_or(String::new(), |w| format!(": {w}"))
@@ -448,7 +459,10 @@ impl<'p> Runner<'p> {
         if let Some(loc) = loc {
             e = e.at(loc);
         }
-        e.backtrace = self.owners(self.node);
+        callees.reverse();
+        callees.extend(self.owners(self.node));
+        callees.dedup();
+        e.backtrace = callees;
         if !trs.is_empty() {
             e = e.with_hint(
                 "a `wait_for` condition never becomes true within the time limit (`--until`)",
@@ -463,16 +477,32 @@ impl<'p> Runner<'p> {
     }
 
     /// The first statement of a remainder and, when it is an action or test, why it cannot go.
-    fn frontier(&mut self, n: NodeId) -> (Option<Loc>, Option<String>) {
+    fn frontier(
+        &mut self,
+        n: NodeId,
+        callees: &mut Vec<String>,
+        depth: u32,
+    ) -> (Option<Loc>, Option<String>) {
+        if depth > 64 {
+            return (None, None);
+        }
         let prog = self.prog();
         match self.sem.nodes.get(n) {
             Node::List { list, pos, env } => {
                 let sid = prog.lists[list as usize][pos as usize];
                 let head = self.sem.nodes.intern(Node::Stmt { stmt: sid, env });
-                self.frontier(head)
+                self.frontier(head, callees, depth + 1)
             }
             Node::Stmt { stmt, env } => {
                 let (s, loc) = &prog.stmts[stmt as usize];
+                if let Stmt::Call(p, args) = s {
+                    let frame = &mut self.sem.frame(env);
+                    if let Ok(args) = crate::eval::Ctx::new(prog, &self.state).args(args, frame) {
+                        callees.push(prog.procs[*p as usize].name.clone());
+                        let body = self.sem.call_node(*p, args);
+                        return self.frontier(body, callees, depth + 1);
+                    }
+                }
                 let why = match s {
                     Stmt::Action(a, args) => {
                         let frame = &mut self.sem.frame(env);
@@ -496,13 +526,13 @@ impl<'p> Runner<'p> {
             Node::Seq(a, _)
             | Node::Conc(a, _)
             | Node::PConc(a, _)
-            | Node::WithCtrl { body: a, .. } => self.frontier(a),
+            | Node::WithCtrl { body: a, .. } => self.frontier(a, callees, depth + 1),
             Node::Planned { stmt, .. } => (Some(prog.stmts[stmt as usize].1), None),
             Node::Nil => (None, None),
         }
     }
 
-    /// The procedures a remainder is inside, outermost last.
+    /// The procedures a remainder is inside, innermost first.
     fn owners(&self, n: NodeId) -> Vec<String> {
         let prog = self.prog();
         let owner = |l: ListId| {
@@ -512,28 +542,16 @@ impl<'p> Runner<'p> {
                 .flatten()
                 .map(|p| prog.procs[p as usize].name.clone())
         };
-        let mut out = Vec::new();
-        let mut cur = n;
-        loop {
-            match self.sem.nodes.get(cur) {
-                Node::Seq(a, b) => {
-                    let mut inner = self.owners(a);
-                    out.append(&mut inner);
-                    if let Node::List { list, .. } = self.sem.nodes.get(b) {
-                        out.extend(owner(list));
-                    }
-                    cur = 0;
-                }
-                Node::List { list, .. } => {
-                    out.extend(owner(list));
-                    cur = 0;
-                }
-                _ => {}
+        let mut out = match self.sem.nodes.get(n) {
+            Node::Seq(a, b) => {
+                let mut inner = self.owners(a);
+                inner.extend(self.owners(b).into_iter().take(1));
+                inner
             }
-            if cur == 0 {
-                break;
-            }
-        }
+            Node::List { list, .. } => owner(list).into_iter().collect(),
+            Node::Conc(a, _) | Node::PConc(a, _) | Node::WithCtrl { body: a, .. } => self.owners(a),
+            Node::Stmt { .. } | Node::Planned { .. } | Node::Nil => Vec::new(),
+        };
         out.dedup();
         out
     }

@@ -500,9 +500,10 @@ fn conc(ns: &mut Nodes, a: NodeId, b: NodeId) -> NodeId {
 }
 
 fn pconc(ns: &mut Nodes, a: NodeId, b: NodeId) -> NodeId {
+    // Only both-nil collapses: a `whenever` left alone must stay a `pconc` branch (final),
+    // not become a bare `whenever` (never final).
     match (ns.get(a), ns.get(b)) {
-        (Node::Nil, _) => b,
-        (_, Node::Nil) => a,
+        (Node::Nil, Node::Nil) => a,
         _ => ns.intern(Node::PConc(a, b)),
     }
 }

@@ -138,7 +138,8 @@ pub fn run(args: &RunArgs) -> ExitCode {
     }
     match result {
         Ok(s) => {
-            println!(
+            let _ = writeln!(
+                std::io::stdout(),
                 "summary: {} after {} actions, {} steps, at t = {}",
                 s.ended,
                 s.actions,
