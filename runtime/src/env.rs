@@ -56,6 +56,8 @@ pub trait Environment {
     fn advance(&mut self, prog: &Program, until: Option<f64>) -> Result<Vec<Report>, RunError>;
     /// Stops the action in flight without its effects.
     fn halt(&mut self) -> Result<(), RunError>;
-    /// When the next exogenous event is due, if the environment knows.
+    /// When the next exogenous event is due: `Some(t)` when known, `Some(f64::INFINITY)`
+    /// when events may come at any time (an open world: a robot, a simulator), `None` when
+    /// no event will ever come (then a blocked program is stuck).
     fn next_event(&self) -> Option<f64>;
 }

@@ -12,6 +12,7 @@ pub mod env;
 pub mod error;
 pub mod eval;
 pub mod event;
+pub mod external;
 mod final_;
 pub mod ir;
 pub mod node;

@@ -374,6 +374,7 @@ impl<'p> Runner<'p> {
         sink: &mut dyn FnMut(&Event),
     ) -> Result<bool, RunError> {
         let prog = self.prog();
+        let open_world = env.next_event() == Some(f64::INFINITY);
         let mut target = env.next_event().unwrap_or(f64::INFINITY);
         for t in trs {
             if let Step::Wait(stmt, env_id) = &t.step {
@@ -389,7 +390,7 @@ impl<'p> Runner<'p> {
             }
         }
         if !target.is_finite() {
-            if trs.is_empty() {
+            if trs.is_empty() && !open_world {
                 return Ok(false);
             }
             // A `wait_for` that holds only after the time limit: the run ends at the limit.

@@ -5,9 +5,12 @@ use readylog_lang::ast::{ExprKind, UnOp};
 use readylog_lang::check::{Env, Ty, check, load, read_from_disk};
 use readylog_lang::{SourceMap, parse_expr};
 use readylog_runtime::event::Event;
+use readylog_runtime::external::External;
 use readylog_runtime::ir::{Named, Program};
 use readylog_runtime::symbolic::{Scheduled, Symbolic};
-use readylog_runtime::{ActionCall, RunError, RunOptions, Runner, Value, act, compile};
+use readylog_runtime::{
+    ActionCall, Environment, RunError, RunOptions, Runner, Value, act, compile,
+};
 use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
@@ -42,6 +45,11 @@ pub struct RunArgs {
     /// Write the trace as JSON lines (schema in docs/trace.md) to this file.
     #[arg(long, value_name = "FILE")]
     pub trace: Option<PathBuf>,
+    /// Run against an external environment: a command that speaks the JSON-lines protocol
+    /// of docs/protocol.md on its stdin/stdout (a robot, a simulator), instead of the
+    /// symbolic environment.
+    #[arg(long, value_name = "CMD")]
+    pub env: Option<String>,
     /// Print only the summary.
     #[arg(long)]
     pub quiet: bool,
@@ -107,7 +115,13 @@ pub fn run(args: &RunArgs) -> ExitCode {
         max_steps: args.max_steps,
         seed: args.seed,
     };
-    let mut world = Symbolic::new(state.clone(), args.seed, schedule);
+    let mut world: Box<dyn Environment> = match &args.env {
+        None => Box::new(Symbolic::new(state.clone(), args.seed, schedule)),
+        Some(cmd) => match External::start(cmd, &prog) {
+            Ok(e) => Box::new(e),
+            Err(e) => return report_failure(&e, &sources, &[]),
+        },
+    };
     let mut runner = Runner::new(&prog, &sources, proc, state, opts);
     let mut lines: Vec<String> = Vec::new();
     let quiet = args.quiet;
@@ -125,7 +139,7 @@ pub fn run(args: &RunArgs) -> ExitCode {
             proc: args.proc.clone(),
             seed: args.seed,
         });
-        runner.run(&mut world, &mut sink)
+        runner.run(world.as_mut(), &mut sink)
     };
     drop(out);
     if let Some(path) = &args.trace {
