@@ -195,3 +195,25 @@ fn kinorrt_ends_within_its_tolerance_of_the_goal() {
         "ends at ({x}, {y})"
     );
 }
+
+#[test]
+fn plan_a_3d_city_world_with_the_multirotor_roadmap() {
+    let w = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("planner/data/worlds/city.toml")
+        .display()
+        .to_string();
+    let out = readylog(&["plan", &w, "--algo", "multirotor", "--seed", "3", "--json"]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let path = v["path"].as_array().unwrap();
+    assert_eq!(path[0], serde_json::json!([2.0, 2.0, 2.0]));
+    assert_eq!(path[path.len() - 1], serde_json::json!([97.0, 97.0, 30.0]));
+    assert!(v["length"].as_f64().unwrap() <= v["raw_length"].as_f64().unwrap() + 1e-9);
+    let out = readylog(&["plan", &w, "--algo", "rrt"]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("--algo multirotor"));
+}

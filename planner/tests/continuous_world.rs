@@ -1,8 +1,14 @@
 //! The saved benchmark world matches its seeded generator (a golden file), and world files
-//! round-trip. Set READYLOG_REGENERATE=1 to rewrite `data/worlds/bench50.toml`.
+//! round-trip. Set READYLOG_REGENERATE=1 to rewrite `data/worlds/bench50.toml` and
+//! `data/worlds/city.toml`.
 
+use readylog_planner::continuous::workspace3d::city_block;
 use readylog_planner::continuous::world::{random_circles_world, world_to_toml};
+use readylog_planner::continuous::world3d::{
+    World3d, load_world3d, world_dimension, world3d_to_toml,
+};
 use readylog_planner::continuous::{MotionCheck, load_world, parse_world};
+use readylog_planner::math::Point3;
 use std::path::Path;
 
 /// The seed of the benchmark world in `data/worlds/bench50.toml`.
@@ -48,6 +54,28 @@ fn bench50_is_the_seeded_generator_output() {
 }
 
 #[test]
+fn city_toml_is_the_fixed_city_block() {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("data/worlds/city.toml");
+    let w = World3d {
+        workspace: city_block(),
+        start: Point3::new(2.0, 2.0, 2.0),
+        goal: Point3::new(97.0, 97.0, 30.0),
+    };
+    let header = "The fixed city block of readylog_planner::continuous::workspace3d::city_block(), a query\n\
+                  from a street corner to a roof-top height; plan with --algo multirotor.\n\
+                  Regenerate with READYLOG_REGENERATE=1 cargo test -p readylog-planner --test continuous_world";
+    let want = world3d_to_toml(&w, header);
+    if std::env::var_os("READYLOG_REGENERATE").is_some() {
+        std::fs::write(&path, &want).unwrap();
+    }
+    assert_eq!(
+        std::fs::read_to_string(&path).unwrap(),
+        want,
+        "city.toml differs from city_block()"
+    );
+}
+
+#[test]
 fn generator_is_seeded() {
     let a = random_circles_world(3, 50).workspace.circles;
     let b = random_circles_world(3, 50).workspace.circles;
@@ -63,8 +91,13 @@ fn every_world_in_the_data_folder_loads() {
     for e in std::fs::read_dir(dir).unwrap() {
         let p = e.unwrap().path();
         if p.extension().is_some_and(|x| x == "toml") {
-            let w = load_world(&p).unwrap_or_else(|e| panic!("{e}"));
-            w.workspace.check_endpoints(&w.start, &w.goal).unwrap();
+            if world_dimension(&std::fs::read_to_string(&p).unwrap()) == 3 {
+                let w = load_world3d(&p).unwrap_or_else(|e| panic!("{e}"));
+                w.workspace.check_endpoints(&w.start, &w.goal).unwrap();
+            } else {
+                let w = load_world(&p).unwrap_or_else(|e| panic!("{e}"));
+                w.workspace.check_endpoints(&w.start, &w.goal).unwrap();
+            }
             n += 1;
         }
     }

@@ -3,9 +3,11 @@
 
 use super::plan::PlanArgs;
 use readylog_planner::PlanError;
+use readylog_planner::continuous::multirotor::{MultirotorParams, Roadmap3d};
 use readylog_planner::continuous::smoothing::{shortcut, spline_path};
+use readylog_planner::continuous::world3d::{load_world3d, world_dimension};
 use readylog_planner::continuous::{Algorithm, Solution, World2d, load_world};
-use readylog_planner::math::{Point2, length_polyline2};
+use readylog_planner::math::{Point2, Point3, length_polyline2, length_polyline3};
 use std::fmt::Write as _;
 use std::io::Write as _;
 use std::process::ExitCode;
@@ -21,6 +23,9 @@ pub fn run(args: &PlanArgs) -> ExitCode {
         return super::bad_input(
             "a world file has its own start and goal; --from and --to are for grid maps",
         );
+    }
+    if std::fs::read_to_string(&args.map).is_ok_and(|t| world_dimension(&t) == 3) {
+        return run_3d(args);
     }
     let world = match load_world(&args.map) {
         Ok(w) => w,
@@ -57,6 +62,77 @@ pub fn run(args: &PlanArgs) -> ExitCode {
         println!("{}", to_json(algo, &sol, smoothed.as_ref()));
     } else {
         print_text(algo, &sol, smoothed.as_ref());
+    }
+    ExitCode::SUCCESS
+}
+
+/// Plans in a 3D world with the lazy multirotor roadmap (`--algo multirotor`); `--budget`
+/// is the number of roadmap vertices (default 3 000).
+fn run_3d(args: &PlanArgs) -> ExitCode {
+    let world = match load_world3d(&args.map) {
+        Ok(w) => w,
+        Err(e) => return super::bad_input(e),
+    };
+    if args.algo != "multirotor" {
+        return super::bad_input(format!(
+            "3D worlds are planned with --algo multirotor, not `{}`",
+            args.algo
+        ));
+    }
+    if args.svg.is_some() {
+        return super::bad_input("--svg draws 2D worlds only");
+    }
+    let defaults = MultirotorParams::default();
+    let samples = args.budget.map_or(defaults.samples, |b| {
+        usize::try_from(b).unwrap_or(usize::MAX)
+    });
+    let params = MultirotorParams {
+        seed: args.seed,
+        samples,
+        ..defaults
+    };
+    let ws = &world.workspace;
+    let mut map = Roadmap3d::build(ws, &params);
+    let path = match map.query(ws, world.start, world.goal) {
+        Ok(p) => p,
+        Err(e) if e.is_bad_input() => {
+            return super::bad_input(format!("{}: {e}", args.map.display()));
+        }
+        Err(e) => return super::failed(format!("multirotor: {e}")),
+    };
+    let pts = |p: &[Point3]| {
+        serde_json::Value::Array(
+            p.iter()
+                .map(|q| serde_json::json!([q.x, q.y, q.z]))
+                .collect(),
+        )
+    };
+    if args.json {
+        let v = serde_json::json!({
+            "algo": "multirotor",
+            "length": path.length(),
+            "raw_length": length_polyline3(&path.raw),
+            "path": pts(&path.shortened),
+            "raw_path": pts(&path.raw),
+            "searches": path.searches,
+            "vertices": map.len(),
+            "checks": ws.checks(),
+        });
+        println!("{v}");
+        return ExitCode::SUCCESS;
+    }
+    let mut out = std::io::stdout().lock();
+    let _ = writeln!(
+        out,
+        "multirotor: path of {} waypoints, length {:.4} (roadmap path {:.4}), {} searches, {} checks",
+        path.shortened.len(),
+        path.length(),
+        length_polyline3(&path.raw),
+        path.searches,
+        ws.checks()
+    );
+    for q in &path.shortened {
+        let _ = writeln!(out, "{:.4},{:.4},{:.4}", q.x, q.y, q.z);
     }
     ExitCode::SUCCESS
 }

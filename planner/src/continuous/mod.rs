@@ -20,6 +20,7 @@ pub mod visgraph;
 pub mod workspace2d;
 pub mod workspace3d;
 pub mod world;
+pub mod world3d;
 
 pub use algorithm::Algorithm;
 pub use apf::{ApfParams, plan_apf};

@@ -88,13 +88,14 @@ struct RawPolygon {
     points: Spanned<Vec<Spanned<Vec<f64>>>>,
 }
 
-struct Ctx<'a> {
-    file: &'a str,
-    text: &'a str,
+/// Where a file's text is, to turn byte spans into lines and columns.
+pub(super) struct Ctx<'a> {
+    pub(super) file: &'a str,
+    pub(super) text: &'a str,
 }
 
 impl Ctx<'_> {
-    fn err(&self, span: Range<usize>, message: impl Into<String>) -> WorldError {
+    pub(super) fn err(&self, span: Range<usize>, message: impl Into<String>) -> WorldError {
         let at = span.start.min(self.text.len());
         let before = &self.text[..at];
         let line = before.matches('\n').count() + 1;
@@ -121,7 +122,12 @@ impl Ctx<'_> {
         }
     }
 
-    fn positive(&self, v: &Spanned<f64>, what: &str, allow_zero: bool) -> Result<f64, WorldError> {
+    pub(super) fn positive(
+        &self,
+        v: &Spanned<f64>,
+        what: &str,
+        allow_zero: bool,
+    ) -> Result<f64, WorldError> {
         let x = *v.get_ref();
         let ok = x.is_finite() && (x > 0.0 || (allow_zero && x == 0.0));
         if ok {
