@@ -1,6 +1,7 @@
 //! Shared by the continuous-planning tests: worlds, a planner table and an independent
 //! fine-resolution collision sweep that does not use the planner crate's checks.
 
+// Each test binary uses only some of these helpers; the rest would warn as dead code.
 #![allow(dead_code)]
 
 use readylog_planner::PlanError;
