@@ -175,7 +175,8 @@ fn parse_rows<'a>(
     file: &str,
     mut last: usize,
 ) -> Result<Grid, MapError> {
-    let mut cells = Vec::with_capacity((width * height) as usize);
+    // Grown row by row: a header may promise more rows than the file has.
+    let mut cells = Vec::new();
     for row in 0..height {
         let Some((n, line)) = lines.next() else {
             return Err(err(
@@ -337,6 +338,14 @@ mod tests {
         assert!(e.message.contains("no `width`"), "{e}");
         let e = parse_map("type octile\nheight 1\nwidth 1\nmap\n.\n@\n", "e").unwrap_err();
         assert_eq!(e.line, 6);
+    }
+
+    #[test]
+    fn a_huge_header_with_a_short_body_is_an_error_not_an_allocation() {
+        let e = parse_map("type octile\nheight 32768\nwidth 32768\nmap\n@\n", "h").unwrap_err();
+        assert_eq!(e.line, 5);
+        let e = parse_map("type octile\nheight 40000\nwidth 2\nmap\n", "h").unwrap_err();
+        assert!(e.message.contains("1 to 32768"), "{e}");
     }
 
     #[test]
