@@ -78,6 +78,21 @@ pub enum Event {
         /// Nodes expanded.
         nodes: u64,
     },
+    /// `solve` computed a policy.
+    Solve {
+        /// When.
+        time: f64,
+        /// The line of the `solve`.
+        line: usize,
+        /// Its expected value.
+        value: f64,
+        /// Its success probability.
+        success: f64,
+        /// Policy nodes.
+        size: usize,
+        /// Configurations expanded.
+        nodes: u64,
+    },
     /// A plan broke and is searched again.
     Replan {
         /// When.
@@ -166,6 +181,17 @@ impl Event {
             } => {
                 json!({"kind": "plan", "t": time, "line": line, "steps": steps, "nodes": nodes})
             }
+            Event::Solve {
+                time,
+                line,
+                value,
+                success,
+                size,
+                nodes,
+            } => json!({
+                "kind": "solve", "t": time, "line": line, "value": value, "success": success,
+                "size": size, "nodes": nodes
+            }),
             Event::Replan { time, line, reason } => {
                 json!({"kind": "replan", "t": time, "line": line, "reason": reason})
             }
@@ -230,8 +256,19 @@ impl Event {
                     t(time)
                 )
             }
+            Event::Solve {
+                time,
+                line,
+                value,
+                success,
+                size,
+                nodes,
+            } => format!(
+                "{}  solve (line {line}): value {value:.4}, success {success:.4}, policy of {size} nodes, {nodes} expanded",
+                t(time)
+            ),
             Event::Replan { time, line, reason } => {
-                format!("{}  replan search (line {line}): {reason}", t(time))
+                format!("{}  replan (line {line}): {reason}", t(time))
             }
             Event::Halted { time, action } => format!("{}  halted {action}", t(time)),
             Event::End {

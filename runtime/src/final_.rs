@@ -27,6 +27,7 @@ impl Semantics<'_> {
             Node::PConc(a, b) => Ok((self.is_interrupt(a) || self.is_final(a, s)?)
                 && (self.is_interrupt(b) || self.is_final(b, s)?)),
             Node::WithCtrl { body, .. } => self.is_final(body, s),
+            Node::Policy(pos) => self.policy_final(pos, s),
             Node::Planned { plan, pos, .. } => {
                 let p = &self.plans[plan as usize];
                 Ok(pos as usize >= p.steps.len())
@@ -60,7 +61,7 @@ impl Semantics<'_> {
             | Stmt::Prob(..)
             | Stmt::Report(_)
             | Stmt::Fail => Ok(false),
-            Stmt::Whenever(..) | Stmt::Solve(..) => Ok(false),
+            Stmt::Whenever(..) => Ok(false),
             Stmt::Let(..) => Ok(true),
             Stmt::Call(p, args) => {
                 let args = crate::eval::Ctx::new(prog, s)
@@ -90,7 +91,7 @@ impl Semantics<'_> {
                 let n = self.list(*body, 0, env);
                 self.is_final(n, s)
             }
-            Stmt::Loop(body) | Stmt::Search(_, body) => {
+            Stmt::Loop(body) | Stmt::Search(_, body) | Stmt::Solve(_, body) => {
                 let n = self.list(*body, 0, env);
                 self.is_final(n, s)
             }

@@ -8,6 +8,7 @@
 
 pub mod act;
 pub mod compile;
+pub mod dt;
 pub mod env;
 pub mod error;
 pub mod eval;
@@ -18,6 +19,7 @@ pub mod ir;
 pub mod node;
 pub mod online;
 pub mod plan;
+pub mod solve_exec;
 pub mod state;
 pub mod symbolic;
 pub mod trans;

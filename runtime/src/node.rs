@@ -2,7 +2,7 @@
 
 use crate::ir::{ListId, StmtId};
 use crate::value::Value;
-use std::collections::HashMap;
+use rustc_hash::FxHashMap as HashMap;
 use std::sync::Arc;
 
 /// A hash-consed program remainder.
@@ -46,6 +46,8 @@ pub enum Node {
         /// What remains of the body.
         body: NodeId,
     },
+    /// A `solve` whose policy is being executed.
+    Policy(PolicyPos),
     /// A `search` whose plan is being executed: plan `plan`, step `pos` next.
     Planned {
         /// The search statement (for its budget and place).
@@ -57,6 +59,23 @@ pub enum Node {
         /// The next step of the plan.
         pos: u32,
     },
+}
+
+/// Executing the policy of a `solve` (see `dt`): the statement, its frame, the policy node
+/// and the horizon left; `after` is set once the node's action has been done and the branch
+/// matching the observed state is still to be chosen.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub struct PolicyPos {
+    /// The `solve` statement.
+    pub stmt: StmtId,
+    /// Its frame.
+    pub env: EnvId,
+    /// The policy node.
+    pub pol: u32,
+    /// Agent actions left.
+    pub h: u32,
+    /// The node's action has been done.
+    pub after: bool,
 }
 
 /// The tables of nodes and frames.

@@ -430,6 +430,20 @@ impl<'p> Runner<'p> {
                     steps,
                     nodes,
                 },
+                Note::Solved {
+                    loc,
+                    value,
+                    success,
+                    size,
+                    nodes,
+                } => Event::Solve {
+                    time,
+                    line: line_of(loc, self.sources),
+                    value,
+                    success,
+                    size,
+                    nodes,
+                },
                 Note::Replan { loc, reason } => Event::Replan {
                     time,
                     line: line_of(loc, self.sources),
@@ -528,7 +542,9 @@ impl<'p> Runner<'p> {
             | Node::Conc(a, _)
             | Node::PConc(a, _)
             | Node::WithCtrl { body: a, .. } => self.frontier(a, callees, depth + 1),
-            Node::Planned { stmt, .. } => (Some(prog.stmts[stmt as usize].1), None),
+            Node::Planned { stmt, .. } | Node::Policy(crate::node::PolicyPos { stmt, .. }) => {
+                (Some(prog.stmts[stmt as usize].1), None)
+            }
             Node::Nil => (None, None),
         }
     }
@@ -551,7 +567,7 @@ impl<'p> Runner<'p> {
             }
             Node::List { list, .. } => owner(list).into_iter().collect(),
             Node::Conc(a, _) | Node::PConc(a, _) | Node::WithCtrl { body: a, .. } => self.owners(a),
-            Node::Stmt { .. } | Node::Planned { .. } | Node::Nil => Vec::new(),
+            Node::Stmt { .. } | Node::Planned { .. } | Node::Policy(_) | Node::Nil => Vec::new(),
         };
         out.dedup();
         out

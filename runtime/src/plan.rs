@@ -6,7 +6,7 @@ use crate::ir::*;
 use crate::node::{EnvId, Node, NodeId};
 use crate::state::State;
 use crate::trans::{Note, Semantics, Step, Tr};
-use std::collections::HashSet;
+use rustc_hash::FxHashSet as HashSet;
 
 /// The default node budget of `search`.
 pub const DEFAULT_SEARCH_BUDGET: u64 = 1_000_000;
@@ -94,7 +94,7 @@ impl Semantics<'_> {
     }
 
     fn dfs(&mut self, start: NodeId, s: &State, budget: u64) -> Result<Option<Plan>, RunError> {
-        let mut visited: HashSet<(NodeId, State)> = HashSet::new();
+        let mut visited: HashSet<(NodeId, State)> = HashSet::default();
         let mut path: Vec<PlanStep> = Vec::new();
         let mut stack: Vec<(Vec<PlanStep>, usize)> = Vec::new();
         let mut nodes = 0u64;

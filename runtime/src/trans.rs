@@ -54,6 +54,19 @@ pub enum Note {
         /// Nodes expanded.
         nodes: u64,
     },
+    /// `solve` computed a policy.
+    Solved {
+        /// Where the `solve` is.
+        loc: Loc,
+        /// The expected value.
+        value: f64,
+        /// The success probability.
+        success: f64,
+        /// Policy nodes.
+        size: usize,
+        /// Configurations expanded.
+        nodes: u64,
+    },
     /// A plan no longer fits the world; searching again.
     Replan {
         /// Where the search is.
@@ -77,6 +90,10 @@ pub struct Semantics<'p> {
     pub notes: Vec<Note>,
     /// The time limit for `wait_for` look-ahead.
     pub time_limit: f64,
+    /// Policies found by `solve`.
+    pub policies: crate::dt::Policies,
+    /// Whether `solve` memoises (on by default).
+    pub memo: bool,
     depth: u32,
 }
 
@@ -93,6 +110,8 @@ impl<'p> Semantics<'p> {
             searching: false,
             notes: Vec::new(),
             time_limit: 3600.0,
+            policies: crate::dt::Policies::default(),
+            memo: true,
             depth: 0,
         }
     }
@@ -205,6 +224,7 @@ impl<'p> Semantics<'p> {
                 plan,
                 pos,
             } => self.trans_planned(stmt, env, plan, pos, s, out),
+            Node::Policy(pos) => self.trans_policy(pos, s, out),
         }
     }
 
@@ -367,12 +387,7 @@ impl<'p> Semantics<'p> {
             Stmt::Search(budget, body) => {
                 self.trans_search(sid, budget.as_ref(), *body, env, s, out)
             }
-            Stmt::Solve(..) => Err(at(RunError::new(
-                "`solve` is not supported by this interpreter yet",
-            )
-            .with_hint(
-                "decision-theoretic planning arrives with the `solve` work; use `search` meanwhile",
-            ))),
+            Stmt::Solve(_, body) => self.trans_solve(sid, *body, env, s, out),
             Stmt::Report(es) => {
                 let vals = Ctx::new(prog, s)
                     .args(es, &mut self.frame(env))

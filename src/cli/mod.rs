@@ -9,6 +9,7 @@ mod plan;
 mod plan_continuous;
 mod plan_grid;
 mod run;
+mod solve;
 
 use clap::{Parser, Subcommand};
 use std::process::ExitCode;
@@ -55,6 +56,9 @@ enum Command {
     /// Prints the trace (time, action, outcome, exogenous events, reports, search and
     /// replanning) and a summary. Exits 1 when the program has no legal execution.
     Run(run::RunArgs),
+    /// Plan a procedure offline as the body of a `solve`: print the value, the success
+    /// probability, the policy as a tree, and the planner's statistics.
+    Solve(solve::SolveArgs),
     /// Plan a path on a grid map (.map) or in a continuous world (.toml).
     Plan(plan::PlanArgs),
     /// Benchmarks that check every answer while they time it.
@@ -78,6 +82,7 @@ pub fn main() -> ExitCode {
     match &cli.command {
         Command::Check(a) => check::run(a),
         Command::Run(a) => run::run(a),
+        Command::Solve(a) => solve::run(a),
         Command::Fmt(a) => fmt::run(a),
         Command::Plan(a) => plan::run(a),
         Command::Bench(a) => bench::run(a),

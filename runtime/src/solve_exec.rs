@@ -1,0 +1,239 @@
+//! Executing a `solve` online: plan, follow the policy, branch on what was observed, and
+//! plan again from the current state when the world deviates.
+
+use crate::dt::{PolicyNode, SolveConfig, Solver, policy_size};
+use crate::error::RunError;
+use crate::eval::Ctx;
+use crate::ir::*;
+use crate::node::{EnvId, Node, NodeId, PolicyPos};
+use crate::state::State;
+use crate::trans::{Note, Semantics, Step, Tr};
+
+/// The default node budget of `solve`.
+pub const DEFAULT_SOLVE_BUDGET: u64 = 50_000_000;
+
+impl Semantics<'_> {
+    /// The configuration of a `solve` statement in a state.
+    pub fn solve_config(
+        &self,
+        sid: StmtId,
+        env: EnvId,
+        s: &State,
+    ) -> Result<SolveConfig, RunError> {
+        let Stmt::Solve(opts, _) = &self.prog.stmts[sid as usize].0 else {
+            return Err(RunError::new("not a solve statement"));
+        };
+        let ctx = Ctx::new(self.prog, s);
+        let num = |e: &Option<Ex>| -> Result<Option<f64>, RunError> {
+            e.as_ref()
+                .map(|e| {
+                    ctx.eval(e, &mut self.frame(env))
+                        .map(|v| v.as_f64().unwrap_or(f64::NAN))
+                })
+                .transpose()
+        };
+        let horizon = num(&opts.horizon)?.unwrap_or(1.0);
+        if horizon.is_nan() || horizon < 1.0 {
+            return Err(RunError::new(format!(
+                "the horizon of `solve` is {horizon}, not a positive integer"
+            )));
+        }
+        let (reward, leaves) = match (&opts.reward, &self.prog.reward) {
+            (Some(r), _) => (Some(r.clone()), false),
+            (None, Some((leaves, r))) => (Some(r.clone()), *leaves),
+            (None, None) => (None, false),
+        };
+        Ok(SolveConfig {
+            horizon: horizon as u32,
+            reward,
+            leaves,
+            discount: num(&opts.discount)?.unwrap_or(1.0),
+            budget: num(&opts.budget)?.map_or(DEFAULT_SOLVE_BUDGET, |b| b as u64),
+            memo: self.memo,
+        })
+    }
+
+    /// Plans `body` from `s` with `cfg`; records the plan in the notes.
+    pub fn plan_policy(
+        &mut self,
+        sid: StmtId,
+        body: NodeId,
+        s: &State,
+        cfg: SolveConfig,
+    ) -> Result<u32, RunError> {
+        let loc = self.prog.stmts[sid as usize].1;
+        let mut policies = std::mem::take(&mut self.policies);
+        let sol = Solver::new(self, &mut policies, cfg).solve(body, s);
+        self.policies = policies;
+        let sol = sol.map_err(|e| e.at(loc))?;
+        let size = policy_size(&self.policies, sol.policy);
+        self.notes.push(Note::Solved {
+            loc,
+            value: sol.value,
+            success: sol.success,
+            size,
+            nodes: sol.stats.nodes,
+        });
+        Ok(sol.policy)
+    }
+
+    pub(crate) fn trans_solve(
+        &mut self,
+        sid: StmtId,
+        body: ListId,
+        env: EnvId,
+        s: &State,
+        out: &mut Vec<Tr>,
+    ) -> Result<(), RunError> {
+        let node = self.list(body, 0, env);
+        if self.searching {
+            return self.trans(node, s, out);
+        }
+        let cfg = self
+            .solve_config(sid, env, s)
+            .map_err(|e| e.at(self.prog.stmts[sid as usize].1))?;
+        let h = cfg.horizon;
+        let pol = self.plan_policy(sid, node, s, cfg)?;
+        self.trans_policy(
+            PolicyPos {
+                stmt: sid,
+                env,
+                pol,
+                h,
+                after: false,
+            },
+            s,
+            out,
+        )
+    }
+
+    fn at(&mut self, pos: PolicyPos) -> NodeId {
+        self.nodes.intern(Node::Policy(pos))
+    }
+
+    pub(crate) fn trans_policy(
+        &mut self,
+        pos: PolicyPos,
+        s: &State,
+        out: &mut Vec<Tr>,
+    ) -> Result<(), RunError> {
+        match self.policies.nodes[pos.pol as usize].clone() {
+            PolicyNode::Stop | PolicyNode::Fail => Ok(()),
+            PolicyNode::Marker(next) => {
+                let next = self.at(PolicyPos { pol: next, ..pos });
+                out.push(Tr {
+                    step: Step::Tau,
+                    next,
+                });
+                Ok(())
+            }
+            PolicyNode::Chance { p, heads, tails } => {
+                let h = self.at(PolicyPos { pol: heads, ..pos });
+                let t = self.at(PolicyPos { pol: tails, ..pos });
+                out.push(Tr {
+                    step: Step::Chance { p, heads: true },
+                    next: h,
+                });
+                out.push(Tr {
+                    step: Step::Chance { p, heads: false },
+                    next: t,
+                });
+                Ok(())
+            }
+            PolicyNode::Wait { step, next, .. } => {
+                let Step::Wait(stmt, env) = step else {
+                    return Ok(());
+                };
+                let Stmt::WaitFor(c) = &self.prog.stmts[stmt as usize].0 else {
+                    return Ok(());
+                };
+                let next = self.at(PolicyPos { pol: next, ..pos });
+                if self.cond(c, env, s)? {
+                    out.push(Tr {
+                        step: Step::Tau,
+                        next,
+                    });
+                } else {
+                    let me = self.at(pos);
+                    out.push(Tr {
+                        step: Step::Wait(stmt, env),
+                        next: me,
+                    });
+                }
+                Ok(())
+            }
+            PolicyNode::Act { action, args, .. } if !pos.after => {
+                let next = self.at(PolicyPos { after: true, ..pos });
+                out.push(Tr {
+                    step: Step::Action(action, args),
+                    next,
+                });
+                Ok(())
+            }
+            PolicyNode::Act { branches, .. } => {
+                let h = pos.h.saturating_sub(1);
+                if let Some(b) = branches.iter().find(|b| b.after == *s) {
+                    return self.trans_policy(
+                        PolicyPos {
+                            pol: b.next,
+                            h,
+                            after: false,
+                            ..pos
+                        },
+                        s,
+                        out,
+                    );
+                }
+                let body = branches.first().map_or(0, |b| b.node);
+                if h == 0 || self.is_final(body, s)? {
+                    return Ok(());
+                }
+                let loc = self.prog.stmts[pos.stmt as usize].1;
+                self.notes.push(Note::Replan {
+                    loc,
+                    reason: "the world differs from every outcome the policy expected".into(),
+                });
+                let mut cfg = self
+                    .solve_config(pos.stmt, pos.env, s)
+                    .map_err(|e| e.at(loc))?;
+                cfg.horizon = h;
+                let pol = self.plan_policy(pos.stmt, body, s, cfg)?;
+                self.trans_policy(
+                    PolicyPos {
+                        pol,
+                        h,
+                        after: false,
+                        ..pos
+                    },
+                    s,
+                    out,
+                )
+            }
+        }
+    }
+
+    pub(crate) fn policy_final(&mut self, pos: PolicyPos, s: &State) -> Result<bool, RunError> {
+        Ok(match &self.policies.nodes[pos.pol as usize] {
+            PolicyNode::Stop => true,
+            PolicyNode::Act { branches, .. } if pos.after => {
+                let h = pos.h.saturating_sub(1);
+                match branches.iter().find(|b| b.after == *s).map(|b| b.next) {
+                    Some(next) => self.policy_final(
+                        PolicyPos {
+                            pol: next,
+                            h,
+                            after: false,
+                            ..pos
+                        },
+                        s,
+                    )?,
+                    None => {
+                        let body = branches.first().map_or(0, |b| b.node);
+                        h == 0 || self.is_final(body, s)?
+                    }
+                }
+            }
+            _ => false,
+        })
+    }
+}
