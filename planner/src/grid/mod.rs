@@ -51,7 +51,9 @@ pub use jps::jps;
 pub use map::{Cell, DIRS, Grid};
 pub use movingai::{MapError, Query, load_map, load_scen, parse_ascii, parse_map, parse_scen};
 pub use occupancy::{Circle, CostMap, DistanceMap, Raster, inflate, inflation_radius, rasterise};
-pub use path::{PathFault, check_any_angle_path, check_grid_path, line_of_sight, path_length};
+pub use path::{
+    PathFault, check_any_angle_path, check_grid_path, line_of_sight, path_length, segment_is_clear,
+};
 pub use plan::{Algo, PlanOptions, Planned, plan};
 pub use search::{GridPath, SearchSpace, check_endpoints};
 pub use smooth::{centres, polyline_length, smooth, string_pull};

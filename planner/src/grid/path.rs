@@ -99,8 +99,9 @@ pub fn check_grid_path(
     Ok(())
 }
 
-/// Checks an any-angle path from `start` to `goal`: every segment between consecutive
-/// cells has [`line_of_sight`].
+/// Checks an any-angle path from `start` to `goal`: no segment between consecutive cells
+/// touches a blocked cell. The test is [`segment_is_clear`], written independently of the
+/// [`line_of_sight`] the planners use, so a fault in one is caught by the other.
 ///
 /// # Errors
 /// The first [`PathFault`] found.
@@ -111,10 +112,43 @@ pub fn check_any_angle_path(
     goal: Cell,
 ) -> Result<(), PathFault> {
     check_ends(grid, path, start, goal)?;
-    match path.windows(2).find(|w| !line_of_sight(grid, w[0], w[1])) {
+    match path
+        .windows(2)
+        .find(|w| !segment_is_clear(grid, w[0], w[1]))
+    {
         Some(w) => Err(PathFault::NoLineOfSight(w[0], w[1])),
         None => Ok(()),
     }
+}
+
+/// The same rule as [`line_of_sight`] by brute force: every cell of the segment's bounding
+/// box whose closed square the segment meets (separating-axis test, exact integers) must
+/// be free. Slow (the box's area) but simple; the benchmark's checker.
+#[must_use]
+pub fn segment_is_clear(grid: &Grid, a: Cell, b: Cell) -> bool {
+    // Doubled coordinates: centres at odd numbers, cell (c, r) spans [2c, 2c + 2] x [2r, 2r + 2].
+    let p = (2 * i64::from(a.0) + 1, 2 * i64::from(a.1) + 1);
+    let q = (2 * i64::from(b.0) + 1, 2 * i64::from(b.1) + 1);
+    let d = (q.0 - p.0, q.1 - p.1);
+    let side = |x: i64, y: i64| d.0 * (y - p.1) - d.1 * (x - p.0);
+    let (x0, x1) = (a.0.min(b.0), a.0.max(b.0));
+    let (y0, y1) = (a.1.min(b.1), a.1.max(b.1));
+    for r in y0..=y1 {
+        for c in x0..=x1 {
+            let (cx, cy) = (2 * i64::from(c), 2 * i64::from(r));
+            let corners = [
+                side(cx, cy),
+                side(cx + 2, cy),
+                side(cx, cy + 2),
+                side(cx + 2, cy + 2),
+            ];
+            let apart = corners.iter().all(|&s| s > 0) || corners.iter().all(|&s| s < 0);
+            if !apart && !grid.is_free((c, r)) {
+                return false;
+            }
+        }
+    }
+    true
 }
 
 /// True when the straight segment between the centres of `a` and `b` touches no blocked
@@ -200,6 +234,20 @@ mod tests {
                 if adjacent && g.is_free(ca) && g.is_free(cb) {
                     let ok = check_grid_path(&g, &[ca, cb], ca, cb).is_ok();
                     assert_eq!(ok, line_of_sight(&g, ca, cb), "{ca:?} {cb:?}");
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn brute_force_and_fast_sight_agree_everywhere_on_a_busy_grid() {
+        let g = Grid::from_fn(13, 11, |x, y| (x * 5 + y * 3) % 7 != 0);
+        for a in 0..143u32 {
+            for b in 0..143u32 {
+                let (ca, cb) = ((a % 13, a / 13), (b % 13, b / 13));
+                if g.is_free(ca) && g.is_free(cb) {
+                    let (fast, slow) = (line_of_sight(&g, ca, cb), segment_is_clear(&g, ca, cb));
+                    assert_eq!(fast, slow, "{ca:?} -> {cb:?}");
                 }
             }
         }
