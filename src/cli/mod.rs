@@ -104,6 +104,10 @@ pub fn failed(msg: impl std::fmt::Display) -> ExitCode {
 /// Makes a panic print "internal error" and exit with code 3.
 pub fn install_panic_hook() {
     std::panic::set_hook(Box::new(|info| {
+        // A reader that went away (`readylog run ... | head`) is not a bug: stop quietly.
+        if info.to_string().contains("Broken pipe") {
+            std::process::exit(i32::from(EXIT_OK));
+        }
         eprintln!("readylog: internal error: {info}");
         eprintln!("This is a bug in readylog; please report it with the input that caused it.");
         std::process::exit(i32::from(EXIT_INTERNAL));
