@@ -1,0 +1,157 @@
+//! Executing `solve` policies online: the mean return over seeds agrees with the planned
+//! value, and a world that deviates from every expected outcome makes `solve` plan again.
+
+use readylog_lang::check::{check, load};
+use readylog_runtime::env::{ActionCall, Environment, Report, Signature};
+use readylog_runtime::eval::Ctx;
+use readylog_runtime::event::Event;
+use readylog_runtime::ir::{Named, Program};
+use readylog_runtime::symbolic::{Scheduled, Symbolic};
+use readylog_runtime::{RunError, RunOptions, Runner, State, Value, act, compile};
+use std::sync::Arc;
+
+const DELIVERY: &str = include_str!("../../programs/classic/grid_delivery.rlg");
+
+fn compiled(text: &str) -> (Program, readylog_lang::SourceMap) {
+    let (loaded, d) = load("p.rlg", text.to_string(), &mut |_| Err("none".into()));
+    assert!(d.is_empty(), "{d:?}");
+    let (env, d) = check(&loaded);
+    assert!(d.is_empty(), "{d:?}");
+    (compile(&loaded, &env), loaded.sources)
+}
+
+/// The symbolic world, recording its true state after every completed action.
+struct Recording {
+    inner: Symbolic,
+    states: Vec<State>,
+}
+
+impl Environment for Recording {
+    fn signature(&self) -> Signature {
+        self.inner.signature()
+    }
+    fn now(&self) -> f64 {
+        self.inner.now()
+    }
+    fn start(&mut self, prog: &Program, state: &State, call: &ActionCall) -> Result<(), RunError> {
+        self.inner.start(prog, state, call)
+    }
+    fn advance(&mut self, prog: &Program, until: Option<f64>) -> Result<Vec<Report>, RunError> {
+        let r = self.inner.advance(prog, until)?;
+        if r.iter().any(|x| matches!(x, Report::Done { .. })) {
+            self.states.push(self.inner.truth().clone());
+        }
+        Ok(r)
+    }
+    fn halt(&mut self) -> Result<(), RunError> {
+        self.inner.halt()
+    }
+    fn next_event(&self) -> Option<f64> {
+        self.inner.next_event()
+    }
+}
+
+fn reward(prog: &Program, s: &State) -> f64 {
+    let (_, r) = prog.reward.as_ref().expect("a reward");
+    Ctx::new(prog, s)
+        .eval(r, &mut Vec::new())
+        .unwrap()
+        .as_f64()
+        .unwrap()
+}
+
+/// The return of one online run of `main` (a `solve` of horizon 8), and the planned value.
+fn one_run(prog: &Program, sources: &readylog_lang::SourceMap, seed: u64) -> (f64, f64) {
+    let s0 = act::initial_state(prog).unwrap();
+    let mut env = Recording {
+        inner: Symbolic::new(s0.clone(), seed, Vec::new()),
+        states: Vec::new(),
+    };
+    let main = prog.proc_named("main").unwrap();
+    let mut runner = Runner::new(
+        prog,
+        sources,
+        main,
+        s0.clone(),
+        RunOptions {
+            seed,
+            ..RunOptions::default()
+        },
+    );
+    let mut planned = f64::NAN;
+    runner
+        .run(&mut env, &mut |e| {
+            if let Event::Solve { value, .. } = e {
+                if planned.is_nan() {
+                    planned = *value;
+                }
+            }
+        })
+        .unwrap();
+    let ret = reward(prog, &s0) + env.states.iter().map(|s| reward(prog, s)).sum::<f64>();
+    (ret, planned)
+}
+
+#[test]
+fn mean_return_over_200_seeds_agrees_with_the_planned_value() {
+    let (prog, sources) = compiled(DELIVERY);
+    let runs: Vec<(f64, f64)> = (1..=200)
+        .map(|seed| one_run(&prog, &sources, seed))
+        .collect();
+    let planned = runs[0].1;
+    assert!(
+        runs.iter().all(|r| r.1.to_bits() == planned.to_bits()),
+        "every run plans the same value"
+    );
+    let n = runs.len() as f64;
+    let mean = runs.iter().map(|r| r.0).sum::<f64>() / n;
+    let var = runs.iter().map(|r| (r.0 - mean).powi(2)).sum::<f64>() / (n - 1.0);
+    let se = (var / n).sqrt();
+    assert!(
+        (mean - planned).abs() < 4.0 * se + 1e-9,
+        "mean return {mean} vs planned {planned} (standard error {se})"
+    );
+}
+
+#[test]
+fn an_exogenous_event_breaks_the_policy_and_solve_plans_again() {
+    let text = DELIVERY.replace(
+        "action drop {",
+        "exogenous action parcel_moved(x: Coord, y: Coord) { effect { px := x; py := y; } }\ndomain Coord = 1..4\naction drop {",
+    )
+    .replace("action pickup {", "action pickup {\n  duration 1.0;")
+    .replace("action move(d: Dir) {", "action move(d: Dir) {\n  duration 1.0;");
+    let (prog, sources) = compiled(&text);
+    let Some(Named::Action(a)) = prog.names.get("parcel_moved").copied() else {
+        panic!()
+    };
+    let ev = Scheduled {
+        time: 0.5,
+        call: ActionCall {
+            action: a,
+            args: Arc::from(vec![Value::Int(1), Value::Int(2)]),
+        },
+    };
+    let s0 = act::initial_state(&prog).unwrap();
+    let mut env = Symbolic::new(s0.clone(), 1, vec![ev]);
+    let main = prog.proc_named("main").unwrap();
+    let mut runner = Runner::new(&prog, &sources, main, s0, RunOptions::default());
+    let mut events = Vec::new();
+    runner
+        .run(&mut env, &mut |e| events.push(e.clone()))
+        .unwrap();
+    let solves = events
+        .iter()
+        .filter(|e| matches!(e, Event::Solve { .. }))
+        .count();
+    let replans = events
+        .iter()
+        .filter(|e| matches!(e, Event::Replan { .. }))
+        .count();
+    assert!(replans >= 1 && solves >= 2, "{events:#?}");
+    assert!(
+        events
+            .iter()
+            .any(|e| matches!(e, Event::Action { action, .. } if action == "pickup"))
+    );
+}
