@@ -157,6 +157,13 @@ pub fn segment_is_clear(grid: &Grid, a: Cell, b: Cell) -> bool {
 /// move rule without corner cutting. Exact integer arithmetic.
 #[must_use]
 pub fn line_of_sight(grid: &Grid, a: Cell, b: Cell) -> bool {
+    if !grid.is_free(a) || !grid.is_free(b) {
+        return false;
+    }
+    // Both ends are map cells, so every cell the segment touches is one too (it stays in
+    // their bounding box) and the padded array can be read without further checks.
+    let (raw, stride) = (grid.raw(), i64::from(grid.stride()));
+    let free = |c: i64, r: i64| raw[((r + 1) * stride + c + 1) as usize] != 0;
     let (a, b) = if a.0 <= b.0 { (a, b) } else { (b, a) };
     let (x0, y0, x1, y1) = (
         i64::from(a.0),
@@ -165,26 +172,23 @@ pub fn line_of_sight(grid: &Grid, a: Cell, b: Cell) -> bool {
         i64::from(b.1),
     );
     if x0 == x1 {
-        return (y0.min(y1)..=y0.max(y1)).all(|y| grid.is_free_i(x0, y));
+        return (y0.min(y1)..=y0.max(y1)).all(|y| free(x0, y));
     }
     // Doubled coordinates: cell centres at odd numbers, cell c spans [2c, 2c + 2].
     let (px0, py0, px1, py1) = (2 * x0 + 1, 2 * y0 + 1, 2 * x1 + 1, 2 * y1 + 1);
     let (ddx, ddy) = (px1 - px0, py1 - py0);
+    let d = 2 * ddx;
     for c in x0..=x1 {
         let xa = (2 * c).max(px0);
         let xb = (2 * c + 2).min(px1);
-        // y * ddx at xa and xb (exact numerators over ddx).
+        // y * ddx at xa and xb (exact numerators over ddx, both positive).
         let ya = py0 * ddx + (xa - px0) * ddy;
         let yb = py0 * ddx + (xb - px0) * ddy;
         let (lo, hi) = (ya.min(yb), ya.max(yb));
         // Rows r with 2r <= hi / ddx and 2r + 2 >= lo / ddx.
-        let d = 2 * ddx;
-        let r_hi = hi.div_euclid(d);
-        let r_lo = -((-lo).div_euclid(d)) - 1;
-        for r in r_lo..=r_hi {
-            if !grid.is_free_i(c, r) {
-                return false;
-            }
+        let (r_lo, r_hi) = ((lo + d - 1) / d - 1, hi / d);
+        if !(r_lo..=r_hi).all(|r| free(c, r)) {
+            return false;
         }
     }
     true
