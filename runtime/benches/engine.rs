@@ -167,7 +167,9 @@ fn search_group(
 }
 
 fn blocks(c: &mut Criterion) {
-    search_group(c, "search_blocks", 3..=10, blocks_program);
+    // Beyond 7 blocks the first plan depth-first search finds grows past 240,000 moves
+    // (a measured limitation of plain DFS on this body), so the group stops at 7.
+    search_group(c, "search_blocks", 3..=7, blocks_program);
 }
 
 fn elevator(c: &mut Criterion) {
