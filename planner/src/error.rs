@@ -41,7 +41,10 @@ impl PlanError {
     /// failures to find a path (exit code 1).
     #[must_use]
     pub fn is_bad_input(&self) -> bool {
-        matches!(self, PlanError::OutsideBounds(_) | PlanError::InCollision(_))
+        matches!(
+            self,
+            PlanError::OutsideBounds(_) | PlanError::InCollision(_)
+        )
     }
 }
 
@@ -52,7 +55,10 @@ impl fmt::Display for PlanError {
             PlanError::InCollision(e) => write!(f, "the {e} is blocked (in an obstacle)"),
             PlanError::NoPath => f.write_str("no path connects the start and the goal"),
             PlanError::BudgetExhausted { budget } => {
-                write!(f, "the planner's budget of {budget} ran out before it found a path")
+                write!(
+                    f,
+                    "the planner's budget of {budget} ran out before it found a path"
+                )
             }
         }
     }
