@@ -76,7 +76,9 @@ fn online_loop(c: &mut Criterion) {
     g.finish();
 }
 
-fn blocks_program(k: usize) -> String {
+/// The unconstrained body: any clear block onto any clear block or the table, all blocks
+/// starting on the table. Depth-first search returns its first plan, which wanders.
+fn blocks_free_program(k: usize) -> String {
     let names: Vec<String> = (1..=k).map(|i| format!("b{i}")).collect();
     let mut goal = Vec::new();
     for w in names.windows(2) {
@@ -107,6 +109,41 @@ fn blocks_program(k: usize) -> String {
         goal.join(" and ")
     );
     t
+}
+
+/// Blocks `1..k` start as one reversed tower (`i` on `i - 1`) and must end as the tower
+/// `i` on `i + 1`. The body is the classic goal-directed Golog one: move a clear block that
+/// is not yet in place to the table, or onto its goal support once that support is in
+/// place; `search` finds the order.
+fn blocks_program(k: usize) -> String {
+    format!(
+        "domain Blk = 1..{k}
+         fluent on(x: Blk): Blk? = none
+         {inits}
+         fn clear(x: Blk): bool = not (exists y in Blk: on(y) == x)
+         fn placed(i: Blk): bool = if i == {k} then on(i) == none else on(i) == i + 1
+         fn done(i: Blk): bool = forall j in Blk: j < i or placed(j)
+         fn goal(): bool = forall j in Blk: placed(j)
+         action move(x: Blk, y: Blk) {{
+           requires x != y and clear(x) and clear(y);
+           effect {{ on(x) := y; }}
+         }}
+         action to_table(x: Blk) {{ requires clear(x) and on(x) != none; effect {{ on(x) := none; }} }}
+         proc main() {{
+           search (budget: 5000000) {{
+             while not goal() {{
+               pick x in Blk where clear(x) and not done(x) {{
+                 choose {{
+                   pick y in Blk where y == x + 1 and clear(y) and done(y) {{ move(x, y); }}
+                 }} or {{
+                   to_table(x);
+                 }}
+               }}
+             }}
+           }}
+         }}",
+        inits = (2..=k).map(|i| format!("init on({i}) = {};", i - 1)).collect::<Vec<_>>().join(" ")
+    )
 }
 
 /// `lit` floors lit out of 10, spread out; the elevator starts at floor 5 and must serve
@@ -167,9 +204,10 @@ fn search_group(
 }
 
 fn blocks(c: &mut Criterion) {
-    // Beyond 7 blocks the first plan depth-first search finds grows past 240,000 moves
-    // (a measured limitation of plain DFS on this body), so the group stops at 7.
-    search_group(c, "search_blocks", 3..=7, blocks_program);
+    search_group(c, "search_blocks", 3..=10, blocks_program);
+    // Beyond 7 blocks the first plan depth-first search finds for the unconstrained body
+    // grows past 240,000 moves, so this group stops at 7.
+    search_group(c, "search_blocks_free", 3..=7, blocks_free_program);
 }
 
 fn elevator(c: &mut Criterion) {
