@@ -1,6 +1,6 @@
 //! readylog-runtime: the interpreter.
 //!
-//! [`compile`] turns a checked program into the IR ([`ir::Program`]); [`trans::Semantics`]
+//! [`compile()`] turns a checked program into the IR ([`ir::Program`]); [`trans::Semantics`]
 //! gives every configuration's transitions and finality (ConGolog/IndiGolog); `search`
 //! plans offline ([`plan`]); [`online::Runner`] executes online against an
 //! [`env::Environment`], such as the [`symbolic::Symbolic`] environment that executes the

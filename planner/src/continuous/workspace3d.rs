@@ -200,7 +200,7 @@ impl Workspace3d {
     }
 }
 
-/// A fixed city block: [0,100] x [0,100] x [0,40], a 4 x 4 grid of buildings 15 m square
+/// A fixed city block: `[0,100] x [0,100] x [0,40]`, a 4 x 4 grid of buildings 15 m square
 /// with streets 10 m wide, heights from 12 to 36 m, a lamp pole (radius 0.4, 8 m) at every
 /// street crossing, and six tethered balloons (spheres); robot radius 0.5.
 #[must_use]

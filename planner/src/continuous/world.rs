@@ -244,7 +244,7 @@ pub fn world_to_toml(w: &World2d, header: &str) -> String {
     s
 }
 
-/// The benchmark world of issue 6: [0,100]^2 with `n` circles (centres uniform, radii
+/// The benchmark world of issue 6: `[0,100]^2` with `n` circles (centres uniform, radii
 /// uniform in [2, 6], none within 1 of the start (1,1) or goal (99,99)), a point robot and
 /// motions checked every 0.71 units. The same seed gives the same world.
 #[must_use]
