@@ -34,6 +34,11 @@ const CASES: &[(&str, &str, &[&str])] = &[
         &["--proc", "plan_tour", "--exog", "3.0 call(9)"],
     ),
     ("sensing", "programs/classic/sensing.rlg", &[]),
+    (
+        "delivery_policy_broken",
+        "tests/fixtures/delivery_exog.rlg",
+        &["--exog", "1.5 parcel_moved(1, 2)"],
+    ),
     ("conc_seed_7", "programs/classic/conc.rlg", &["--seed", "7"]),
     (
         "conc_counters",
@@ -120,6 +125,16 @@ fn the_replanning_golden_shows_the_replan() {
         text.contains("turn_off(9)"),
         "the new call is served after replanning: {text}"
     );
+}
+
+#[test]
+fn the_solve_golden_shows_the_policy_broken_and_replanned() {
+    let text =
+        std::fs::read_to_string(root().join("tests/golden/traces/delivery_policy_broken.jsonl"))
+            .expect("golden");
+    assert!(text.matches("\"solve\"").count() >= 2, "{text}");
+    assert!(text.contains("\"replan\""), "{text}");
+    assert!(text.contains("parcel_moved(1, 2)"), "{text}");
 }
 
 #[test]
