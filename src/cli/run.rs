@@ -6,7 +6,7 @@ use readylog_lang::check::{Env, Ty, check, load, read_from_disk};
 use readylog_lang::{SourceMap, parse_expr};
 use readylog_runtime::event::Event;
 use readylog_runtime::external::External;
-use readylog_runtime::ir::{Named, Program};
+use readylog_runtime::ir::{Named, ProcId, Program};
 use readylog_runtime::symbolic::{Scheduled, Symbolic};
 use readylog_runtime::{
     ActionCall, Environment, RunError, RunOptions, Runner, Value, act, compile,
@@ -72,24 +72,37 @@ pub fn load_checked(path: &Path) -> Option<(SourceMap, Env, Program)> {
     Some((loaded.sources, env, prog))
 }
 
-/// Runs `readylog run`.
-pub fn run(args: &RunArgs) -> ExitCode {
-    let Some((sources, env, prog)) = load_checked(&args.file) else {
-        return ExitCode::from(super::EXIT_BAD_INPUT);
+/// A program with everything needed to run or plan its procedure `name`, which must take no
+/// parameters; on any problem the diagnostics or message are printed and the exit code is
+/// returned. `verb` names the subcommand in the message.
+pub fn load_proc(
+    path: &Path,
+    name: &str,
+    verb: &str,
+) -> Result<(SourceMap, Env, Program, ProcId), ExitCode> {
+    let Some((sources, env, prog)) = load_checked(path) else {
+        return Err(ExitCode::from(super::EXIT_BAD_INPUT));
     };
-    let Some(proc) = prog.proc_named(&args.proc) else {
-        return super::bad_input(format!(
-            "`{}` has no procedure `{}`",
-            args.file.display(),
-            args.proc
-        ));
+    let Some(proc) = prog.proc_named(name) else {
+        return Err(super::bad_input(format!(
+            "`{}` has no procedure `{name}`",
+            path.display()
+        )));
     };
     if prog.procs[proc as usize].arity > 0 {
-        return super::bad_input(format!(
-            "procedure `{}` takes parameters; `run` starts a procedure without any",
-            args.proc
-        ));
+        return Err(super::bad_input(format!(
+            "procedure `{name}` takes parameters; `{verb}` needs a procedure without any"
+        )));
     }
+    Ok((sources, env, prog, proc))
+}
+
+/// Runs `readylog run`.
+pub fn run(args: &RunArgs) -> ExitCode {
+    let (sources, env, prog, proc) = match load_proc(&args.file, &args.proc, "run") {
+        Ok(loaded) => loaded,
+        Err(code) => return code,
+    };
     let mut schedule = Vec::new();
     for spec in &args.exog {
         match parse_event(spec, &prog, &env) {

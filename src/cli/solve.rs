@@ -36,22 +36,10 @@ const MAX_LINES: usize = 2_000;
 
 /// Runs `readylog solve`.
 pub fn run(args: &SolveArgs) -> ExitCode {
-    let Some((sources, _env, prog)) = super::run::load_checked(&args.file) else {
-        return ExitCode::from(super::EXIT_BAD_INPUT);
+    let (sources, _env, prog, proc) = match super::run::load_proc(&args.file, &args.proc, "solve") {
+        Ok(loaded) => loaded,
+        Err(code) => return code,
     };
-    let Some(proc) = prog.proc_named(&args.proc) else {
-        return super::bad_input(format!(
-            "`{}` has no procedure `{}`",
-            args.file.display(),
-            args.proc
-        ));
-    };
-    if prog.procs[proc as usize].arity > 0 {
-        return super::bad_input(format!(
-            "procedure `{}` takes parameters; `solve` plans one without any",
-            args.proc
-        ));
-    }
     if args.horizon == 0 {
         return super::bad_input("--horizon must be a positive integer");
     }
