@@ -198,3 +198,33 @@ fn the_time_limit_stops_a_waiting_program() {
         s(&out.stdout)
     );
 }
+
+#[test]
+fn wait_for_sees_comparisons_inside_a_parameterless_function() {
+    let p = temp(
+        "wait_fn.rlg",
+        "continuous fluent x: real = 0.0\nfn arrived(): bool = x >= 7.0\naction go { effect { x := linear(0.0, 2.0); } }\nproc main() { go; wait_for arrived(); report \"at\", now; }\n",
+    );
+    let out = readylog(&["run", p.to_str().unwrap()]);
+    assert_eq!(out.status.code(), Some(0), "{}", s(&out.stderr));
+    assert!(
+        s(&out.stdout).contains("report: at 3.5"),
+        "{}",
+        s(&out.stdout)
+    );
+}
+
+#[test]
+fn a_fluent_with_int_parameters_assigned_none_reads_none() {
+    let p = temp(
+        "sparse_none.rlg",
+        "domain D = 1..3\nfluent slot(k: int): D? = 2\naction clear(k: int) { effect { slot(k) := none; } }\nproc main() { report slot(5); clear(5); report slot(5), slot(6); }\n",
+    );
+    let out = readylog(&["run", p.to_str().unwrap()]);
+    assert_eq!(out.status.code(), Some(0), "{}", s(&out.stderr));
+    let text = s(&out.stdout);
+    assert!(
+        text.contains("report: 2") && text.contains("report: none 2"),
+        "{text}"
+    );
+}

@@ -117,15 +117,15 @@ impl<'a> Ctx<'a> {
 
     /// The value of a fluent instance now (continuous fluents at the current time).
     pub fn fluent(&self, f: FluentId, args: &[Value]) -> R {
+        let fl = &self.prog.fluents[f as usize];
         let v = match self.state.get(self.prog, f, args) {
-            Some(Value::None) | None if self.prog.fluents[f as usize].dense.is_none() => {
-                self.default(f, args)?
-            }
             Some(v) => v.clone(),
+            // A sparse instance never assigned has the declared default.
+            None if fl.dense.is_none() => self.default(f, args)?,
             None => {
                 return Err(err(format!(
                     "`{}` has no instance for these arguments",
-                    self.prog.fluents[f as usize].name
+                    fl.name
                 )));
             }
         };

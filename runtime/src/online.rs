@@ -414,9 +414,6 @@ impl<'p> Runner<'p> {
                 until: self.state.time,
             });
         }
-        if self.state.time > self.opts.until {
-            return Ok(true);
-        }
         Ok(true)
     }
 
@@ -464,7 +461,6 @@ impl<'p> Runner<'p> {
 
     /// The error for a program with no legal step: where it is and why.
     fn stuck(&mut self, trs: &[Tr]) -> RunError {
-        let prog = self.prog();
         let mut callees = Vec::new();
         let (loc, why) = self.frontier(self.node, &mut callees, 0);
         let mut e = RunError::new(format!(
@@ -487,7 +483,6 @@ impl<'p> Runner<'p> {
                 "a `requires`, `test` or `pick` found nothing true and no exogenous event is due",
             );
         }
-        let _ = prog;
         e
     }
 

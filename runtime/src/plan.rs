@@ -152,6 +152,17 @@ impl Semantics<'_> {
         }
     }
 
+    /// The node budget of a `search`: its `budget` option, or the default.
+    fn search_budget(&self, budget: Option<&Ex>, env: EnvId, s: &State) -> Result<u64, RunError> {
+        match budget {
+            Some(b) => Ok(Ctx::new(self.prog, s)
+                .eval(b, &mut self.frame(env))?
+                .as_f64()
+                .unwrap_or(0.0) as u64),
+            None => Ok(DEFAULT_SEARCH_BUDGET),
+        }
+    }
+
     pub(crate) fn trans_search(
         &mut self,
         sid: StmtId,
@@ -166,14 +177,7 @@ impl Semantics<'_> {
         if self.searching {
             return self.trans(body_node, s, out);
         }
-        let budget = match budget {
-            Some(b) => Ctx::new(self.prog, s)
-                .eval(b, &mut self.frame(env))
-                .map_err(|e| e.at(loc))?
-                .as_f64()
-                .unwrap_or(0.0) as u64,
-            None => DEFAULT_SEARCH_BUDGET,
-        };
+        let budget = self.search_budget(budget, env, s).map_err(|e| e.at(loc))?;
         self.plan_from(sid, env, body_node, s, budget, out)
     }
 
@@ -245,11 +249,11 @@ impl Semantics<'_> {
             };
         let loc = self.prog.stmts[sid as usize].1;
         self.notes.push(Note::Replan { loc, reason });
-        let budget = match &self.prog.stmts[sid as usize].0 {
-            Stmt::Search(Some(b), _) => Ctx::new(self.prog, s)
-                .eval(b, &mut self.frame(env))?
-                .as_f64()
-                .unwrap_or(0.0) as u64,
+        let prog = self.prog;
+        let budget = match &prog.stmts[sid as usize].0 {
+            Stmt::Search(b, _) => self
+                .search_budget(b.as_ref(), env, s)
+                .map_err(|e| e.at(loc))?,
             _ => DEFAULT_SEARCH_BUDGET,
         };
         if self.is_final(body, s)? {

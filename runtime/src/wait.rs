@@ -36,7 +36,7 @@ pub fn earliest(
     breaks.sort_by(f64::total_cmp);
     breaks.dedup();
     let mut comparisons = Vec::new();
-    collect_comparisons(c, &mut comparisons);
+    collect_comparisons(prog, c, &mut comparisons, 0);
     let mut candidates = breaks.clone();
     for (i, b) in breaks.iter().enumerate() {
         let end = breaks.get(i + 1).copied().unwrap_or(limit);
@@ -90,7 +90,15 @@ fn crossing(
     (t >= from && t <= to).then_some(t)
 }
 
-fn collect_comparisons<'a>(e: &'a Ex, out: &mut Vec<(&'a Ex, &'a Ex)>) {
+/// The comparisons in `e`, and in the bodies of the parameterless functions it calls
+/// (their locals are their own, so only those bodies can be evaluated in the caller's frame).
+fn collect_comparisons<'a>(
+    prog: &'a Program,
+    e: &'a Ex,
+    out: &mut Vec<(&'a Ex, &'a Ex)>,
+    depth: u32,
+) {
+    let rec = |x: &'a Ex, out: &mut Vec<(&'a Ex, &'a Ex)>| collect_comparisons(prog, x, out, depth);
     match e {
         Ex::Bin(op, l, r) => {
             if matches!(
@@ -99,21 +107,23 @@ fn collect_comparisons<'a>(e: &'a Ex, out: &mut Vec<(&'a Ex, &'a Ex)>) {
             ) {
                 out.push((l, r));
             }
-            collect_comparisons(l, out);
-            collect_comparisons(r, out);
+            rec(l, out);
+            rec(r, out);
         }
         Ex::And(a, b) | Ex::Or(a, b) | Ex::Coalesce(a, b) => {
-            collect_comparisons(a, out);
-            collect_comparisons(b, out);
+            rec(a, out);
+            rec(b, out);
         }
-        Ex::Not(a) | Ex::Neg(a) => collect_comparisons(a, out),
+        Ex::Not(a) | Ex::Neg(a) => rec(a, out),
         Ex::If(c, a, b) => {
-            collect_comparisons(c, out);
-            collect_comparisons(a, out);
-            collect_comparisons(b, out);
+            rec(c, out);
+            rec(a, out);
+            rec(b, out);
         }
-        Ex::Fn(f, _) => {
-            let _ = f;
+        Ex::Fn(f, args) if args.is_empty() && depth < 16 => {
+            if let Some(b) = &prog.fns[*f as usize].body {
+                collect_comparisons(prog, b, out, depth + 1);
+            }
         }
         _ => {}
     }
