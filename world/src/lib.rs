@@ -1,1 +1,13 @@
-//! readylog-world: the continuous-time simulated world (not yet implemented; see issue 7).
+//! readylog-world: the continuous-time simulated world the agent programs live in.
+//!
+//! A world kind (the [`office`] floor, the [`soccer`] field) implements [`model::WorldModel`]
+//! in its own terms (names and plain values); [`bind`] turns it into one runtime
+//! [`readylog_runtime::Environment`] per robot and steps them all in one deterministic
+//! order; [`scenario`] reads the TOML files that say which world, robots and programs.
+
+pub mod arena;
+pub mod math;
+pub mod model;
+pub mod office;
+pub mod params;
+pub mod soccer;

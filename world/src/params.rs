@@ -1,0 +1,82 @@
+//! The simulation's parameters, in one place, every default documented.
+
+use serde::Deserialize;
+
+/// How the simulation steps. A scenario's `[params]` table overrides any field.
+#[derive(Clone, Copy, Debug, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct SimParams {
+    /// The physics step in seconds. Default 0.01 (10 ms).
+    pub dt: f64,
+    /// How often each robot's program sees the world (its sensed fluents are refreshed and
+    /// a waiting program re-evaluates its conditions), in Hz. Default 10.
+    pub cycle_hz: f64,
+    /// How often the laser scanner fires, in Hz. Default 10.
+    pub laser_hz: f64,
+    /// How often the pose estimate is refreshed, in Hz. Default 50.
+    pub pose_hz: f64,
+    /// How often the ball is looked for by the camera, in Hz. Default 30.
+    pub camera_hz: f64,
+    /// How often a world frame is written to the trace, in Hz. Default 10.
+    pub frame_hz: f64,
+}
+
+impl Default for SimParams {
+    fn default() -> Self {
+        SimParams {
+            dt: 0.01,
+            cycle_hz: 10.0,
+            laser_hz: 10.0,
+            pose_hz: 50.0,
+            camera_hz: 30.0,
+            frame_hz: 10.0,
+        }
+    }
+}
+
+impl SimParams {
+    /// Every physics steps, how many physics steps make one period of a rate in Hz (at least 1).
+    #[must_use]
+    pub fn steps_per(&self, hz: f64) -> u64 {
+        ((1.0 / (hz * self.dt)).round() as u64).max(1)
+    }
+
+    /// Checks the values: every rate and the step positive and finite.
+    pub fn validate(&self) -> Result<(), String> {
+        let fields = [
+            ("dt", self.dt),
+            ("cycle_hz", self.cycle_hz),
+            ("laser_hz", self.laser_hz),
+            ("pose_hz", self.pose_hz),
+            ("camera_hz", self.camera_hz),
+            ("frame_hz", self.frame_hz),
+        ];
+        for (name, v) in fields {
+            if !(v.is_finite() && v > 0.0) {
+                return Err(format!("`{name}` must be a positive number, not {v}"));
+            }
+        }
+        if self.dt > 0.1 {
+            return Err(format!(
+                "`dt` = {} s is too coarse for the robot models: use at most 0.1",
+                self.dt
+            ));
+        }
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn defaults_give_ten_steps_per_cycle() {
+        let p = SimParams::default();
+        assert_eq!(p.steps_per(p.cycle_hz), 10);
+        assert_eq!(p.steps_per(p.laser_hz), 10);
+        assert!(p.validate().is_ok());
+        let bad = SimParams { dt: -1.0, ..p };
+        assert!(bad.validate().is_err());
+    }
+}

@@ -1,0 +1,1 @@
+//! The soccer world: an 18 x 12 m field, omnidirectional players, a ball and a referee.
