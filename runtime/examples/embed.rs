@@ -52,7 +52,12 @@ impl Environment for Machine {
         Ok(())
     }
 
-    fn advance(&mut self, _prog: &Program, until: Option<f64>) -> Result<Vec<Report>, RunError> {
+    fn advance(
+        &mut self,
+        _prog: &Program,
+        _state: &State,
+        until: Option<f64>,
+    ) -> Result<Vec<Report>, RunError> {
         let Some((name, done)) = self.flight.take() else {
             self.time = until.unwrap_or(self.time);
             return Ok(Vec::new());

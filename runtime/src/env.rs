@@ -53,7 +53,14 @@ pub trait Environment {
     fn start(&mut self, prog: &Program, state: &State, call: &ActionCall) -> Result<(), RunError>;
     /// Advances time until the action in flight completes, an exogenous event happens, or
     /// time `until` (when given) is reached; returns what happened (possibly nothing).
-    fn advance(&mut self, prog: &Program, until: Option<f64>) -> Result<Vec<Report>, RunError>;
+    /// `state` is the engine's view now, with the effects of every completed action applied
+    /// (a world reads the robot's `shared fluent` assignments from it).
+    fn advance(
+        &mut self,
+        prog: &Program,
+        state: &State,
+        until: Option<f64>,
+    ) -> Result<Vec<Report>, RunError>;
     /// Stops the action in flight without its effects.
     fn halt(&mut self) -> Result<(), RunError>;
     /// When the next exogenous event is due: `Some(t)` when known, `Some(f64::INFINITY)`

@@ -151,6 +151,9 @@ impl<'a> Ctx<'a> {
     /// Calls a function.
     pub fn call(&self, f: FnId, args: Vec<Value>) -> R {
         let func = &self.prog.fns[f as usize];
+        if let Some(native) = &func.native {
+            return (native.0)(&args).map_err(|m| err(format!("`{}`: {m}", func.name)));
+        }
         let Some(body) = &func.body else {
             return Err(err(format!(
                 "extern fn `{}` has no definition here: give it one (`extern fn {}(...): T = e`) for the symbolic environment, or run it in a world that provides it",

@@ -243,7 +243,12 @@ impl Environment for External {
         self.send(&json!({"type": "start", "action": name, "args": args}))
     }
 
-    fn advance(&mut self, prog: &Program, until: Option<f64>) -> Result<Vec<Report>, RunError> {
+    fn advance(
+        &mut self,
+        prog: &Program,
+        _state: &State,
+        until: Option<f64>,
+    ) -> Result<Vec<Report>, RunError> {
         self.send(&json!({"type": "advance", "until": until}))?;
         let mut out = Vec::new();
         loop {

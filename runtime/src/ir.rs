@@ -241,6 +241,19 @@ pub struct Func {
     pub locals: u16,
     /// Its definition (an extern function without one is provided by the environment).
     pub body: Option<Ex>,
+    /// The environment's implementation of an `extern fn`, installed by a world binding;
+    /// when present it is used instead of `body`.
+    pub native: Option<Native>,
+}
+
+/// A world's implementation of an `extern fn`: arguments in, value or message out.
+#[derive(Clone)]
+pub struct Native(pub std::sync::Arc<dyn Fn(&[Value]) -> Result<Value, String> + Send + Sync>);
+
+impl std::fmt::Debug for Native {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str("Native(..)")
+    }
 }
 
 /// A procedure.
@@ -382,5 +395,15 @@ impl Program {
     #[must_use]
     pub fn symbol_names(&self) -> &[String] {
         &self.symbols
+    }
+}
+
+#[cfg(test)]
+mod send_tests {
+    /// A program is shared read-only by the threads of a multi-robot scenario.
+    #[test]
+    fn program_is_send_and_sync() {
+        fn both<T: Send + Sync>() {}
+        both::<super::Program>();
     }
 }

@@ -207,7 +207,7 @@ impl<'p> Runner<'p> {
         let before = self.node;
         env.start(prog, &self.state, &call)?;
         loop {
-            for r in env.advance(prog, None)? {
+            for r in env.advance(prog, &self.state, None)? {
                 match r {
                     Report::Done { outcome, sensed } => {
                         self.done(
@@ -398,7 +398,7 @@ impl<'p> Runner<'p> {
         }
         let from = self.state.time;
         let target = target.min(self.opts.until + 1e-9);
-        for r in env.advance(prog, Some(target))? {
+        for r in env.advance(prog, &self.state, Some(target))? {
             match r {
                 Report::Exog(ev) => self.exog(&ev, env.now(), sink)?,
                 Report::Sensed(f, a, v) => {

@@ -102,7 +102,12 @@ impl Environment for Symbolic {
         Ok(())
     }
 
-    fn advance(&mut self, prog: &Program, until: Option<f64>) -> Result<Vec<Report>, RunError> {
+    fn advance(
+        &mut self,
+        prog: &Program,
+        _state: &State,
+        until: Option<f64>,
+    ) -> Result<Vec<Report>, RunError> {
         let event_at = self.next_event();
         let done_at = self.flight.as_ref().map(|f| f.done_at);
         let earliest = [event_at, done_at, until]

@@ -36,8 +36,13 @@ impl Environment for Recording {
     fn start(&mut self, prog: &Program, state: &State, call: &ActionCall) -> Result<(), RunError> {
         self.inner.start(prog, state, call)
     }
-    fn advance(&mut self, prog: &Program, until: Option<f64>) -> Result<Vec<Report>, RunError> {
-        let r = self.inner.advance(prog, until)?;
+    fn advance(
+        &mut self,
+        prog: &Program,
+        state: &State,
+        until: Option<f64>,
+    ) -> Result<Vec<Report>, RunError> {
+        let r = self.inner.advance(prog, state, until)?;
         if r.iter().any(|x| matches!(x, Report::Done { .. })) {
             self.states.push(self.inner.truth().clone());
         }

@@ -6,6 +6,7 @@
 //! order; [`scenario`] reads the TOML files that say which world, robots and programs.
 
 pub mod arena;
+pub mod body;
 pub mod math;
 pub mod model;
 pub mod office;

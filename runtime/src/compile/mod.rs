@@ -123,6 +123,7 @@ impl<'a> Compiler<'a> {
                         arity,
                         locals: arity as u16,
                         body: None,
+                        native: None,
                     });
                 }
                 DeclKind::Action(a) => {

@@ -1,0 +1,1 @@
+//! Differential drive (unicycle kinematics with wheel-speed and acceleration limits).

@@ -1,0 +1,1 @@
+//! A multirotor as a point mass in 3D with thrust and speed limits.

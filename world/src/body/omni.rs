@@ -1,0 +1,1 @@
+//! Omnidirectional drive (soccer robots): holonomic, with speed and acceleration limits.
