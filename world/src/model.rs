@@ -151,6 +151,9 @@ pub struct BodyFrame {
     /// Its planned path, for robots that navigate.
     #[serde(skip_serializing_if = "Vec::is_empty")]
     pub path: Vec<[f64; 2]>,
+    /// Where its program is (`file:line` of the action in flight), filled in by the binding.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub program: Option<String>,
 }
 
 /// A door at one instant.
