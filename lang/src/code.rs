@@ -55,11 +55,13 @@ pub enum Code {
     ActionShape,
     /// E0122: functions that call each other in a cycle.
     RecursiveFn,
+    /// E0123: an `extern` declaration that the scenario's world does not offer, or offers differently.
+    WorldMismatch,
 }
 
 impl Code {
     /// Every code, in numeric order.
-    pub const ALL: [Code; 26] = [
+    pub const ALL: [Code; 27] = [
         Code::Syntax,
         Code::BadLiteral,
         Code::Unreadable,
@@ -86,6 +88,7 @@ impl Code {
         Code::BadDomain,
         Code::ActionShape,
         Code::RecursiveFn,
+        Code::WorldMismatch,
     ];
 
     /// The code as printed, such as `E0103`.
@@ -118,6 +121,7 @@ impl Code {
             Code::BadDomain => "E0120",
             Code::ActionShape => "E0121",
             Code::RecursiveFn => "E0122",
+            Code::WorldMismatch => "E0123",
         }
     }
 }

@@ -246,9 +246,12 @@ pub struct Func {
     pub native: Option<Native>,
 }
 
+/// The signature of a world's `extern fn` implementation.
+pub type NativeFn = dyn Fn(&[Value]) -> Result<Value, String> + Send + Sync;
+
 /// A world's implementation of an `extern fn`: arguments in, value or message out.
 #[derive(Clone)]
-pub struct Native(pub std::sync::Arc<dyn Fn(&[Value]) -> Result<Value, String> + Send + Sync>);
+pub struct Native(pub std::sync::Arc<NativeFn>);
 
 impl std::fmt::Debug for Native {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {

@@ -26,7 +26,7 @@ pub mod trans;
 pub mod value;
 pub mod wait;
 
-pub use compile::compile;
+pub use compile::{Binding, compile, compile_bound};
 pub use env::{ActionCall, Environment, Report};
 pub use error::RunError;
 pub use online::{RunOptions, Runner, Summary};

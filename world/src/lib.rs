@@ -6,9 +6,11 @@
 //! order; [`scenario`] reads the TOML files that say which world, robots and programs.
 
 pub mod arena;
+pub mod bind;
 pub mod body;
 pub mod math;
 pub mod model;
 pub mod office;
 pub mod params;
+pub mod render;
 pub mod soccer;

@@ -1,6 +1,7 @@
 //! Compiling a checked program to the IR: every name becomes an index.
 
 mod expr;
+pub mod repl;
 mod stmt;
 
 use crate::ir::*;
@@ -14,7 +15,25 @@ use std::collections::HashMap;
 /// Compiles a program that checked clean. `env` is the checker's name table.
 #[must_use]
 pub fn compile(loaded: &Loaded, env: &Env) -> Program {
+    compile_bound(loaded, env, &Binding::default())
+}
+
+/// What a world fixes in a program: the members of its `extern domain`s (and of `Robot`),
+/// and the robot that runs it (`self`).
+#[derive(Clone, Debug, Default)]
+pub struct Binding {
+    /// Members of extern domains by domain name; they replace the symbolic definitions.
+    pub domains: HashMap<String, Vec<String>>,
+    /// The value of `self` (a member of `Robot`); `agent` when `None`.
+    pub self_name: Option<String>,
+}
+
+/// Compiles a program that checked clean, bound to a world: `binding`'s domains replace the
+/// program's `extern domain` definitions, and `self` is the given robot.
+#[must_use]
+pub fn compile_bound(loaded: &Loaded, env: &Env, binding: &Binding) -> Program {
     let mut c = Compiler::new(env);
+    c.binding = binding.clone();
     let decls: Vec<(FileId, &ast::Decl)> = loaded
         .files
         .iter()
@@ -40,6 +59,8 @@ pub(crate) struct Compiler<'a> {
     symbol_ids: HashMap<String, u32>,
     /// The procedure being compiled.
     pub(crate) proc: Option<ProcId>,
+    /// The world's fixed domains and `self`.
+    binding: Binding,
 }
 
 impl<'a> Compiler<'a> {
@@ -52,6 +73,7 @@ impl<'a> Compiler<'a> {
             max_slot: 0,
             symbol_ids: HashMap::new(),
             proc: None,
+            binding: Binding::default(),
         }
     }
 
@@ -78,7 +100,12 @@ impl<'a> Compiler<'a> {
 
     fn domains(&mut self) {
         for d in &self.env.domains {
-            let (members, index) = match &d.members {
+            let bound = d
+                .is_extern
+                .then(|| self.binding.domains.get(&d.name))
+                .flatten()
+                .map(|m| Members::Symbols(m.clone()));
+            let (members, index) = match bound.as_ref().unwrap_or(&d.members) {
                 Members::Symbols(syms) => {
                     let ids: Vec<u32> = syms.iter().map(|s| self.symbol(s)).collect();
                     let index = ids
@@ -105,7 +132,8 @@ impl<'a> Compiler<'a> {
                 index,
             });
         }
-        let agent = self.symbol("agent");
+        let me = self.binding.self_name.clone();
+        let agent = self.symbol(me.as_deref().unwrap_or("agent"));
         self.prog.self_value = Value::Sym(agent);
     }
 
