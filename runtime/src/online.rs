@@ -14,6 +14,8 @@ use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use readylog_lang::SourceMap;
 
+pub mod debug;
+
 /// Limits of one run.
 #[derive(Clone, Copy, Debug)]
 pub struct RunOptions {
@@ -207,6 +209,7 @@ impl<'p> Runner<'p> {
         let before = self.node;
         env.start(prog, &self.state, &call)?;
         loop {
+            let mut sensed = false;
             for r in env.advance(prog, &self.state, None)? {
                 match r {
                     Report::Done { outcome, sensed } => {
@@ -224,7 +227,7 @@ impl<'p> Runner<'p> {
                     }
                     Report::Exog(ev) => {
                         self.exog(&ev, env.now(), sink)?;
-                        if self.preempted(before, &call)? {
+                        if self.preempted(before, &call, true)? {
                             env.halt()?;
                             sink(&Event::Halted {
                                 time: self.state.time,
@@ -234,25 +237,41 @@ impl<'p> Runner<'p> {
                         }
                     }
                     Report::Sensed(f, fargs, v) => {
-                        self.state.set(prog, f, &fargs, v);
+                        sensed |= self.state.set(prog, f, &fargs, v);
                     }
                 }
+            }
+            // A sensed change may wake a `whenever` of higher priority: halt for it.
+            if sensed && self.preempted(before, &call, false)? {
+                env.halt()?;
+                sink(&Event::Halted {
+                    time: env.now().max(self.state.time),
+                    action: call_text(&prog.actions[a as usize].name, &args, prog),
+                });
+                return Ok(());
             }
         }
     }
 
     /// Whether, after an event, a higher-priority branch can act instead of the action in
-    /// flight (its first transition is no longer this action).
-    fn preempted(&mut self, before: NodeId, call: &ActionCall) -> Result<bool, RunError> {
+    /// flight (its first transition is no longer this action). After an exogenous event
+    /// (`strict`) another call of the same action counts as another action; after a sensed
+    /// change it does not, so an action whose arguments read a sensed fluent is not restarted
+    /// every cycle.
+    fn preempted(
+        &mut self,
+        before: NodeId,
+        call: &ActionCall,
+        strict: bool,
+    ) -> Result<bool, RunError> {
         let mut trs = Vec::new();
         let notes = self.sem.notes.len();
         self.sem.trans(before, &self.state, &mut trs)?;
         // A look at what could run instead is not a plan to report.
         self.sem.notes.truncate(notes);
         Ok(match trs.first() {
-            Some(t) => {
-                !matches!(&t.step, Step::Action(a, args) if *a == call.action && *args == call.args)
-            }
+            Some(t) => !matches!(&t.step, Step::Action(a, args)
+                if *a == call.action && (!strict || *args == call.args)),
             None => false,
         })
     }
