@@ -49,6 +49,9 @@ pub trait Environment {
     fn signature(&self) -> Signature;
     /// The current simulated time.
     fn now(&self) -> f64;
+    /// Where in the program the next action started comes from (`file:line`), for worlds that
+    /// show it; called just before [`Environment::start`]. Does nothing by default.
+    fn position(&mut self, _at: &str) {}
     /// Starts an action; `state` is the engine's view (models may be evaluated in it).
     fn start(&mut self, prog: &Program, state: &State, call: &ActionCall) -> Result<(), RunError>;
     /// Advances time until the action in flight completes, an exogenous event happens, or

@@ -207,6 +207,14 @@ impl<'p> Runner<'p> {
         };
         let started = self.state.time;
         let before = self.node;
+        if let (Some(loc), _) = self.frontier(before, &mut Vec::new(), 0) {
+            let path = std::path::Path::new(&self.sources.get(loc.file).path);
+            let file = path
+                .file_name()
+                .map_or(path.as_os_str(), |f| f)
+                .to_string_lossy();
+            env.position(&format!("{file}:{}", line_of(loc, self.sources)));
+        }
         env.start(prog, &self.state, &call)?;
         loop {
             let mut sensed = false;
