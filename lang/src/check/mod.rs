@@ -12,6 +12,7 @@ mod decl;
 pub mod env;
 mod expr;
 mod load;
+pub mod repl;
 mod stmt;
 mod suggest;
 pub mod types;
