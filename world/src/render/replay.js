@@ -12,6 +12,7 @@
   const teams = new Map(style.teams);
   const TRAIL_SECONDS = 5;
   const MARGIN = 16;
+  const JUMP_METRES = 1.5;
   const canvas = $("view");
   const ctx = canvas.getContext("2d");
   const first = frames.length ? frames[0].time : 0;
@@ -207,10 +208,30 @@
       who.className = "who";
       who.textContent = l.robot ? l.robot + " " : "";
       line.append(t, who, l.text);
+      line.addEventListener("click", () => seek(l.time));
       box.append(line);
     }
     box.scrollTop = box.scrollHeight;
     document.body.dataset.logShown = logShown;
+  }
+
+  // The bodies of frame `i` moved on towards frame `i + 1` in proportion to the time between
+  // them, so playback is smooth at any frame rate; a body that jumps (a ball put back on
+  // the spot) is not moved.
+  function between(i) {
+    const a = frames[i], b = frames[i + 1];
+    if (!b || b.time <= a.time || now <= a.time) return a.bodies;
+    const k = (now - a.time) / (b.time - a.time);
+    const next = new Map(b.bodies.map((q) => [q.name, q]));
+    return a.bodies.map((p) => {
+      const q = next.get(p.name);
+      if (!q || Math.hypot(q.x - p.x, q.y - p.y) > JUMP_METRES) return p;
+      let turn = q.theta - p.theta;
+      turn -= 2 * Math.PI * Math.round(turn / (2 * Math.PI));
+      return Object.assign({}, p, {
+        x: p.x + k * (q.x - p.x), y: p.y + k * (q.y - p.y), theta: p.theta + k * turn,
+      });
+    });
   }
 
   function render() {
@@ -223,7 +244,7 @@
       drawDoors(frame);
       drawTrails(i);
       drawPaths(frame);
-      frame.bodies.forEach(drawBody);
+      between(i).forEach(drawBody);
     }
     $("time").textContent = "t = " + now.toFixed(1) + " s";
     const score = frame && frame.score;
