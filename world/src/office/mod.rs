@@ -1,1 +1,22 @@
 //! The office world: a floor of rooms, corridors and doors, couriers, parcels and people.
+//!
+//! Couriers are differential-drive discs ([`crate::body::diff_drive`]) navigating with
+//! [`crate::nav`]; they sense with [`crate::sensor`]. Requests arise at scheduled times or
+//! as Poisson processes per person, each creating a parcel and raising `request(r, a, b)`.
+//! Doors close and reopen at random. `docs/worlds.md` (section Office) is the reference
+//! programs are written against.
+
+pub mod config;
+pub mod layout;
+mod model;
+pub mod people;
+mod plan;
+mod scene;
+pub mod skills;
+mod step;
+pub mod world;
+
+pub use config::OfficeConfig;
+pub use model::NO_ROUTE;
+pub use scene::wall_rects;
+pub use world::{Counters, OfficeWorld};

@@ -1,0 +1,164 @@
+//! Local avoidance by a dynamic window (Fox, Burgard and Thrun, "The Dynamic Window
+//! Approach to Collision Avoidance", IEEE RAM 1997): among the speeds reachable within one
+//! control period, the one nearest the tracker's wish whose arc keeps off walls and closed
+//! doors, with penalties for coming within the safety margin of people and robots.
+
+use super::floor::{FloorMap, Rect};
+use crate::body::diff_drive::integrate_arc;
+
+/// A moving disc the robot must keep clear of (a person, another robot).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Mover {
+    /// Centre (m).
+    pub p: [f64; 2],
+    /// Velocity (m/s).
+    pub v: [f64; 2],
+    /// Radius (m).
+    pub r: f64,
+}
+
+/// What the window needs to know.
+#[derive(Clone, Copy, Debug)]
+pub struct Window<'a> {
+    /// The floor.
+    pub map: &'a FloorMap,
+    /// Closed doors near the robot.
+    pub blockers: &'a [Rect],
+    /// People and other robots near the robot.
+    pub movers: &'a [Mover],
+    /// The robot's pose.
+    pub pose: [f64; 3],
+    /// Its current speed and turning rate.
+    pub vel: (f64, f64),
+    /// Its radius (m).
+    pub radius: f64,
+    /// Top speed and turning rate.
+    pub max: (f64, f64),
+    /// Top linear and angular acceleration.
+    pub accel: (f64, f64),
+    /// The control period (s).
+    pub period: f64,
+    /// The gap to keep from walls beyond the radius, as a soft preference (m).
+    pub wall_margin: f64,
+    /// The gap to keep from movers (m).
+    pub margin: f64,
+}
+
+/// How far ahead each candidate arc is simulated (s), and in how many steps.
+const HORIZON: f64 = 1.2;
+const STEPS: usize = 12;
+/// Samples of the speed and turning-rate windows.
+const NV: usize = 6;
+const NW: usize = 11;
+
+fn samples(lo: f64, hi: f64, n: usize) -> impl Iterator<Item = f64> {
+    (0..n).map(move |i| lo + (hi - lo) * i as f64 / (n - 1) as f64)
+}
+
+/// The score of one arc (lower is better), `None` when it runs into a wall.
+fn score(w: &Window<'_>, v: f64, om: f64, want: (f64, f64), now_clear: f64) -> Option<f64> {
+    let dt = HORIZON / STEPS as f64;
+    let half = v * dt;
+    let dth = om * dt;
+    let (mut min_wall, mut min_gap) = (f64::INFINITY, f64::INFINITY);
+    let mut p = w.pose;
+    for k in 1..=STEPS {
+        // The arc of a body with speed v and rate om, as wheel travel.
+        let b = 1.0;
+        p = integrate_arc(p, [half - dth * b / 2.0, half + dth * b / 2.0], b);
+        let c = w.map.clearance(p[0], p[1], w.blockers) - w.radius;
+        if c < 0.02 && c < now_clear - 1e-9 {
+            return None;
+        }
+        min_wall = min_wall.min(c);
+        let t = k as f64 * dt;
+        for m in w.movers {
+            let (mx, my) = (m.p[0] + m.v[0] * t, m.p[1] + m.v[1] * t);
+            let gap = (mx - p[0]).hypot(my - p[1]) - w.radius - m.r;
+            if gap < 0.0 && t < 0.5 {
+                return None;
+            }
+            min_gap = min_gap.min(gap / (1.0 + 0.5 * t));
+        }
+    }
+    let mut cost = ((v - want.0) / w.max.0).powi(2) + 0.5 * ((om - want.1) / w.max.1).powi(2);
+    if min_wall < w.wall_margin {
+        cost += 0.5 * (w.wall_margin - min_wall) / w.wall_margin;
+    }
+    if min_gap < w.margin {
+        cost += 4.0 * (w.margin - min_gap) / w.margin;
+    }
+    Some(cost)
+}
+
+/// The command `(v, omega)` the window chooses given the tracker's wish; braking when every
+/// arc is inadmissible.
+#[must_use]
+pub fn choose(w: &Window<'_>, want: (f64, f64)) -> (f64, f64) {
+    let (v0, om0) = w.vel;
+    let (dv, dw) = (w.accel.0 * w.period, w.accel.1 * w.period);
+    let (vlo, vhi) = ((v0 - dv).max(0.0), (v0 + dv).min(w.max.0));
+    let (wlo, whi) = ((om0 - dw).max(-w.max.1), (om0 + dw).min(w.max.1));
+    let now_clear = w.map.clearance(w.pose[0], w.pose[1], w.blockers) - w.radius;
+    let wish = (
+        want.0.clamp(vlo, vhi.max(vlo)),
+        want.1.clamp(wlo, whi.max(wlo)),
+    );
+    let mut best: Option<(f64, (f64, f64))> = None;
+    let candidates = samples(vlo, vhi.max(vlo), NV)
+        .flat_map(|v| samples(wlo, whi.max(wlo), NW).map(move |om| (v, om)))
+        .chain(std::iter::once(wish));
+    for (v, om) in candidates {
+        if let Some(c) = score(w, v, om, want, now_clear)
+            && best.is_none_or(|(b, _)| c < b)
+        {
+            best = Some((c, (v, om)));
+        }
+    }
+    best.map_or((vlo, 0.0), |(_, cmd)| cmd)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use readylog_planner::grid::Grid;
+
+    fn open_floor() -> FloorMap {
+        FloorMap::new(Grid::from_fn(50, 50, |_, _| true), 0.2)
+    }
+
+    fn window<'a>(map: &'a FloorMap, movers: &'a [Mover]) -> Window<'a> {
+        Window {
+            map,
+            blockers: &[],
+            movers,
+            pose: [5.0, 5.0, 0.0],
+            vel: (0.5, 0.0),
+            radius: 0.25,
+            max: (0.8, 2.0),
+            accel: (2.0, 10.0),
+            period: 0.05,
+            wall_margin: 0.1,
+            margin: 0.3,
+        }
+    }
+
+    #[test]
+    fn free_space_gives_the_wish() {
+        let map = open_floor();
+        let (v, om) = choose(&window(&map, &[]), (0.6, 0.0));
+        assert!((v - 0.6).abs() < 1e-9 && om.abs() < 1e-9);
+    }
+
+    #[test]
+    fn a_person_ahead_slows_or_turns_the_robot() {
+        let map = open_floor();
+        let person = [Mover {
+            p: [6.0, 5.0],
+            v: [-0.5, 0.0],
+            r: 0.25,
+        }];
+        let (v, om) = choose(&window(&map, &person), (0.6, 0.0));
+        assert!(v < 0.6 || om.abs() > 0.1, "{v} {om}");
+    }
+}

@@ -1,0 +1,274 @@
+//! The `[office]` table of a scenario: the floor, its rooms and doors, people, requests,
+//! probabilities and the robots' parameters. Every field with a default documents it.
+
+use crate::body::diff_drive::DiffDriveLimits;
+use crate::nav::NavConfig;
+use crate::sensor::LaserSpec;
+use serde::Deserialize;
+
+/// The office world's configuration.
+#[derive(Clone, Debug, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct OfficeConfig {
+    /// The floor: a Moving AI `.map` file (path relative to the scenario); its last row is
+    /// y = 0. Required.
+    pub map: String,
+    /// The side of a map cell (m). Default 0.2.
+    #[serde(default = "d_resolution")]
+    pub resolution: f64,
+    /// A TOML file (relative to the scenario) holding `[[rooms]]` and `[[doors]]` tables, used
+    /// when this table has none of its own. Default none.
+    #[serde(default)]
+    pub layout: Option<String>,
+    /// The named rooms, in the order of the `Room` domain.
+    #[serde(default)]
+    pub rooms: Vec<RoomConfig>,
+    /// The doors, in the order of the `Door` domain.
+    #[serde(default)]
+    pub doors: Vec<DoorConfig>,
+    /// The people who walk about.
+    #[serde(default)]
+    pub people: PeopleConfig,
+    /// The delivery requests.
+    #[serde(default)]
+    pub requests: RequestsConfig,
+    /// The couriers' bodies.
+    #[serde(default)]
+    pub robot: RobotConfig,
+    /// Navigation.
+    #[serde(default)]
+    pub nav: NavConfig,
+    /// The laser scanner.
+    #[serde(default)]
+    pub laser: LaserSpec,
+    /// The probability that `grab` gets a parcel within reach. Default 0.9.
+    #[serde(default = "d_grasp")]
+    pub grasp_success: f64,
+    /// The probability that `open_door` opens a closed door. Default 0.8.
+    #[serde(default = "d_open")]
+    pub open_success: f64,
+    /// The rate (1/s) at which an open door closes, for doors that set none. Default 0.
+    #[serde(default)]
+    pub door_close_rate: f64,
+    /// The rate (1/s) at which a closed door reopens, for doors that set none. Default 1/60.
+    #[serde(default = "d_reopen")]
+    pub door_reopen_rate: f64,
+    /// How near (m) a robot must be to a door's centre to see whether it is open. Default 3.
+    #[serde(default = "d_sense")]
+    pub door_sense_range: f64,
+    /// How near (m) a parcel or door must be for `grab` and `open_door`. Default 1.2.
+    #[serde(default = "d_reach")]
+    pub reach: f64,
+}
+
+/// A named room.
+#[derive(Clone, Debug, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RoomConfig {
+    /// Its name (a member of `Room`).
+    pub name: String,
+    /// Its extent `[x0, y0, x1, y1]` (m).
+    pub rect: [f64; 4],
+    /// Where `goto` takes a robot and where parcels wait `[x, y]` (m), inside `rect`.
+    pub goal: [f64; 2],
+}
+
+/// A door: the free map cells whose centres lie in `rect` are blocked while it is closed.
+#[derive(Clone, Debug, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct DoorConfig {
+    /// Its name (a member of `Door`).
+    pub name: String,
+    /// The doorway `[x0, y0, x1, y1]` (m).
+    pub rect: [f64; 4],
+    /// Whether it is open at the start. Default true.
+    #[serde(default = "d_true")]
+    pub open: bool,
+    /// Its closing rate (1/s); default the table's `door_close_rate`.
+    #[serde(default)]
+    pub close_rate: Option<f64>,
+    /// Its reopening rate (1/s); default the table's `door_reopen_rate`.
+    #[serde(default)]
+    pub reopen_rate: Option<f64>,
+}
+
+/// People walking between rooms.
+#[derive(Clone, Debug, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct PeopleConfig {
+    /// How many. Default 0.
+    pub count: usize,
+    /// Walking speed (m/s). Default 0.9.
+    pub speed: f64,
+    /// Body radius (m). Default 0.25.
+    pub radius: f64,
+    /// The rooms they walk between; default every room.
+    pub rooms: Vec<String>,
+    /// Mean time (s) spent in a room before walking on (exponential). Default 20.
+    pub dwell: f64,
+    /// Requests each person makes per second (Poisson), from the room the person is in to
+    /// another room of `requests.rooms`. Default 0.
+    pub request_rate: f64,
+}
+
+impl Default for PeopleConfig {
+    fn default() -> Self {
+        PeopleConfig {
+            count: 0,
+            speed: 0.9,
+            radius: 0.25,
+            rooms: Vec::new(),
+            dwell: 20.0,
+            request_rate: 0.0,
+        }
+    }
+}
+
+/// Delivery requests.
+#[derive(Clone, Debug, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct RequestsConfig {
+    /// The most requests a run creates (the size of a program's `Req` domain). Default 20.
+    pub max: u32,
+    /// Requests at fixed times.
+    pub scheduled: Vec<ScheduledRequest>,
+    /// The destinations of Poisson requests; default every room.
+    pub rooms: Vec<String>,
+}
+
+impl Default for RequestsConfig {
+    fn default() -> Self {
+        RequestsConfig {
+            max: 20,
+            scheduled: Vec::new(),
+            rooms: Vec::new(),
+        }
+    }
+}
+
+/// A request at a fixed time.
+#[derive(Clone, Debug, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ScheduledRequest {
+    /// When (s).
+    pub at: f64,
+    /// The room the parcel waits in.
+    pub from: String,
+    /// The room it goes to.
+    pub to: String,
+}
+
+/// The couriers' bodies.
+#[derive(Clone, Debug, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct RobotConfig {
+    /// Body radius (m). Default 0.25.
+    pub radius: f64,
+    /// The standard deviation of the sensed position (m). Default 0.02.
+    pub pose_noise: f64,
+    /// The standard deviation of the sensed heading (rad). Default 0.01.
+    pub heading_noise: f64,
+    /// The wheels (`[office.robot.wheels]`).
+    pub wheels: DiffDriveLimits,
+}
+
+impl Default for RobotConfig {
+    fn default() -> Self {
+        RobotConfig {
+            radius: 0.25,
+            pose_noise: 0.02,
+            heading_noise: 0.01,
+            wheels: DiffDriveLimits::default(),
+        }
+    }
+}
+
+/// The rooms and doors of a `layout` file.
+#[derive(Clone, Debug, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Layout {
+    /// The rooms.
+    #[serde(default)]
+    pub rooms: Vec<RoomConfig>,
+    /// The doors.
+    #[serde(default)]
+    pub doors: Vec<DoorConfig>,
+}
+
+fn d_resolution() -> f64 {
+    0.2
+}
+fn d_grasp() -> f64 {
+    0.9
+}
+fn d_open() -> f64 {
+    0.8
+}
+fn d_reopen() -> f64 {
+    1.0 / 60.0
+}
+fn d_sense() -> f64 {
+    3.0
+}
+fn d_reach() -> f64 {
+    1.2
+}
+fn d_true() -> bool {
+    true
+}
+
+/// Checks that a number is finite and within `[lo, hi]`; the error names the key.
+pub(crate) fn check_range(key: &str, v: f64, lo: f64, hi: f64) -> Result<(), String> {
+    if v.is_finite() && v >= lo && v <= hi {
+        Ok(())
+    } else {
+        Err(format!("`office.{key}` must be in [{lo}, {hi}], not {v}"))
+    }
+}
+
+impl OfficeConfig {
+    /// Checks the plain values (the floor, rooms and doors are checked when loaded).
+    pub fn validate(&self) -> Result<(), String> {
+        check_range("resolution", self.resolution, 0.01, 2.0)?;
+        check_range("grasp_success", self.grasp_success, 0.0, 1.0)?;
+        check_range("open_success", self.open_success, 0.0, 1.0)?;
+        check_range("door_close_rate", self.door_close_rate, 0.0, 10.0)?;
+        check_range("door_reopen_rate", self.door_reopen_rate, 0.0, 10.0)?;
+        check_range("door_sense_range", self.door_sense_range, 0.0, 100.0)?;
+        check_range("reach", self.reach, 0.1, 10.0)?;
+        let p = &self.people;
+        check_range("people.speed", p.speed, 0.05, 3.0)?;
+        check_range("people.radius", p.radius, 0.05, 1.0)?;
+        check_range("people.dwell", p.dwell, 0.0, 1e6)?;
+        check_range("people.request_rate", p.request_rate, 0.0, 10.0)?;
+        if p.count > 100 {
+            return Err(format!(
+                "`office.people.count` must be at most 100, not {}",
+                p.count
+            ));
+        }
+        let r = &self.robot;
+        check_range("robot.radius", r.radius, 0.05, 2.0)?;
+        check_range("robot.pose_noise", r.pose_noise, 0.0, 1.0)?;
+        check_range("robot.heading_noise", r.heading_noise, 0.0, 1.0)?;
+        r.wheels
+            .validate()
+            .map_err(|e| format!("`office.robot.wheels`: {e}"))?;
+        self.nav
+            .validate()
+            .map_err(|e| format!("`office.nav`: {e}"))?;
+        self.laser
+            .validate()
+            .map_err(|e| format!("`office.laser`: {e}"))?;
+        if self.requests.max == 0 || self.requests.max > 10_000 {
+            return Err(format!(
+                "`office.requests.max` must be in [1, 10000], not {}",
+                self.requests.max
+            ));
+        }
+        for (i, s) in self.requests.scheduled.iter().enumerate() {
+            check_range(&format!("requests.scheduled[{i}].at"), s.at, 0.0, 1e9)?;
+        }
+        Ok(())
+    }
+}

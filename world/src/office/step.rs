@@ -1,0 +1,472 @@
+//! One physics step of the office: requests and doors that are due, people, each robot's
+//! controller (at the control rate) and motion with contacts, then the sensors at theirs.
+
+use super::people::{Surroundings, random_spot};
+use super::skills::Skill;
+use super::world::{OfficeWorld, Parcel, Request, exp_wait};
+use crate::model::{SkillDone, WVal, WorldEvent};
+use crate::nav::goto::{NavEnd, NavStep};
+use crate::nav::local::{Mover, Window, choose};
+use crate::nav::track::Tracker;
+use crate::sensor::{noisy_pose, scan};
+use rand::Rng;
+
+/// How far (m) the local planner looks for people, robots and closed doors.
+const NEAR: f64 = 4.0;
+
+fn end(outcome: &str, reason: String) -> SkillDone {
+    SkillDone {
+        outcome: outcome.into(),
+        sensed: None,
+        reason: (!reason.is_empty()).then_some(reason),
+    }
+}
+
+impl OfficeWorld {
+    /// Advances everything by `dt`.
+    pub(crate) fn advance(&mut self, dt: f64) {
+        self.time += dt;
+        self.steps += 1;
+        self.requests_due();
+        self.doors_due();
+        self.step_people(dt);
+        let every = |hz: f64| self.params.steps_per(hz);
+        let (ctrl, pose, laser) = (
+            self.steps % every(self.cfg.nav.control_hz) == 0,
+            self.steps % every(self.params.pose_hz) == 0,
+            self.steps % every(self.params.laser_hz) == 0,
+        );
+        for i in 0..self.robot_ids.len() {
+            self.finish_due(i);
+            if ctrl {
+                self.control(i);
+            }
+            self.move_robot(i, dt);
+            if pose {
+                let c = self.robot(i);
+                let (sd, st) = (self.cfg.robot.pose_noise, self.cfg.robot.heading_noise);
+                let p = noisy_pose(c.body.pose, sd, st, &mut self.rng);
+                self.robot_mut(i).sensed = p;
+            }
+            if laser {
+                self.sense_laser(i);
+            }
+        }
+    }
+
+    fn create_request(&mut self, from: usize, to: usize) {
+        if self.requests.len() >= self.cfg.requests.max as usize {
+            return;
+        }
+        let id = self.requests.len() as u32 + 1;
+        let g = self.rooms[from].goal;
+        let a = f64::from(id) * 2.4;
+        let p = [g[0] + 0.4 * a.cos(), g[1] + 0.4 * a.sin()];
+        let parcel = self.parcels.insert(Parcel {
+            request: id,
+            p,
+            holder: None,
+        });
+        self.requests.push(Request {
+            id,
+            from,
+            to,
+            at: self.time,
+            parcel,
+            end: None,
+        });
+        self.events.push(WorldEvent {
+            robot: None,
+            name: "request".into(),
+            args: vec![
+                WVal::Int(i64::from(id)),
+                WVal::Sym(self.rooms[from].name.clone()),
+                WVal::Sym(self.rooms[to].name.clone()),
+            ],
+        });
+    }
+
+    fn requests_due(&mut self) {
+        while let Some(&(at, a, b)) = self.scheduled.get(self.next_scheduled) {
+            if at > self.time + 1e-9 {
+                break;
+            }
+            self.next_scheduled += 1;
+            self.create_request(a, b);
+        }
+        let rate = self.cfg.people.request_rate;
+        let handles: Vec<_> = self.people.iter().map(|(h, _)| h).collect();
+        for h in handles {
+            let p = self.people.get(h).expect("live person");
+            if p.next_request > self.time {
+                continue;
+            }
+            let from = p.room;
+            let wait = exp_wait(&mut self.rng, rate);
+            self.people.get_mut(h).expect("live person").next_request += wait;
+            let to: Vec<usize> = self
+                .request_rooms
+                .iter()
+                .copied()
+                .filter(|&r| r != from)
+                .collect();
+            if !to.is_empty() {
+                let b = to[self.rng.random_range(0..to.len())];
+                self.create_request(from, b);
+            }
+        }
+    }
+
+    fn doors_due(&mut self) {
+        for d in 0..self.door_ids.len() {
+            let door = self.door(d);
+            if door.next_flip > self.time {
+                continue;
+            }
+            if door.open {
+                let rect = door.rect;
+                let rr = self.cfg.robot.radius + 0.05;
+                let pr = self.cfg.people.radius + 0.05;
+                let busy = self
+                    .robots
+                    .iter()
+                    .any(|(_, c)| rect.distance(c.body.pose[0], c.body.pose[1]) < rr)
+                    || self
+                        .people
+                        .iter()
+                        .any(|(_, p)| rect.distance(p.p[0], p.p[1]) < pr);
+                if busy {
+                    let h = self.door_ids[d];
+                    self.doors.get_mut(h).expect("live door").next_flip = self.time + 1.0;
+                    continue;
+                }
+            }
+            self.flip_door(d);
+        }
+    }
+
+    fn step_people(&mut self, dt: f64) {
+        let mut people = std::mem::take(&mut self.people);
+        let others: Vec<[f64; 2]> = people.iter().map(|(_, p)| p.p).collect();
+        let robots: Vec<[f64; 3]> = self
+            .robots
+            .iter()
+            .map(|(_, c)| [c.body.pose[0], c.body.pose[1], self.cfg.robot.radius])
+            .collect();
+        let closed = self.closed_rects();
+        let mask = self.closed_mask();
+        let pc = self.cfg.people.clone();
+        let s = Surroundings {
+            map: &self.map,
+            closed: &closed,
+            others: &others,
+            robots: &robots,
+            margin: self.cfg.nav.safety_margin,
+            radius: pc.radius,
+            speed: pc.speed,
+        };
+        for (k, (_, p)) in people.iter_mut().enumerate() {
+            if p.route.path.is_empty() {
+                if self.time < p.dwell_until {
+                    continue;
+                }
+                let choices: Vec<usize> = self
+                    .people_rooms
+                    .iter()
+                    .copied()
+                    .filter(|&r| r != p.room || self.people_rooms.len() == 1)
+                    .collect();
+                let target = choices[self.rng.random_range(0..choices.len())];
+                let spot = random_spot(
+                    &self.map,
+                    &self.rooms[target],
+                    pc.radius + 0.05,
+                    &mut self.rng,
+                );
+                let mut pl = self.planning.lock().unwrap_or_else(|e| e.into_inner());
+                match self.plan_with(&mut pl, mask, true, p.p, spot) {
+                    Ok(path) => {
+                        p.route = Tracker::new(path);
+                        p.target = target;
+                    }
+                    Err(_) => p.dwell_until = self.time + 5.0,
+                }
+                continue;
+            }
+            if p.walk(k, &s, dt) {
+                p.room = p.target;
+                p.route = Tracker::default();
+                p.dwell_until = self.time + exp_wait(&mut self.rng, 1.0 / pc.dwell.max(1e-3));
+            } else if p.blocked > 3.0 {
+                p.route = Tracker::default();
+                p.blocked = 0.0;
+                p.dwell_until = self.time;
+            }
+            if let Some(r) = self
+                .rooms
+                .iter()
+                .position(|r| r.rect.contains(p.p[0], p.p[1]))
+            {
+                p.room = r;
+            }
+        }
+        self.people = people;
+    }
+
+    fn finish_due(&mut self, i: usize) {
+        let due = matches!(self.robot(i).skill, Some(Skill::Timed(_, until)) if until <= self.time + 1e-9);
+        if due {
+            let Some(Skill::Timed(t, _)) = self.robot_mut(i).skill.take() else {
+                unreachable!("checked above")
+            };
+            let d = self.finish_timed(i, t);
+            self.robot_mut(i).done = Some(d);
+        }
+    }
+
+    fn window_cmd(&self, i: usize, want: (f64, f64)) -> (f64, f64) {
+        let c = self.robot(i);
+        let [x, y, _] = c.body.pose;
+        let near = |px: f64, py: f64| (px - x).hypot(py - y) < NEAR;
+        let mut movers: Vec<Mover> = self
+            .people
+            .iter()
+            .filter(|(_, p)| near(p.p[0], p.p[1]))
+            .map(|(_, p)| Mover {
+                p: p.p,
+                v: p.v,
+                r: self.cfg.people.radius,
+            })
+            .collect();
+        for (j, &h) in self.robot_ids.iter().enumerate() {
+            let o = self.robots.get(h).expect("live robot");
+            let [ox, oy, oth] = o.body.pose;
+            if j != i && near(ox, oy) {
+                let (v, _) = o.body.velocity();
+                movers.push(Mover {
+                    p: [ox, oy],
+                    v: [v * oth.cos(), v * oth.sin()],
+                    r: self.cfg.robot.radius,
+                });
+            }
+        }
+        let blockers: Vec<_> = self
+            .closed_rects()
+            .into_iter()
+            .filter(|r| r.distance(x, y) < NEAR)
+            .collect();
+        let lim = &c.body.limits;
+        let nav = &self.cfg.nav;
+        let w = Window {
+            map: &self.map,
+            blockers: &blockers,
+            movers: &movers,
+            pose: c.body.pose,
+            vel: c.body.velocity(),
+            radius: self.cfg.robot.radius,
+            max: (
+                nav.max_speed.min(lim.max_speed()),
+                nav.max_omega.min(lim.max_omega()),
+            ),
+            accel: (
+                lim.max_wheel_accel,
+                2.0 * lim.max_wheel_accel / lim.wheel_base,
+            ),
+            period: 1.0 / nav.control_hz,
+            wall_margin: nav.wall_margin,
+            margin: nav.safety_margin,
+        };
+        choose(&w, want)
+    }
+
+    fn control(&mut self, i: usize) {
+        let skill = self.robot_mut(i).skill.take();
+        let (skill, cmd, done) = match skill {
+            Some(Skill::Goto(g, label)) => self.control_goto(i, g, label),
+            Some(Skill::Turn(th)) => {
+                let c = self.robot(i);
+                let err = crate::math::wrap_angle(th - c.body.pose[2]);
+                let nav = self.cfg.nav;
+                if err.abs() < nav.heading_tolerance {
+                    (None, (0.0, 0.0), Some(end("done", String::new())))
+                } else {
+                    let om = (3.0 * err).clamp(-nav.max_omega, nav.max_omega);
+                    (Some(Skill::Turn(th)), (0.0, om), None)
+                }
+            }
+            other => (other, (0.0, 0.0), None),
+        };
+        let c = self.robot_mut(i);
+        c.skill = skill;
+        c.cmd = cmd;
+        if done.is_some() {
+            c.done = done;
+        }
+    }
+
+    fn control_goto(
+        &mut self,
+        i: usize,
+        mut g: Box<crate::nav::goto::Goto>,
+        label: String,
+    ) -> (Option<Skill>, (f64, f64), Option<SkillDone>) {
+        let nav = self.cfg.nav;
+        let decel = 0.5 * self.cfg.robot.wheels.max_wheel_accel;
+        for _ in 0..3 {
+            let pose = self.robot(i).body.pose;
+            match g.control(self.time, pose, &nav, decel) {
+                NavStep::Plan => {
+                    let reason = g.replan.clone().unwrap_or_default();
+                    let belief = self.robot(i).belief;
+                    let planned = {
+                        let mut pl = self.planning.lock().unwrap_or_else(|e| e.into_inner());
+                        self.plan_with(&mut pl, belief, false, [pose[0], pose[1]], g.goal)
+                    };
+                    match planned {
+                        Ok(path) => {
+                            if reason.starts_with("door") {
+                                self.counters.reroutes += 1;
+                            }
+                            g.set_path(path, self.time, &nav);
+                        }
+                        Err(e) => {
+                            let why = if g.reroutes.is_empty() {
+                                format!("no route: {e}")
+                            } else {
+                                format!("no route: {e} ({} closed)", g.reroutes.join(", "))
+                            };
+                            return (None, (0.0, 0.0), Some(end("blocked", why)));
+                        }
+                    }
+                }
+                NavStep::Want(v, om) => {
+                    let cmd = self.window_cmd(i, (v, om));
+                    return (Some(Skill::Goto(g, label)), cmd, None);
+                }
+                NavStep::End(e, why) => {
+                    let why = if e == NavEnd::Arrived && !g.reroutes.is_empty() {
+                        format!("rerouted: {} closed", g.reroutes.join(", "))
+                    } else {
+                        why
+                    };
+                    return (None, (0.0, 0.0), Some(end(e.name(), why)));
+                }
+            }
+        }
+        (Some(Skill::Goto(g, label)), (0.0, 0.0), None)
+    }
+
+    fn move_robot(&mut self, i: usize, dt: f64) {
+        let c = self.robot(i);
+        let (body, (v, om)) = (c.body, c.cmd);
+        let navigating = matches!(c.skill, Some(Skill::Goto(..)));
+        let m = body.propose(v, om, dt, &mut self.rng);
+        let r = self.cfg.robot.radius;
+        let [x, y, _] = m.pose;
+        let wall = self.map.disc_hits(x, y, r, &self.closed_rects());
+        let pr = self.cfg.people.radius;
+        let person = self
+            .people
+            .iter()
+            .any(|(_, p)| (p.p[0] - x).hypot(p.p[1] - y) < r + pr);
+        let robot = self.robot_ids.iter().enumerate().any(|(j, &h)| {
+            let o = self.robots.get(h).expect("live robot").body.pose;
+            j != i && (o[0] - x).hypot(o[1] - y) < 2.0 * r
+        });
+        if navigating {
+            self.counters.nav_steps += 1;
+            let margin = self.cfg.nav.safety_margin;
+            let [cx, cy, _] = body.pose;
+            if self
+                .people
+                .iter()
+                .any(|(_, p)| (p.p[0] - cx).hypot(p.p[1] - cy) - r - pr < margin)
+            {
+                self.counters.margin_violations += 1;
+            }
+        }
+        let hit = wall || person || robot;
+        let c = self.robot_mut(i);
+        if hit {
+            c.body.stop();
+            let first = !c.in_contact;
+            c.in_contact = true;
+            if first {
+                self.counters.collisions += 1;
+                if wall {
+                    self.counters.wall_collisions += 1;
+                }
+            }
+            return;
+        }
+        let [ox, oy, _] = c.body.pose;
+        c.body.commit(m);
+        c.in_contact = false;
+        self.counters.distance += (x - ox).hypot(y - oy);
+        if let Some(room) = self.room_at(x, y) {
+            self.robot_mut(i).here = room;
+        }
+    }
+
+    fn sense_laser(&mut self, i: usize) {
+        let pose = self.robot(i).body.pose;
+        let mut discs: Vec<[f64; 3]> = self
+            .people
+            .iter()
+            .map(|(_, p)| [p.p[0], p.p[1], self.cfg.people.radius])
+            .collect();
+        for (j, &h) in self.robot_ids.iter().enumerate() {
+            let o = self.robots.get(h).expect("live robot").body.pose;
+            if j != i {
+                discs.push([o[0], o[1], self.cfg.robot.radius]);
+            }
+        }
+        let closed = self.closed_rects();
+        let mut out = std::mem::take(&mut self.robot_mut(i).scan);
+        scan(
+            &self.cfg.laser,
+            &self.map,
+            &closed,
+            &discs,
+            pose,
+            &mut self.rng,
+            &mut out,
+        );
+        let min = out.iter().copied().fold(self.cfg.laser.range, f64::min);
+        let c = self.robot_mut(i);
+        c.scan = out;
+        c.min_range = min;
+        self.sense_doors(i);
+    }
+
+    fn sense_doors(&mut self, i: usize) {
+        let [x, y, _] = self.robot(i).body.pose;
+        for d in 0..self.door_ids.len() {
+            let door = self.door(d);
+            if door.rect.distance(x, y) > self.cfg.door_sense_range {
+                continue;
+            }
+            let bit = 1u64 << d;
+            let closed = !door.open;
+            let name = door.name.clone();
+            let c = self.robot(i);
+            if (c.belief & bit != 0) == closed {
+                continue;
+            }
+            let ahead = match &c.skill {
+                Some(Skill::Goto(g, _)) if closed => {
+                    let t = &g.tracker;
+                    let rest = &t.path[t.seg.min(t.path.len())..];
+                    self.doors_along(rest).iter().any(|&(k, _)| k == d)
+                }
+                _ => false,
+            };
+            let c = self.robot_mut(i);
+            c.belief ^= bit;
+            if ahead && let Some(Skill::Goto(g, _)) = &mut c.skill {
+                g.replan = Some(format!("door {name} closed"));
+                g.reroutes.push(name);
+            }
+        }
+    }
+}
