@@ -206,7 +206,9 @@ impl<'p> Runner<'p> {
             args: args.clone(),
         };
         let started = self.state.time;
+        let start_state = self.state.clone();
         let before = self.node;
+        self.sem.exog_seen = false;
         if let (Some(loc), _) = self.frontier(before, &mut Vec::new(), 0) {
             let path = std::path::Path::new(&self.sources.get(loc.file).path);
             let file = path
@@ -226,7 +228,7 @@ impl<'p> Runner<'p> {
                             &args,
                             outcome.as_deref(),
                             sensed,
-                            started,
+                            (started, &start_state),
                             env.now(),
                             sink,
                         )?;
@@ -291,14 +293,19 @@ impl<'p> Runner<'p> {
         args: &[Value],
         outcome: Option<&str>,
         sensed: Option<Value>,
-        started: f64,
+        (started, start): (f64, &State),
         now: f64,
         sink: &mut dyn FnMut(&Event),
     ) -> Result<(), RunError> {
         let prog = self.prog();
         let action = &prog.actions[a as usize];
         let idx = self.outcome_index(a, args, outcome)?;
-        let mut s = act::apply(prog, &self.state, a, args, idx)?;
+        self.sem.last_outcome = Some(idx);
+        // Effects are evaluated in the state the action started in, then laid over the state
+        // now (which may hold newer sensed values and exogenous effects).
+        let after = act::apply(prog, start, a, args, idx)?;
+        let mut s = self.state.clone();
+        s.overlay(start, &after);
         s.time = now;
         self.state = s;
         self.actions += 1;
@@ -386,6 +393,7 @@ impl<'p> Runner<'p> {
         let mut s = act::apply(prog, &self.state, ev.action, &ev.args, None)?;
         s.time = now;
         self.state = s;
+        self.sem.exog_seen = true;
         sink(&Event::Exog {
             time: now,
             action: call_text(&prog.actions[ev.action as usize].name, &ev.args, prog),

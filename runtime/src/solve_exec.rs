@@ -172,7 +172,16 @@ impl Semantics<'_> {
             }
             PolicyNode::Act { branches, .. } => {
                 let h = pos.h.saturating_sub(1);
-                if let Some(b) = branches.iter().find(|b| b.after == *s) {
+                // The branch whose expected state is the state now; in a world whose sensed
+                // values differ from any model's (noise, motion), the branch of the outcome
+                // that happened, unless an exogenous event has changed the world since.
+                let by_outcome = |b: &&crate::dt::Branch| {
+                    !self.exog_seen
+                        && self.last_outcome.is_some_and(|o| o == b.outcome)
+                        && b.after.same_unsensed(self.prog, s)
+                };
+                let found = branches.iter().find(|b| b.after == *s);
+                if let Some(b) = found.or_else(|| branches.iter().find(by_outcome)) {
                     return self.trans_policy(
                         PolicyPos {
                             pol: b.next,

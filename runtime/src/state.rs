@@ -112,3 +112,67 @@ impl State {
         h.finish()
     }
 }
+
+/// Comparing and merging states as online execution in a world needs them.
+impl State {
+    /// Writes into `self` every fluent instance that differs between `before` and `after`
+    /// (the effects of an action computed in `before`, laid over a state that has moved on
+    /// since: sensed values, exogenous events).
+    pub fn overlay(&mut self, before: &State, after: &State) {
+        if !Arc::ptr_eq(&before.dense, &after.dense) {
+            let changed: Vec<usize> = (0..after.dense.len().min(before.dense.len()))
+                .filter(|&i| before.dense[i] != after.dense[i])
+                .collect();
+            if !changed.is_empty() {
+                let dense = Arc::make_mut(&mut self.dense);
+                for i in changed {
+                    dense[i] = after.dense[i].clone();
+                }
+            }
+        }
+        for e in after.sparse.iter() {
+            if !before.sparse.contains(e) {
+                let sparse = Arc::make_mut(&mut self.sparse);
+                match sparse.iter_mut().find(|x| x.0 == e.0 && x.1 == e.1) {
+                    Some(x) => x.2 = e.2.clone(),
+                    None => sparse.push(e.clone()),
+                }
+            }
+        }
+    }
+
+    /// Whether `self` and `other` agree on every fluent that is not sensed (time aside): what
+    /// a world cannot have changed behind the program's back without an event.
+    #[must_use]
+    pub fn same_unsensed(&self, prog: &Program, other: &State) -> bool {
+        use readylog_lang::ast::FluentKind;
+        for fl in &prog.fluents {
+            if fl.kind == FluentKind::Sensed {
+                continue;
+            }
+            let Some(doms) = &fl.dense else { continue };
+            let n: usize = doms
+                .iter()
+                .map(|d| prog.domains[*d as usize].members.len())
+                .product();
+            let range = fl.base..(fl.base + n).min(self.dense.len());
+            if self.dense.get(range.clone()) != other.dense.get(range) {
+                return false;
+            }
+        }
+        let unsensed = |s: &State| -> Vec<SparseEntry> {
+            let mut v: Vec<SparseEntry> = s
+                .sparse
+                .iter()
+                .filter(|e| prog.fluents[e.0 as usize].kind != FluentKind::Sensed)
+                .cloned()
+                .collect();
+            v.sort_by(|a, b| {
+                a.0.cmp(&b.0)
+                    .then_with(|| format!("{:?}", a.1).cmp(&format!("{:?}", b.1)))
+            });
+            v
+        };
+        unsensed(self) == unsensed(other)
+    }
+}

@@ -94,6 +94,12 @@ pub struct Semantics<'p> {
     pub policies: crate::dt::Policies,
     /// Whether `solve` memoises (on by default).
     pub memo: bool,
+    /// Online: the outcome of the last action done (`Some(None)` for a deterministic one),
+    /// so an executing policy follows the branch of the outcome that happened.
+    pub last_outcome: Option<Option<usize>>,
+    /// Online: an exogenous event happened since the last action started (it invalidates
+    /// an executing policy's expectations).
+    pub exog_seen: bool,
     depth: u32,
 }
 
@@ -112,6 +118,8 @@ impl<'p> Semantics<'p> {
             time_limit: 3600.0,
             policies: crate::dt::Policies::default(),
             memo: true,
+            last_outcome: None,
+            exog_seen: false,
             depth: 0,
         }
     }

@@ -21,6 +21,7 @@ pub(crate) enum ToWorld {
         action: String,
         args: Vec<WVal>,
         local: Option<f64>,
+        at: Option<String>,
     },
     /// Wait until something happens or time `until`; `writes` are shared-fluent assignments.
     Advance {
@@ -87,6 +88,7 @@ pub(crate) struct RobotEnv {
     shared: Vec<SharedSlot>,
     shared_index: HashMap<String, usize>,
     in_flight: Option<usize>,
+    at: Option<String>,
 }
 
 impl RobotEnv {
@@ -121,6 +123,7 @@ impl RobotEnv {
                 .collect(),
             shared_index,
             in_flight: None,
+            at: None,
         }
     }
 
@@ -216,6 +219,10 @@ impl Environment for RobotEnv {
         self.now
     }
 
+    fn position(&mut self, at: &str) {
+        self.at = Some(at.to_string());
+    }
+
     fn start(&mut self, prog: &Program, state: &State, call: &ActionCall) -> Result<(), RunError> {
         let a = &prog.actions[call.action as usize];
         self.in_flight = Some(call.action as usize);
@@ -224,12 +231,13 @@ impl Environment for RobotEnv {
         } else {
             Some(act::duration(prog, state, call.action, &call.args)?)
         };
-        let outcome = self.send(ToWorld::Start {
+        let at = self.at.take();
+        self.send(ToWorld::Start {
             action: a.name.clone(),
             args: self.syms.wvals(&call.args),
             local,
-        });
-        outcome?;
+            at,
+        })?;
         match self.recv()? {
             ToRobot::Failed(m) => Err(RunError::new(format!("`{}`: {m}", a.name))),
             _ => Ok(()),

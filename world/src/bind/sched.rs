@@ -21,6 +21,8 @@ pub trait Observer {
     fn frame(&mut self, _f: &Frame) {}
     /// Once per program cycle: the simulated time and the world's status line.
     fn tick(&mut self, _time: f64, _status: &str) {}
+    /// What the world says about robot `robot`'s skill at `time` (why it failed).
+    fn note(&mut self, _robot: &str, _time: f64, _text: &str) {}
 }
 
 impl Observer for () {}
@@ -47,7 +49,7 @@ struct Slot {
     local_until: Option<f64>,
     /// A skill is in flight.
     busy: bool,
-    /// The action text in flight, for frames.
+    /// The action text in flight and where in the program it is, for frames.
     action: Option<String>,
     /// The sensed values last delivered.
     sensed: HashMap<String, WVal>,
@@ -219,6 +221,11 @@ impl<'o> Sched<'o> {
             });
         } else if s.busy {
             if let Some(d) = lock(&self.world).take_done(i) {
+                if let Some(why) = &d.reason {
+                    let skill = s.action.as_deref().unwrap_or("the skill");
+                    let text = format!("{skill}: {}: {why}", d.outcome);
+                    self.observer.note(&s.name, now, &text);
+                }
                 s.busy = false;
                 s.action = None;
                 s.queue.push(WReport::Done {
@@ -254,8 +261,9 @@ impl<'o> Sched<'o> {
                     action,
                     args,
                     local,
+                    at,
                 } => {
-                    let answer = self.start(i, &action, &args, local);
+                    let answer = self.start(i, &action, &args, local, at);
                     let _ = self.slots[i].tx.send(answer);
                 }
                 ToWorld::Halt => {
@@ -285,11 +293,21 @@ impl<'o> Sched<'o> {
         }
     }
 
-    fn start(&mut self, i: usize, action: &str, args: &[WVal], local: Option<f64>) -> ToRobot {
-        let text = format!(
+    fn start(
+        &mut self,
+        i: usize,
+        action: &str,
+        args: &[WVal],
+        local: Option<f64>,
+        at: Option<String>,
+    ) -> ToRobot {
+        let mut text = format!(
             "{action}({})",
             args.iter().map(show).collect::<Vec<_>>().join(", ")
         );
+        if let Some(at) = at {
+            text = format!("{text} at {at}");
+        }
         let s = &mut self.slots[i];
         match local {
             Some(d) => s.local_until = Some(self.now + d.max(0.0)),
