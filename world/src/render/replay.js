@@ -79,9 +79,15 @@
     ctx.fillStyle = style.wall;
     scene.walls.forEach((w) => { polyline(w, true); ctx.fill(); });
     ctx.fillStyle = style.label;
+    ctx.strokeStyle = style.background; // a halo keeps a label readable over furniture
+    ctx.lineWidth = 3;
     ctx.font = "12px sans-serif";
     ctx.textAlign = "center";
-    scene.labels.forEach((l) => { const [x, y] = fit.p(l.at[0], l.at[1]); ctx.fillText(l.text, x, y); });
+    scene.labels.forEach((l) => {
+      const [x, y] = fit.p(l.at[0], l.at[1]);
+      ctx.strokeText(l.text, x, y);
+      ctx.fillText(l.text, x, y);
+    });
   }
 
   function drawDoors(frame) {

@@ -103,8 +103,8 @@ fn statics(s: &mut String, scene: &Scene, fit: &Fit, style: &Style) {
         ));
     }
     s.push_str(&format!(
-        "</g>\n<g id=\"labels\" fill=\"{}\" font-size=\"12\" text-anchor=\"middle\">\n",
-        style.label
+        "</g>\n<g id=\"labels\" fill=\"{}\" stroke=\"{}\" stroke-width=\"3\" paint-order=\"stroke\" font-size=\"12\" text-anchor=\"middle\">\n",
+        style.label, style.background
     ));
     for l in &scene.labels {
         let [x, y] = fit.point(l.at);
