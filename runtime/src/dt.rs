@@ -12,10 +12,14 @@ use crate::eval::Ctx;
 use crate::ir::*;
 use crate::node::NodeId;
 use crate::state::State;
-use crate::trans::{Semantics, Step, Tr};
+use crate::trans::{Semantics, Step};
 use crate::value::Value;
+use expansion::{Alt, Expansion};
 use rustc_hash::{FxHashMap as HashMap, FxHashSet as HashSet};
+use std::rc::Rc;
 use std::sync::Arc;
+
+mod expansion;
 
 /// A node of a policy, by index in [`Policies`].
 pub type PolicyId = u32;
@@ -141,38 +145,68 @@ struct Res {
     policy: PolicyId,
 }
 
+type Key = (NodeId, State, u32);
+
 /// The planner for one `solve`.
+///
+/// With memoisation, values are kept per (remainder, state, horizon), expansions (the
+/// transitions with their outcomes and successor states) per (remainder, state), and rewards
+/// per state; policy nodes are then shared. Without it nothing is kept: the policy nodes of
+/// alternatives that lose are dropped as soon as they lose.
 pub struct Solver<'a, 'p> {
     sem: &'a mut Semantics<'p>,
     cfg: SolveConfig,
     /// The policy arena.
     pub policies: &'a mut Policies,
-    memo: HashMap<(NodeId, State, u32), Res>,
-    open: HashSet<(NodeId, State, u32)>,
+    memo: HashMap<Key, Res>,
+    expansions: HashMap<(NodeId, State), Rc<Expansion>>,
+    rewards: HashMap<State, f64>,
+    /// Configurations being expanded that took a silent step (a loop without an action
+    /// comes back to one of them).
+    open: HashSet<Key>,
+    /// The policies of the children of the alternatives being compared, as a stack.
+    kids: Vec<PolicyId>,
     stats: SolveStats,
     depth: u32,
+    stop: PolicyId,
+    fail: PolicyId,
 }
 
 const MAX_DEPTH: u32 = 20_000;
 
+/// The best alternative so far of one expansion.
+struct Best {
+    res: Res,
+    alt: usize,
+    /// Where its policy nodes start in the arena.
+    pol: usize,
+}
+
 impl<'a, 'p> Solver<'a, 'p> {
     /// A solver over `sem`'s program, writing policies into `policies`.
     pub fn new(sem: &'a mut Semantics<'p>, policies: &'a mut Policies, cfg: SolveConfig) -> Self {
+        let stop = policies.add(PolicyNode::Stop);
+        let fail = policies.add(PolicyNode::Fail);
         Solver {
             sem,
             cfg,
             policies,
             memo: HashMap::default(),
+            expansions: HashMap::default(),
+            rewards: HashMap::default(),
             open: HashSet::default(),
+            kids: Vec::new(),
             stats: SolveStats::default(),
             depth: 0,
+            stop,
+            fail,
         }
     }
 
     /// Plans for `(node, s)` with the configured horizon.
     pub fn solve(mut self, node: NodeId, s: &State) -> Result<Solution, RunError> {
         let was = std::mem::replace(&mut self.sem.searching, true);
-        let r = self.value(node, s, self.cfg.horizon);
+        let r = self.value(node, s, self.cfg.horizon, false);
         self.sem.searching = was;
         let r = r?;
         let value = self.inner_reward(s)? + r.q;
@@ -199,20 +233,25 @@ impl<'a, 'p> Solver<'a, 'p> {
         let Some(r) = &self.cfg.reward else {
             return Ok(0.0);
         };
+        if self.cfg.memo {
+            if let Some(v) = self.rewards.get(s) {
+                return Ok(*v);
+            }
+        }
         self.stats.rewards += 1;
-        Ctx::new(self.sem.prog, s)
+        let v = Ctx::new(self.sem.prog, s)
             .eval(r, &mut Vec::new())?
             .as_f64()
-            .ok_or_else(|| RunError::new("the reward is not a number"))
+            .ok_or_else(|| RunError::new("the reward is not a number"))?;
+        if self.cfg.memo {
+            self.rewards.insert(s.clone(), v);
+        }
+        Ok(v)
     }
 
-    /// V of a configuration reached by an action: its state's reward plus what follows.
-    fn v(&mut self, n: NodeId, s: &State, h: u32) -> Result<(f64, f64, PolicyId), RunError> {
-        let r = self.value(n, s, h)?;
-        Ok((self.inner_reward(s)? + r.q, r.p, r.policy))
-    }
-
-    fn value(&mut self, n: NodeId, s: &State, h: u32) -> Result<Res, RunError> {
+    /// The value of `(n, s)` with `h` actions left; `silent` when it was reached by a step
+    /// that took no action (so it may close a loop).
+    fn value(&mut self, n: NodeId, s: &State, h: u32, silent: bool) -> Result<Res, RunError> {
         let key = (n, s.clone(), h);
         if self.cfg.memo {
             if let Some(r) = self.memo.get(&key) {
@@ -220,17 +259,16 @@ impl<'a, 'p> Solver<'a, 'p> {
                 return Ok(*r);
             }
         }
-        if !self.open.insert(key.clone()) {
+        if silent && self.open.contains(&key) {
             return Err(RunError::new(
                 "a loop inside `solve` takes no action, so the plan never ends",
             )
             .with_hint("make every loop in the body do an action, or bound it with a test"));
         }
         self.depth += 1;
-        let r = self.expand(n, s, h);
+        let r = self.expand(key, h);
         self.depth -= 1;
-        self.open.remove(&key);
-        let r = r?;
+        let (key, r) = r?;
         if self.cfg.memo {
             self.memo.insert(key, r);
             self.stats.peak_table = self.stats.peak_table.max(self.memo.len());
@@ -238,152 +276,226 @@ impl<'a, 'p> Solver<'a, 'p> {
         Ok(r)
     }
 
-    fn expand(&mut self, n: NodeId, s: &State, h: u32) -> Result<Res, RunError> {
+    /// The expansion of `(n, s)`, from the table when memoising.
+    fn expansion(&mut self, n: NodeId, s: &State) -> Result<Rc<Expansion>, RunError> {
+        if !self.cfg.memo {
+            return Ok(Rc::new(expansion::expand(self.sem, n, s)?));
+        }
+        let key = (n, s.clone());
+        if let Some(e) = self.expansions.get(&key) {
+            return Ok(e.clone());
+        }
+        let e = Rc::new(expansion::expand(self.sem, n, s)?);
+        self.expansions.insert(key, e.clone());
+        Ok(e)
+    }
+
+    fn expand(&mut self, key: Key, h: u32) -> Result<(Key, Res), RunError> {
         self.stats.nodes += 1;
         if self.stats.nodes > self.cfg.budget || self.depth > MAX_DEPTH {
             return Err(RunError::new(format!("`solve` used up its budget of {} nodes", self.cfg.budget))
                 .with_hint("raise it with `solve (horizon: H, budget: N)`, lower the horizon, or constrain the body"));
         }
-        let leaf_q = if self.cfg.leaves {
-            self.reward(s)?
+        let (n, s) = (key.0, &key.1);
+        let ex = if h == 0 {
+            None
         } else {
-            0.0
+            Some(self.expansion(n, s)?)
         };
-        if h == 0 || self.sem.is_final(n, s)? {
-            return Ok(Res {
-                q: leaf_q,
-                p: 1.0,
-                policy: self.policies.add(PolicyNode::Stop),
-            });
+        let Some(ex) = ex.filter(|e| !e.fin) else {
+            let q = self.leaf_q(s)?;
+            return Ok((
+                key,
+                Res {
+                    q,
+                    p: 1.0,
+                    policy: self.stop,
+                },
+            ));
+        };
+        let opened = ex.alts.iter().any(Alt::is_silent) && self.open.insert(key.clone());
+        let r = self.best(&ex, &key.1, h);
+        if opened {
+            self.open.remove(&key);
         }
-        let mut trs = Vec::new();
-        self.sem.trans(n, s, &mut trs)?;
-        let mut best: Option<Res> = None;
-        let mut i = 0;
-        while i < trs.len() {
-            let (r, used) = self.alternative(&trs, i, s, h)?;
-            i += used;
-            let Some(r) = r else { continue };
-            best = Some(match best {
-                None => r,
-                Some(b) if better(&r, &b) => r,
-                Some(b) => b,
-            });
-        }
-        match best {
-            Some(b) => Ok(b),
-            None => Ok(Res {
-                q: leaf_q,
+        let r = match r? {
+            Some(r) => r,
+            None => Res {
+                q: self.leaf_q(&key.1)?,
                 p: 0.0,
-                policy: self.policies.add(PolicyNode::Fail),
-            }),
-        }
-    }
-
-    /// The value of the alternative starting at `trs[i]`, and how many transitions it used
-    /// (a `prob` uses both of its sides).
-    fn alternative(
-        &mut self,
-        trs: &[Tr],
-        i: usize,
-        s: &State,
-        h: u32,
-    ) -> Result<(Option<Res>, usize), RunError> {
-        let t = &trs[i];
-        match &t.step {
-            Step::Action(a, args) => Ok((self.action(*a, args, t.next, s, h)?, 1)),
-            Step::Tau | Step::Report(_) => {
-                let r = self.value(t.next, s, h)?;
-                Ok((
-                    Some(Res {
-                        policy: self.policies.add(PolicyNode::Marker(r.policy)),
-                        ..r
-                    }),
-                    1,
-                ))
-            }
-            Step::Wait(..) => {
-                let succ = self.sem.successors(t, s)?;
-                let Some((_, after)) = succ.into_iter().next() else {
-                    return Ok((None, 1));
-                };
-                let r = self.value(t.next, &after, h)?;
-                let policy = self.policies.add(PolicyNode::Wait {
-                    step: t.step.clone(),
-                    after,
-                    node: t.next,
-                    next: r.policy,
-                });
-                Ok((Some(Res { policy, ..r }), 1))
-            }
-            Step::Chance { p, .. } => {
-                let p = *p;
-                let heads = self.value(t.next, s, h)?;
-                let tails = match trs.get(i + 1) {
-                    Some(u) => self.value(u.next, s, h)?,
-                    None => heads,
-                };
-                let policy = self.policies.add(PolicyNode::Chance {
-                    p,
-                    heads: heads.policy,
-                    tails: tails.policy,
-                });
-                let q = p * heads.q + (1.0 - p) * tails.q;
-                Ok((
-                    Some(Res {
-                        q,
-                        p: p * heads.p + (1.0 - p) * tails.p,
-                        policy,
-                    }),
-                    2,
-                ))
-            }
-        }
-    }
-
-    fn action(
-        &mut self,
-        a: ActionId,
-        args: &Arc<[Value]>,
-        next: NodeId,
-        s: &State,
-        h: u32,
-    ) -> Result<Option<Res>, RunError> {
-        let prog = self.sem.prog;
-        let outcomes: Vec<(Option<usize>, f64)> = if prog.actions[a as usize].outcomes.is_empty() {
-            vec![(None, 1.0)]
-        } else {
-            crate::act::outcomes(prog, s, a, args)
-                .map_err(|e| RunError::new(format!("{} (state at t = {})", e.message, s.time)))?
-                .into_iter()
-                .map(|(i, p)| (Some(i), p))
-                .collect()
+                policy: self.fail,
+            },
         };
-        if outcomes.is_empty() {
+        Ok((key, r))
+    }
+
+    /// The reward a leaf adds: R(s) with `reward leaves`, else 0 (its state's reward was
+    /// counted when it was reached).
+    fn leaf_q(&mut self, s: &State) -> Result<f64, RunError> {
+        if self.cfg.leaves {
+            self.reward(s)
+        } else {
+            Ok(0.0)
+        }
+    }
+
+    /// The best alternative of an expansion, with its policy node; `None` when there is no
+    /// alternative.
+    fn best(&mut self, ex: &Expansion, s: &State, h: u32) -> Result<Option<Res>, RunError> {
+        let kids0 = self.kids.len();
+        let mut best: Option<Best> = None;
+        for (i, alt) in ex.alts.iter().enumerate() {
+            let pol = self.policies.nodes.len();
+            let kids = self.kids.len();
+            let r = match self.alternative(alt, s, h) {
+                Ok(r) => r,
+                Err(e) => {
+                    self.kids.truncate(kids0);
+                    return Err(e);
+                }
+            };
+            match &best {
+                Some(b) if !better(&r, &b.res) => {
+                    // A loser: its children's policies go (nothing shares them without memo).
+                    self.kids.truncate(kids);
+                    if !self.cfg.memo {
+                        self.policies.nodes.truncate(pol);
+                    }
+                }
+                _ => {
+                    let start = match best {
+                        Some(b) => {
+                            self.kids.drain(kids0..kids);
+                            if !self.cfg.memo {
+                                self.compact(b.pol, pol, kids0);
+                            }
+                            b.pol
+                        }
+                        None => pol,
+                    };
+                    best = Some(Best {
+                        res: r,
+                        alt: i,
+                        pol: start,
+                    });
+                }
+            }
+        }
+        let Some(b) = best else {
             return Ok(None);
+        };
+        let policy = self.policy_node(&ex.alts[b.alt], kids0);
+        self.kids.truncate(kids0);
+        Ok(Some(Res { policy, ..b.res }))
+    }
+
+    /// Drops the policy nodes in `to..from` and moves the later ones down, renumbering the
+    /// references to them (in the arena and on the kids stack from `kids`).
+    fn compact(&mut self, to: usize, from: usize, kids: usize) {
+        if to == from {
+            return;
         }
-        let g = self.cfg.discount;
-        let (mut q, mut p) = (0.0, 0.0);
-        let mut branches = Vec::new();
-        for (o, prob) in outcomes {
-            let after = crate::act::apply(prog, s, a, args, o)?;
-            let (v, succ, policy) = self.v(next, &after, h - 1)?;
-            q += prob * g * v;
-            p += prob * succ;
-            branches.push(Branch {
-                outcome: o,
-                prob,
-                after,
-                node: next,
-                next: policy,
-            });
+        let (from_id, d) = (from as PolicyId, (from - to) as PolicyId);
+        let shift = |x: &mut PolicyId| {
+            if *x >= from_id {
+                *x -= d;
+            }
+        };
+        self.policies.nodes.drain(to..from);
+        for p in &mut self.policies.nodes[to..] {
+            match p {
+                PolicyNode::Act { branches, .. } => {
+                    branches.iter_mut().for_each(|b| shift(&mut b.next));
+                }
+                PolicyNode::Marker(n) | PolicyNode::Wait { next: n, .. } => shift(n),
+                PolicyNode::Chance { heads, tails, .. } => {
+                    shift(heads);
+                    shift(tails);
+                }
+                PolicyNode::Stop | PolicyNode::Fail => {}
+            }
         }
-        let policy = self.policies.add(PolicyNode::Act {
-            action: a,
-            args: args.clone(),
-            branches,
-        });
-        Ok(Some(Res { q, p, policy }))
+        self.kids[kids..].iter_mut().for_each(shift);
+    }
+
+    /// The value of one alternative; its children's policies are pushed on `kids`.
+    fn alternative(&mut self, alt: &Alt, s: &State, h: u32) -> Result<Res, RunError> {
+        match alt {
+            Alt::Act { outs, next, .. } => {
+                let g = self.cfg.discount;
+                let (mut q, mut p) = (0.0, 0.0);
+                for (_, prob, after) in outs {
+                    let r = self.value(*next, after, h - 1, false)?;
+                    let v = self.inner_reward(after)? + r.q;
+                    q += prob * g * v;
+                    p += prob * r.p;
+                    self.kids.push(r.policy);
+                }
+                Ok(Res { q, p, policy: 0 })
+            }
+            Alt::Silent(next) => {
+                let r = self.value(*next, s, h, true)?;
+                self.kids.push(r.policy);
+                Ok(r)
+            }
+            Alt::Wait { after, next, .. } => {
+                let r = self.value(*next, after, h, true)?;
+                self.kids.push(r.policy);
+                Ok(r)
+            }
+            Alt::Chance { p, heads, tails } => {
+                let a = self.value(*heads, s, h, true)?;
+                self.kids.push(a.policy);
+                let b = self.value(*tails, s, h, true)?;
+                self.kids.push(b.policy);
+                Ok(Res {
+                    q: p * a.q + (1.0 - p) * b.q,
+                    p: p * a.p + (1.0 - p) * b.p,
+                    policy: 0,
+                })
+            }
+        }
+    }
+
+    /// The policy node of the winning alternative, whose children's policies are on `kids`
+    /// from `k`.
+    fn policy_node(&mut self, alt: &Alt, k: usize) -> PolicyId {
+        let kids = &self.kids[k..];
+        let node = match alt {
+            Alt::Act {
+                action,
+                args,
+                next,
+                outs,
+            } => PolicyNode::Act {
+                action: *action,
+                args: args.clone(),
+                branches: outs
+                    .iter()
+                    .zip(kids)
+                    .map(|((outcome, prob, after), kid)| Branch {
+                        outcome: *outcome,
+                        prob: *prob,
+                        after: after.clone(),
+                        node: *next,
+                        next: *kid,
+                    })
+                    .collect(),
+            },
+            Alt::Silent(_) => PolicyNode::Marker(kids[0]),
+            Alt::Wait { step, after, next } => PolicyNode::Wait {
+                step: step.clone(),
+                after: after.clone(),
+                node: *next,
+                next: kids[0],
+            },
+            Alt::Chance { p, .. } => PolicyNode::Chance {
+                p: *p,
+                heads: kids[0],
+                tails: kids[1],
+            },
+        };
+        self.policies.add(node)
     }
 }
 
@@ -396,22 +508,30 @@ fn better(a: &Res, b: &Res) -> bool {
     }
 }
 
-/// The number of distinct policy nodes reachable from `root`.
+/// The size of the policy at `root` as a tree: every node counted once per path that reaches
+/// it (shared subtrees, as memoisation makes them, count as often as they are used), so the
+/// same policy has the same size with and without memoisation. Saturates at `usize::MAX`.
 #[must_use]
 pub fn policy_size(policies: &Policies, root: PolicyId) -> usize {
-    let mut seen = HashSet::default();
-    let mut stack = vec![root];
-    while let Some(p) = stack.pop() {
-        if !seen.insert(p) {
-            continue;
+    fn size(ps: &Policies, p: PolicyId, memo: &mut HashMap<PolicyId, usize>) -> usize {
+        if let Some(n) = memo.get(&p) {
+            return *n;
         }
-        match &policies.nodes[p as usize] {
-            PolicyNode::Act { branches, .. } => stack.extend(branches.iter().map(|b| b.next)),
-            PolicyNode::Marker(n) => stack.push(*n),
-            PolicyNode::Wait { next, .. } => stack.push(*next),
-            PolicyNode::Chance { heads, tails, .. } => stack.extend([*heads, *tails]),
+        let mut n = 1usize;
+        let mut add = |c: PolicyId, memo: &mut HashMap<PolicyId, usize>| {
+            n = n.saturating_add(size(ps, c, memo));
+        };
+        match &ps.nodes[p as usize] {
+            PolicyNode::Act { branches, .. } => branches.iter().for_each(|b| add(b.next, memo)),
+            PolicyNode::Marker(c) | PolicyNode::Wait { next: c, .. } => add(*c, memo),
+            PolicyNode::Chance { heads, tails, .. } => {
+                add(*heads, memo);
+                add(*tails, memo);
+            }
             PolicyNode::Stop | PolicyNode::Fail => {}
         }
+        memo.insert(p, n);
+        n
     }
-    seen.len()
+    size(policies, root, &mut HashMap::default())
 }

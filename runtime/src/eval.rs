@@ -22,6 +22,9 @@ fn err(msg: impl Into<String>) -> RunError {
     RunError::new(msg)
 }
 
+/// Argument lists up to this length are evaluated into a buffer on the Rust stack.
+const INLINE_ARGS: usize = 4;
+
 impl<'a> Ctx<'a> {
     /// A context.
     #[must_use]
@@ -30,24 +33,30 @@ impl<'a> Ctx<'a> {
     }
 
     /// Evaluates `e` with locals in `frame`.
+    ///
+    /// Calls of defined functions keep their frames on `frame` itself, above the caller's
+    /// locals, and take them off again before returning: `frame` ends as long as it started
+    /// unless a quantifier had to grow it to reach its slot.
     pub fn eval(&self, e: &Ex, frame: &mut Vec<Value>) -> R {
+        self.ev(e, frame, 0)
+    }
+
+    /// Evaluates a condition.
+    pub fn truth(&self, e: &Ex, frame: &mut Vec<Value>) -> Result<bool, RunError> {
+        self.test(e, frame, 0)
+    }
+
+    /// `e` in the frame that starts at `fr[base]`.
+    fn ev(&self, e: &Ex, fr: &mut Vec<Value>, base: usize) -> R {
         match e {
             Ex::Const(v) => Ok(v.clone()),
-            Ex::Local(s) => Ok(frame.get(*s as usize).cloned().unwrap_or(Value::None)),
-            Ex::Fluent(f, args) => {
-                let args = self.args(args, frame)?;
-                self.fluent(*f, &args)
-            }
-            Ex::Fn(f, args) => {
-                let args = self.args(args, frame)?;
-                self.call(*f, args)
-            }
-            Ex::Builtin(b, args) => {
-                let args = self.args(args, frame)?;
-                builtin(*b, &args)
-            }
-            Ex::Not(x) => Ok(Value::Bool(!self.truth(x, frame)?)),
-            Ex::Neg(x) => match self.eval(x, frame)? {
+            Ex::Local(s) => Ok(fr.get(base + *s as usize).cloned().unwrap_or(Value::None)),
+            Ex::Fluent(f, args) if args.is_empty() => self.fluent(*f, &[]),
+            Ex::Fluent(f, args) => self.with_args(args, fr, base, |c, a, _| c.fluent(*f, a)),
+            Ex::Fn(f, args) => self.with_args(args, fr, base, |c, a, fr| c.call_in(*f, a, fr)),
+            Ex::Builtin(b, args) => self.with_args(args, fr, base, |_, a, _| builtin(*b, a)),
+            Ex::Not(_) | Ex::And(..) | Ex::Or(..) => Ok(Value::Bool(self.test(e, fr, base)?)),
+            Ex::Neg(x) => match self.ev(x, fr, base)? {
                 Value::Int(i) => i
                     .checked_neg()
                     .map(Value::Int)
@@ -57,69 +66,90 @@ impl<'a> Ctx<'a> {
                 Value::Vec3(x, y, z) => Ok(Value::Vec3(-x, -y, -z)),
                 v => Err(err(format!("cannot negate {v:?}"))),
             },
-            Ex::And(a, b) => Ok(Value::Bool(self.truth(a, frame)? && self.truth(b, frame)?)),
-            Ex::Or(a, b) => Ok(Value::Bool(self.truth(a, frame)? || self.truth(b, frame)?)),
             Ex::Bin(op, a, b) => {
-                let (x, y) = (self.eval(a, frame)?, self.eval(b, frame)?);
+                let x = self.ev(a, fr, base)?;
+                let y = self.ev(b, fr, base)?;
                 binary(*op, &x, &y)
             }
             Ex::If(c, a, b) => {
-                if self.truth(c, frame)? {
-                    self.eval(a, frame)
+                if self.test(c, fr, base)? {
+                    self.ev(a, fr, base)
                 } else {
-                    self.eval(b, frame)
+                    self.ev(b, fr, base)
                 }
             }
-            Ex::Quant(kind, slot, range, body) => self.quant(*kind, *slot, range, body, frame),
-            Ex::List(items) => Ok(Value::List(Arc::from(self.args(items, frame)?))),
-            Ex::Field(x, f) => field(self.eval(x, frame)?, *f),
+            Ex::Quant(kind, slot, range, body) => self.quant(*kind, *slot, range, body, fr, base),
+            Ex::List(items) => self.with_args(items, fr, base, |_, a, _| {
+                Ok(Value::List(a.iter_mut().map(std::mem::take).collect()))
+            }),
+            Ex::Field(x, f) => field(self.ev(x, fr, base)?, *f),
             Ex::Index(l, i) => {
-                let (l, i) = (self.eval(l, frame)?, self.eval(i, frame)?);
-                match (l, i) {
-                    (Value::List(items), Value::Int(i)) => usize::try_from(i)
-                        .ok()
-                        .and_then(|i| items.get(i).cloned())
-                        .ok_or_else(|| {
-                            err(format!(
-                                "list index {i} is out of range (length {})",
-                                items.len()
-                            ))
-                        }),
-                    _ => Err(err("indexing needs a list and an integer")),
-                }
+                let l = self.ev(l, fr, base)?;
+                let i = self.ev(i, fr, base)?;
+                index(l, i)
             }
-            Ex::Unwrap(x, loc) => match self.eval(x, frame)? {
+            Ex::Unwrap(x, loc) => match self.ev(x, fr, base)? {
                 Value::None => Err(err("`!` found `none`").at(*loc)),
                 v => Ok(v),
             },
-            Ex::Coalesce(a, b) => match self.eval(a, frame)? {
-                Value::None => self.eval(b, frame),
+            Ex::Coalesce(a, b) => match self.ev(a, fr, base)? {
+                Value::None => self.ev(b, fr, base),
                 v => Ok(v),
             },
             Ex::Now => Ok(Value::Real(self.state.time)),
             Ex::SelfRef => Ok(self.prog.self_value.clone()),
-            Ex::Traj(linear, args) => self.traj(*linear, args, frame),
+            Ex::Traj(linear, args) => self.with_args(args, fr, base, |c, a, _| c.traj(*linear, a)),
         }
     }
 
-    /// Evaluates a condition.
-    pub fn truth(&self, e: &Ex, frame: &mut Vec<Value>) -> Result<bool, RunError> {
-        match self.eval(e, frame)? {
-            Value::Bool(b) => Ok(b),
-            v => Err(err(format!("a condition evaluated to {v:?}, not a bool"))),
+    /// A condition in the frame at `fr[base]`, without building `Value::Bool`s for the
+    /// connectives and comparisons.
+    fn test(&self, e: &Ex, fr: &mut Vec<Value>, base: usize) -> Result<bool, RunError> {
+        match e {
+            Ex::Not(x) => Ok(!self.test(x, fr, base)?),
+            Ex::And(a, b) => Ok(self.test(a, fr, base)? && self.test(b, fr, base)?),
+            Ex::Or(a, b) => Ok(self.test(a, fr, base)? || self.test(b, fr, base)?),
+            e => match self.ev(e, fr, base)? {
+                Value::Bool(b) => Ok(b),
+                v => Err(err(format!("a condition evaluated to {v:?}, not a bool"))),
+            },
         }
+    }
+
+    /// Evaluates `args` (in the frame at `fr[base]`) and hands them to `k`, in a buffer on
+    /// the stack when there are few; `k` may move them out.
+    fn with_args(
+        &self,
+        args: &[Ex],
+        fr: &mut Vec<Value>,
+        base: usize,
+        k: impl FnOnce(&Self, &mut [Value], &mut Vec<Value>) -> R,
+    ) -> R {
+        if args.len() <= INLINE_ARGS {
+            let mut buf: [Value; INLINE_ARGS] = Default::default();
+            for (slot, a) in buf.iter_mut().zip(args) {
+                *slot = self.ev(a, fr, base)?;
+            }
+            return k(self, &mut buf[..args.len()], fr);
+        }
+        let mut vals = Vec::with_capacity(args.len());
+        for a in args {
+            vals.push(self.ev(a, fr, base)?);
+        }
+        k(self, &mut vals, fr)
     }
 
     /// Evaluates a list of arguments.
     pub fn args(&self, args: &[Ex], frame: &mut Vec<Value>) -> Result<Vec<Value>, RunError> {
-        args.iter().map(|a| self.eval(a, frame)).collect()
+        args.iter().map(|a| self.ev(a, frame, 0)).collect()
     }
 
     /// The value of a fluent instance now (continuous fluents at the current time).
     pub fn fluent(&self, f: FluentId, args: &[Value]) -> R {
         let fl = &self.prog.fluents[f as usize];
         let v = match self.state.get(self.prog, f, args) {
-            Some(v) => v.clone(),
+            Some(Value::Traj(t)) => return Ok(Value::Real(t.at(self.state.time))),
+            Some(v) => return Ok(v.clone()),
             // A sparse instance never assigned has the declared default.
             None if fl.dense.is_none() => self.default(f, args)?,
             None => {
@@ -154,15 +184,36 @@ impl<'a> Ctx<'a> {
         if let Some(native) = &func.native {
             return (native.0)(&args).map_err(|m| err(format!("`{}`: {m}", func.name)));
         }
-        let Some(body) = &func.body else {
-            return Err(err(format!(
-                "extern fn `{}` has no definition here: give it one (`extern fn {}(...): T = e`) for the symbolic environment, or run it in a world that provides it",
-                func.name, func.name
-            )));
-        };
+        let body = self.body(func)?;
         let mut frame = args;
         frame.resize(func.locals as usize, Value::None);
         self.eval(body, &mut frame)
+    }
+
+    /// Calls a function whose frame goes on top of `fr` (and comes off again); the
+    /// arguments are moved out of `args`.
+    fn call_in(&self, f: FnId, args: &mut [Value], fr: &mut Vec<Value>) -> R {
+        let func = &self.prog.fns[f as usize];
+        if let Some(native) = &func.native {
+            return (native.0)(args).map_err(|m| err(format!("`{}`: {m}", func.name)));
+        }
+        let body = self.body(func)?;
+        let start = fr.len();
+        fr.extend(args.iter_mut().map(std::mem::take));
+        fr.resize(start + func.locals as usize, Value::None);
+        let r = self.ev(body, fr, start);
+        fr.truncate(start);
+        r
+    }
+
+    /// The definition of a function, or the error of an extern one without any.
+    fn body(&self, func: &'a Func) -> Result<&'a Ex, RunError> {
+        func.body.as_ref().ok_or_else(|| {
+            err(format!(
+                "extern fn `{}` has no definition here: give it one (`extern fn {}(...): T = e`) for the symbolic environment, or run it in a world that provides it",
+                func.name, func.name
+            ))
+        })
     }
 
     /// The members of a range.
@@ -182,26 +233,39 @@ impl<'a> Ctx<'a> {
         slot: u16,
         range: &Range,
         body: &Ex,
-        frame: &mut Vec<Value>,
+        fr: &mut Vec<Value>,
+        base: usize,
     ) -> R {
-        let items = self.range(range, frame)?;
-        let s = slot as usize;
-        if frame.len() <= s {
-            frame.resize(s + 1, Value::None);
+        let list;
+        let items: &[Value] = match range {
+            Range::Domain(d) => &self.prog.domains[*d as usize].members,
+            Range::List(e) => match self.ev(e, fr, base)? {
+                Value::List(items) => {
+                    list = items;
+                    &list
+                }
+                v => return Err(err(format!("cannot range over {v:?}"))),
+            },
+        };
+        let s = base + slot as usize;
+        if fr.len() <= s {
+            fr.resize(s + 1, Value::None);
         }
-        let mut acc: Option<(Value, Value)> = None;
+        let mut acc: Option<(Value, &Value)> = None;
         let mut count = 0i64;
         let mut sum = Value::Int(0);
         for item in items {
-            frame[s] = item.clone();
+            fr[s] = item.clone();
             match kind {
-                QuantKind::Exists if self.truth(body, frame)? => return Ok(Value::Bool(true)),
-                QuantKind::Forall if !self.truth(body, frame)? => return Ok(Value::Bool(false)),
+                QuantKind::Exists if self.test(body, fr, base)? => return Ok(Value::Bool(true)),
+                QuantKind::Forall if !self.test(body, fr, base)? => {
+                    return Ok(Value::Bool(false));
+                }
                 QuantKind::Exists | QuantKind::Forall => {}
-                QuantKind::Count => count += i64::from(self.truth(body, frame)?),
-                QuantKind::Sum => sum = binary(BinOp::Add, &sum, &self.eval(body, frame)?)?,
+                QuantKind::Count => count += i64::from(self.test(body, fr, base)?),
+                QuantKind::Sum => sum = binary(BinOp::Add, &sum, &self.ev(body, fr, base)?)?,
                 _ => {
-                    let v = self.eval(body, frame)?;
+                    let v = self.ev(body, fr, base)?;
                     let better = match &acc {
                         None => true,
                         Some((best, _)) => {
@@ -226,12 +290,11 @@ impl<'a> Ctx<'a> {
             QuantKind::Count => Value::Int(count),
             QuantKind::Sum => sum,
             QuantKind::Min | QuantKind::Max => acc.map_or(Value::None, |(v, _)| v),
-            QuantKind::Argmin | QuantKind::Argmax => acc.map_or(Value::None, |(_, i)| i),
+            QuantKind::Argmin | QuantKind::Argmax => acc.map_or(Value::None, |(_, i)| i.clone()),
         })
     }
 
-    fn traj(&self, linear: bool, args: &[Ex], frame: &mut Vec<Value>) -> R {
-        let vals = self.args(args, frame)?;
+    fn traj(&self, linear: bool, vals: &[Value]) -> R {
         let num = |i: usize| {
             vals.get(i)
                 .and_then(Value::as_f64)
@@ -252,6 +315,21 @@ impl<'a> Ctx<'a> {
                 t0,
             }
         }))
+    }
+}
+
+fn index(l: Value, i: Value) -> R {
+    match (l, i) {
+        (Value::List(items), Value::Int(i)) => usize::try_from(i)
+            .ok()
+            .and_then(|i| items.get(i).cloned())
+            .ok_or_else(|| {
+                err(format!(
+                    "list index {i} is out of range (length {})",
+                    items.len()
+                ))
+            }),
+        _ => Err(err("indexing needs a list and an integer")),
     }
 }
 
@@ -369,6 +447,14 @@ fn vector(b: Builtin, args: &[Value]) -> R {
 /// Applies a binary operator (not `and`, `or`, `??`).
 pub fn binary(op: BinOp, x: &Value, y: &Value) -> R {
     use Value::*;
+    if let (Int(a), Int(b)) = (x, y) {
+        match op {
+            BinOp::Eq => return Ok(Bool(a == b)),
+            BinOp::Ne => return Ok(Bool(a != b)),
+            BinOp::In => {}
+            _ => return int_op(op, *a, *b),
+        }
+    }
     match op {
         BinOp::Eq => return Ok(Bool(equal(x, y))),
         BinOp::Ne => return Ok(Bool(!equal(x, y))),
@@ -459,6 +545,9 @@ fn real_op(op: BinOp, a: f64, b: f64) -> R {
 #[must_use]
 pub fn equal(x: &Value, y: &Value) -> bool {
     match (x, y) {
+        (Value::Int(a), Value::Int(b)) => a == b,
+        (Value::Sym(a), Value::Sym(b)) => a == b,
+        (Value::Bool(a), Value::Bool(b)) => a == b,
         (Value::Int(a), Value::Real(b)) | (Value::Real(b), Value::Int(a)) => (*a as f64) == *b,
         (Value::Real(a), Value::Real(b)) => a == b,
         _ => x == y,

@@ -1,10 +1,11 @@
 //! `solve` values against an independent explicit-state expectimax of the grid delivery MDP
-//! (LANGUAGE.md section 1), and memo against no-memo.
+//! (LANGUAGE.md section 1), with and without discount, and memo against no-memo (identical
+//! values and policies).
 
-use readylog_lang::check::{check, load};
-use readylog_runtime::dt::{Policies, SolveConfig, Solver};
-use readylog_runtime::trans::Semantics;
-use readylog_runtime::{act, compile};
+mod solve_common;
+
+use readylog_runtime::dt::policy_size;
+use solve_common::{plan, plan_both, same_policy};
 
 const DELIVERY: &str = include_str!("../../programs/classic/grid_delivery.rlg");
 
@@ -42,8 +43,9 @@ fn actions(s: S) -> Vec<Vec<(f64, S)>> {
     out
 }
 
-/// DTGolog's value of `while not delivered() { choose ... }` with `h` actions left.
-fn reference(s: S, h: u32) -> f64 {
+/// DTGolog's value of `while not delivered() { choose ... }` with `h` actions left, each
+/// later step discounted by `g`.
+fn reference_discounted(s: S, h: u32, g: f64) -> f64 {
     if delivered(s) || h == 0 {
         return reward(s);
     }
@@ -51,38 +53,20 @@ fn reference(s: S, h: u32) -> f64 {
         .into_iter()
         .map(|outs| {
             outs.iter()
-                .map(|(p, t)| p * reference(*t, h - 1))
+                .map(|(p, t)| p * g * reference_discounted(*t, h - 1, g))
                 .sum::<f64>()
         })
         .fold(f64::NEG_INFINITY, f64::max);
     reward(s) + best
 }
 
+fn reference(s: S, h: u32) -> f64 {
+    reference_discounted(s, h, 1.0)
+}
+
 fn engine(h: u32, memo: bool) -> (f64, f64, u64) {
-    let (loaded, d) = load("grid_delivery.rlg", DELIVERY.to_string(), &mut |_| {
-        Err("none".into())
-    });
-    assert!(d.is_empty());
-    let (env, d) = check(&loaded);
-    assert!(d.is_empty());
-    let prog = compile(&loaded, &env);
-    let state = act::initial_state(&prog).unwrap();
-    let mut sem = Semantics::new(&prog);
-    let node = sem.call_node(prog.proc_named("deliver").unwrap(), Vec::new());
-    let reward = prog.reward.clone().map(|(_, r)| r);
-    let cfg = SolveConfig {
-        horizon: h,
-        reward,
-        leaves: false,
-        discount: 1.0,
-        budget: 10_000_000,
-        memo,
-    };
-    let mut policies = Policies::default();
-    let sol = Solver::new(&mut sem, &mut policies, cfg)
-        .solve(node, &state)
-        .unwrap();
-    (sol.value, sol.success, sol.stats.nodes)
+    let p = plan(DELIVERY, "deliver", h, memo);
+    (p.value, p.success, p.nodes)
 }
 
 #[test]
@@ -104,12 +88,44 @@ fn values_match_an_explicit_state_expectimax() {
 }
 
 #[test]
-fn memo_and_no_memo_agree_and_memo_expands_fewer_nodes() {
-    for h in 1..=5 {
-        let (a, pa, na) = engine(h, true);
-        let (b, pb, nb) = engine(h, false);
-        assert_eq!(a.to_bits(), b.to_bits(), "H={h}");
-        assert_eq!(pa, pb);
-        assert!(na <= nb, "H={h}: memo {na} vs no memo {nb}");
+fn discounted_values_match_the_discounted_expectimax() {
+    for h in [3, 6, 8] {
+        let (a, b) = plan_both(DELIVERY, "deliver", h, 0.9);
+        let r = reference_discounted((1, 1, false, 2, 2), h, 0.9);
+        assert!(
+            (a.value - r).abs() < 1e-9,
+            "H={h}: engine {}, reference {r}",
+            a.value
+        );
+        assert_eq!(
+            a.value.to_bits(),
+            b.value.to_bits(),
+            "H={h}: memo and no memo"
+        );
+        assert!(same_policy(&a.policies, a.root, &b.policies, b.root));
+        assert!((a.value - reference((1, 1, false, 2, 2), h)).abs() > 1e-6);
+    }
+}
+
+#[test]
+fn memo_and_no_memo_give_identical_values_and_policies() {
+    for h in 1..=6 {
+        let (a, b) = plan_both(DELIVERY, "deliver", h, 1.0);
+        assert_eq!(a.value.to_bits(), b.value.to_bits(), "H={h}");
+        assert_eq!(a.success.to_bits(), b.success.to_bits(), "H={h}");
+        assert!(
+            same_policy(&a.policies, a.root, &b.policies, b.root),
+            "H={h}: policies differ"
+        );
+        assert_eq!(
+            policy_size(&a.policies, a.root),
+            policy_size(&b.policies, b.root)
+        );
+        assert!(
+            a.nodes <= b.nodes,
+            "H={h}: memo {} vs no memo {}",
+            a.nodes,
+            b.nodes
+        );
     }
 }
