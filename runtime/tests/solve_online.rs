@@ -97,12 +97,11 @@ fn one_run(prog: &Program, sources: &readylog_lang::SourceMap, seed: u64) -> (f6
     (ret, planned)
 }
 
-#[test]
-fn mean_return_over_200_seeds_agrees_with_the_planned_value() {
+/// Runs seeds `1..=n`; asserts every run planned the same value and that the mean return is
+/// within 4 standard errors of it. Returns (mean, planned, standard error).
+fn mean_return_agrees(n: u64) -> (f64, f64, f64) {
     let (prog, sources) = compiled(DELIVERY);
-    let runs: Vec<(f64, f64)> = (1..=200)
-        .map(|seed| one_run(&prog, &sources, seed))
-        .collect();
+    let runs: Vec<(f64, f64)> = (1..=n).map(|seed| one_run(&prog, &sources, seed)).collect();
     let planned = runs[0].1;
     assert!(
         runs.iter().all(|r| r.1.to_bits() == planned.to_bits()),
@@ -116,6 +115,21 @@ fn mean_return_over_200_seeds_agrees_with_the_planned_value() {
         (mean - planned).abs() < 4.0 * se + 1e-9,
         "mean return {mean} vs planned {planned} (standard error {se})"
     );
+    (mean, planned, se)
+}
+
+#[test]
+fn mean_return_over_200_seeds_agrees_with_the_planned_value() {
+    mean_return_agrees(200);
+}
+
+/// The long version, for a release build:
+/// `cargo test --release -p readylog-runtime --test solve_online -- --ignored --nocapture`.
+#[test]
+#[ignore = "10,000 online runs; run in release with --ignored"]
+fn mean_return_over_10000_seeds_agrees_with_the_planned_value() {
+    let (mean, planned, se) = mean_return_agrees(10_000);
+    eprintln!("10,000 seeds: mean return {mean}, planned value {planned}, standard error {se}");
 }
 
 #[test]
