@@ -106,7 +106,14 @@ pub fn run(args: &SolveArgs) -> ExitCode {
     ExitCode::from(super::EXIT_OK)
 }
 
-fn policy_lines(prog: &Program, ps: &Policies, p: PolicyId, depth: usize, out: &mut Vec<String>) {
+/// The policy as indented lines, as `readylog solve` prints it (also `:solve` in the REPL).
+pub(crate) fn policy_lines(
+    prog: &Program,
+    ps: &Policies,
+    p: PolicyId,
+    depth: usize,
+    out: &mut Vec<String>,
+) {
     if out.len() > MAX_LINES {
         return;
     }

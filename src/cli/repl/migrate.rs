@@ -1,0 +1,134 @@
+//! Carrying the state over to a new program: every fluent whose declaration still fits
+//! (same name, parameter types and type) keeps its values; the rest start from their
+//! declarations.
+
+use readylog_lang::check::Env;
+use readylog_lang::check::env::NameKind;
+use readylog_runtime::State;
+use readylog_runtime::ir::{FluentId, Program};
+use readylog_runtime::value::Value;
+use std::collections::HashMap;
+use std::fmt;
+use std::sync::Arc;
+
+/// What was carried over.
+#[derive(Debug, Default)]
+pub struct Carried {
+    /// Fluents that kept their values.
+    pub kept: usize,
+    /// Fluents that start from their declarations (new, changed, or redeclared).
+    pub reset: Vec<String>,
+}
+
+impl fmt::Display for Carried {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self.kept {
+            1 => write!(f, "1 fluent kept its value")?,
+            n => write!(f, "{n} fluents kept their values")?,
+        }
+        if !self.reset.is_empty() {
+            write!(f, "; from their declarations: {}", self.reset.join(", "))?;
+        }
+        Ok(())
+    }
+}
+
+/// `into` (the new program's initial state) with the values of `old`'s fluents that fit,
+/// except those named in `fresh`, and `old`'s time.
+pub fn carry(
+    old: (&Program, &Env, &State),
+    new: (&Program, &Env),
+    mut into: State,
+    fresh: &[String],
+) -> (State, Carried) {
+    let (op, oenv, os) = old;
+    let (np, nenv) = new;
+    let symbols: HashMap<&str, u32> = np
+        .symbols
+        .iter()
+        .enumerate()
+        .map(|(i, s)| (s.as_str(), i as u32))
+        .collect();
+    let remap = |v: &Value| remap(v, &op.symbols, &symbols);
+    let mut carried = Carried::default();
+    for (i, fl) in np.fluents.iter().enumerate() {
+        let g = i as FluentId;
+        let Some(f) = op.fluents.iter().position(|o| o.name == fl.name) else {
+            carried.reset.push(fl.name.clone());
+            continue;
+        };
+        if fresh.contains(&fl.name) || signature(oenv, &fl.name) != signature(nenv, &fl.name) {
+            carried.reset.push(fl.name.clone());
+            continue;
+        }
+        carried.kept += 1;
+        for (args, v) in instances(op, os, f as FluentId) {
+            let args: Option<Vec<Value>> = args.iter().map(remap).collect();
+            if let (Some(args), Some(v)) = (args, remap(&v)) {
+                into.set(np, g, &args, v);
+            }
+        }
+    }
+    into.time = os.time;
+    (into, carried)
+}
+
+/// The stored instances of fluent `f`: arguments and value.
+pub fn instances(p: &Program, s: &State, f: FluentId) -> Vec<(Vec<Value>, Value)> {
+    let fl = &p.fluents[f as usize];
+    let Some(doms) = &fl.dense else {
+        return s
+            .sparse_entries()
+            .filter(|(g, _, _)| *g == f)
+            .map(|(_, a, v)| (a.to_vec(), v.clone()))
+            .collect();
+    };
+    let mut out = Vec::new();
+    let mut tuple = vec![0usize; doms.len()];
+    let sizes: Vec<usize> = doms
+        .iter()
+        .map(|d| p.domains[*d as usize].members.len())
+        .collect();
+    if sizes.contains(&0) {
+        return out;
+    }
+    loop {
+        let args: Vec<Value> = tuple
+            .iter()
+            .zip(doms)
+            .map(|(k, d)| p.domains[*d as usize].members[*k].clone())
+            .collect();
+        if let Some(v) = s.get(p, f, &args) {
+            out.push((args, v.clone()));
+        }
+        let Some(pos) = (0..tuple.len()).rev().find(|&j| tuple[j] + 1 < sizes[j]) else {
+            return out;
+        };
+        tuple[pos] += 1;
+        for t in &mut tuple[pos + 1..] {
+            *t = 0;
+        }
+    }
+}
+
+/// A fluent's parameter types and type, in words.
+fn signature(env: &Env, name: &str) -> Option<String> {
+    let Some(NameKind::Fluent(i)) = env.lookup(name) else {
+        return None;
+    };
+    let f = &env.fluents[i];
+    let params: Vec<String> = f.params.iter().map(|(_, t)| t.to_string()).collect();
+    Some(format!("{:?} ({}): {}", f.kind, params.join(", "), f.ty))
+}
+
+/// `v` with its symbols renumbered for the new program; `None` when one no longer exists.
+fn remap(v: &Value, old: &[String], new: &HashMap<&str, u32>) -> Option<Value> {
+    Some(match v {
+        Value::Sym(s) => Value::Sym(*new.get(old.get(*s as usize)?.as_str())?),
+        Value::List(items) => {
+            let items: Option<Vec<Value>> = items.iter().map(|x| remap(x, old, new)).collect();
+            Value::List(Arc::from(items?))
+        }
+        v => v.clone(),
+    })
+}

@@ -1,0 +1,182 @@
+//! `readylog repl` driven through standard input: golden transcripts (tests/golden/repl/,
+//! regenerate with `UPDATE_GOLDEN=1 cargo test --test cli_repl`), bad arguments, and
+//! `:reload` of a file changed while the session runs.
+
+use std::io::{BufRead, BufReader, Write};
+use std::path::{Path, PathBuf};
+use std::process::{Command, Stdio};
+
+const HEADER: &str = "# Transcript of `readylog repl --echo FILE < CASE.in` (tests/cli_repl.rs).\n\
+# Regenerate with: UPDATE_GOLDEN=1 cargo test --test cli_repl\n";
+
+fn readylog() -> Command {
+    Command::new(env!("CARGO_BIN_EXE_readylog"))
+}
+
+/// Runs the REPL on `file` with `input` on standard input; the transcript and exit code.
+fn transcript(file: &str, input: &str) -> (String, i32) {
+    let mut child = readylog()
+        .args(["repl", "--echo", file])
+        .env("NO_COLOR", "1")
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    child
+        .stdin
+        .take()
+        .unwrap()
+        .write_all(input.as_bytes())
+        .unwrap();
+    let out = child.wait_with_output().unwrap();
+    let mut text = String::from_utf8(out.stdout).unwrap();
+    text.push_str(&String::from_utf8(out.stderr).unwrap());
+    (text, out.status.code().unwrap_or(-1))
+}
+
+fn golden(case: &str, file: &str) {
+    let dir = Path::new("tests/golden/repl");
+    let input = std::fs::read_to_string(dir.join(format!("{case}.in"))).unwrap();
+    let (text, code) = transcript(file, &input);
+    let got = format!("{HEADER}{text}# exit code {code}\n");
+    let (again, _) = transcript(file, &input);
+    assert_eq!(
+        text, again,
+        "{case}: the same script gives the same transcript"
+    );
+    let path = dir.join(format!("{case}.out"));
+    if std::env::var_os("UPDATE_GOLDEN").is_some() {
+        std::fs::write(&path, &got).unwrap();
+        return;
+    }
+    let want = std::fs::read_to_string(&path)
+        .unwrap_or_else(|_| panic!("{} is missing: run with UPDATE_GOLDEN=1", path.display()));
+    assert_eq!(
+        got,
+        want,
+        "{case}: transcript differs from {}",
+        path.display()
+    );
+}
+
+const COUNTER: &str = "tests/golden/repl/counter.rlg";
+
+#[test]
+fn queries_statements_and_declarations() {
+    golden("basics", COUNTER);
+}
+
+#[test]
+fn mistakes_are_reported_and_the_session_goes_on() {
+    golden("errors", COUNTER);
+}
+
+#[test]
+fn breakpoints_steps_watches_and_exogenous_events() {
+    golden("debug", COUNTER);
+}
+
+#[test]
+fn solve_plans_without_executing() {
+    golden("solve", "tests/fixtures/delivery_exog.rlg");
+}
+
+#[test]
+fn reload_keeps_the_state_and_the_typed_declarations() {
+    golden("reload", COUNTER);
+}
+
+#[test]
+fn a_missing_file_is_bad_input() {
+    let out = readylog()
+        .args(["repl", "missing.rlg"])
+        .stdin(Stdio::null())
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    let text = String::from_utf8(out.stdout).unwrap() + &String::from_utf8(out.stderr).unwrap();
+    assert!(text.contains("cannot read `missing.rlg`"), "{text}");
+}
+
+#[test]
+fn a_scenario_is_refused_with_a_clear_message() {
+    let out = readylog()
+        .args(["repl", "office.toml"])
+        .stdin(Stdio::null())
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    let err = String::from_utf8(out.stderr).unwrap();
+    assert!(
+        err.contains("scenarios are not supported in the REPL yet"),
+        "{err}"
+    );
+}
+
+#[test]
+fn a_script_without_mistakes_exits_0_and_one_with_a_mistake_exits_1() {
+    assert_eq!(transcript(COUNTER, "go(lab);\nat\n").1, 0);
+    assert_eq!(transcript(COUNTER, "go(lab);\nnope\nat\n").1, 1);
+}
+
+fn temp_dir(name: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("readylog-repl-{name}-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+#[test]
+fn reload_reads_the_changed_file_and_keeps_the_values_that_fit() {
+    let dir = temp_dir("reload");
+    let file = dir.join("p.rlg");
+    std::fs::write(
+        &file,
+        "fluent n: int = 0\nfluent m: int = 5\naction inc { effect { n := n + 1; m := m + 1; } }\n",
+    )
+    .unwrap();
+    let mut child = readylog()
+        .arg("repl")
+        .arg(&file)
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .spawn()
+        .unwrap();
+    let mut stdin = child.stdin.take().unwrap();
+    let mut stdout = BufReader::new(child.stdout.take().unwrap());
+    writeln!(stdin, ":trace off\ninc;\nn").unwrap();
+    stdin.flush().unwrap();
+    let mut line = String::new();
+    while !line.starts_with("1 : int") {
+        line.clear();
+        assert!(
+            stdout.read_line(&mut line).unwrap() > 0,
+            "the REPL ended early"
+        );
+    }
+    // `m` changes type, `dec` is new, `n` still fits and keeps its value.
+    std::fs::write(
+        &file,
+        "fluent n: int = 0\nfluent m: bool = false\naction dec { effect { n := n - 1; } }\n",
+    )
+    .unwrap();
+    writeln!(stdin, ":reload\nn\nm\ndec;\nn").unwrap();
+    drop(stdin);
+    let mut rest = String::new();
+    for l in stdout.lines() {
+        rest.push_str(&l.unwrap());
+        rest.push('\n');
+    }
+    assert_eq!(child.wait().unwrap().code(), Some(0), "{rest}");
+    let reloaded = format!(
+        "reloaded `{}`: 1 fluent kept its value; from their declarations: m\n",
+        file.display()
+    );
+    assert_eq!(
+        rest,
+        format!(
+            "{reloaded}1 : int\nfalse : bool\nok: final after 1 action, 1 step, at t = 0.0\n0 : int\n"
+        )
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}
