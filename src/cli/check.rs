@@ -1,8 +1,11 @@
 //! `readylog check`: parse and check programs, print every diagnostic.
 
 use clap::Args;
-use readylog_lang::check::{check_source, read_from_disk};
+use readylog_lang::check::{check, check_source, load, read_from_disk};
 use readylog_lang::{Code, Diagnostic, SourceFile, SourceMap, Span};
+use readylog_world::bind::check::check_against;
+use readylog_world::model::WorldSignature;
+use readylog_world::scenario::Scenario;
 use std::io::{IsTerminal, Write};
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -17,6 +20,9 @@ pub struct CheckArgs {
     /// message, hint) on standard output, for editors.
     #[arg(long)]
     pub json: bool,
+    /// Also check the files' `extern` declarations against this scenario's world.
+    #[arg(long, value_name = "SCENARIO")]
+    pub scenario: Option<PathBuf>,
 }
 
 /// Whether diagnostics on standard error may use colour.
@@ -53,9 +59,19 @@ pub fn run(args: &CheckArgs) -> ExitCode {
     let mut failed_files = 0;
     let mut errors = 0;
     let mut stdout = std::io::stdout().lock();
+    let world = match &args.scenario {
+        None => None,
+        Some(p) => match world_signature(p) {
+            Ok(w) => Some(w),
+            Err(code) => return code,
+        },
+    };
     let mut stderr = std::io::stderr().lock();
     for path in &args.files {
-        let (sources, diags) = check_path(path);
+        let (sources, mut diags) = check_path(path);
+        if let (Some((sig, kind)), true) = (&world, diags.is_empty()) {
+            diags = check_in_world(path, sig, kind);
+        }
         if diags.is_empty() && !args.json {
             let _ = writeln!(stdout, "{}: ok", path.display());
         }
@@ -83,4 +99,23 @@ pub fn run(args: &CheckArgs) -> ExitCode {
         );
     }
     ExitCode::from(super::EXIT_BAD_INPUT)
+}
+
+/// The signature of a scenario's world, and its kind.
+fn world_signature(path: &std::path::Path) -> Result<(WorldSignature, &'static str), ExitCode> {
+    let sc = Scenario::load(path).map_err(super::bad_input)?;
+    let world = sc.build_world(sc.seed).map_err(super::bad_input)?;
+    Ok((world.signature(), sc.kind()))
+}
+
+/// The mismatches between a (clean) program's `extern` declarations and a world.
+fn check_in_world(path: &std::path::Path, sig: &WorldSignature, kind: &str) -> Vec<Diagnostic> {
+    let Ok(text) = read_from_disk(path) else {
+        return Vec::new();
+    };
+    let (loaded, _) = load(&path.display().to_string(), text, &mut read_from_disk);
+    let (env, _) = check(&loaded);
+    let mut diags = check_against(&loaded, &env, sig, kind);
+    readylog_lang::diag::sort(&mut diags);
+    diags
 }

@@ -4,13 +4,15 @@ mod bench;
 mod bench_continuous;
 mod bench_grid;
 mod check;
+mod eval;
 mod fmt;
 mod plan;
 mod plan_continuous;
 mod plan_grid;
-mod repl;
 mod run;
+mod run_world;
 mod solve;
+mod status;
 
 use clap::{Parser, Subcommand};
 use std::process::ExitCode;
@@ -52,20 +54,18 @@ enum Command {
     /// formatted are listed and the exit code is 1. A file with a syntax error is reported as
     /// `check` reports it and left untouched (exit 2).
     Fmt(fmt::FmtArgs),
-    /// Run a program online against the symbolic environment (its own action models).
+    /// Run a program online against the symbolic environment (its own action models), or a
+    /// scenario (.toml): robots running their programs in a simulated world.
     ///
     /// Prints the trace (time, action, outcome, exogenous events, reports, search and
     /// replanning) and a summary. Exits 1 when the program has no legal execution.
     Run(run::RunArgs),
+    /// Run a scenario over seeds 1..N in parallel and print each metric's mean, standard
+    /// deviation and 95% interval (the table does not depend on --jobs).
+    Eval(eval::EvalArgs),
     /// Plan a procedure offline as the body of a `solve`: print the value, the success
     /// probability, the policy as a tree, and the planner's statistics.
     Solve(solve::SolveArgs),
-    /// Write, run, inspect and debug a program interactively (docs/repl.md).
-    ///
-    /// Declarations, statements (run now, with their trace) and expressions (evaluated, with
-    /// their type), and `:commands` (`:help`). Without a terminal it reads standard input and
-    /// prints the results without prompts; it then exits 1 if any input failed.
-    Repl(repl::ReplArgs),
     /// Plan a path on a grid map (.map) or in a continuous world (.toml).
     Plan(plan::PlanArgs),
     /// Benchmarks that check every answer while they time it.
@@ -89,8 +89,8 @@ pub fn main() -> ExitCode {
     match &cli.command {
         Command::Check(a) => check::run(a),
         Command::Run(a) => run::run(a),
+        Command::Eval(a) => eval::run(a),
         Command::Solve(a) => solve::run(a),
-        Command::Repl(a) => repl::run(a),
         Command::Fmt(a) => fmt::run(a),
         Command::Plan(a) => plan::run(a),
         Command::Bench(a) => bench::run(a),

@@ -27,12 +27,13 @@ pub struct RunArgs {
     /// The procedure to run (without parameters).
     #[arg(long, default_value = "main")]
     pub proc: String,
-    /// Seed of the run's random choices (outcomes, `prob`); printed at the start.
-    #[arg(long, default_value_t = DEFAULT_SEED)]
-    pub seed: u64,
-    /// Stop at this simulated time, in seconds.
-    #[arg(long, default_value_t = 3600.0, value_name = "T")]
-    pub until: f64,
+    /// Seed of the run's random choices (outcomes, `prob`); printed at the start. Default 1,
+    /// or the scenario's `seed`.
+    #[arg(long)]
+    pub seed: Option<u64>,
+    /// Stop at this simulated time, in seconds. Default 3600, or the scenario's `duration`.
+    #[arg(long, value_name = "T")]
+    pub until: Option<f64>,
     /// Stop with an error after this many transitions.
     #[arg(long, default_value_t = 1_000_000, value_name = "N")]
     pub max_steps: u64,
@@ -53,6 +54,15 @@ pub struct RunArgs {
     /// Print only the summary.
     #[arg(long)]
     pub quiet: bool,
+    /// Scenarios: write a self-contained HTML replay of the run to this file.
+    #[arg(long, value_name = "FILE")]
+    pub replay: Option<PathBuf>,
+    /// Scenarios: write an SVG snapshot of the world to this file (at the end, or `--at T`).
+    #[arg(long, value_name = "FILE")]
+    pub svg: Option<PathBuf>,
+    /// Scenarios: the simulated time of the `--svg` snapshot, in seconds.
+    #[arg(long, value_name = "T", requires = "svg")]
+    pub at: Option<f64>,
 }
 
 /// Loads and checks a program; prints diagnostics and returns `None` on any error.
@@ -99,6 +109,16 @@ pub fn load_proc(
 
 /// Runs `readylog run`.
 pub fn run(args: &RunArgs) -> ExitCode {
+    if args.file.extension().is_some_and(|e| e == "toml") {
+        return super::run_world::run(args);
+    }
+    if args.replay.is_some() || args.svg.is_some() {
+        return super::bad_input(
+            "--replay and --svg draw a world: run a scenario (`readylog run SCENARIO.toml`)",
+        );
+    }
+    let seed = args.seed.unwrap_or(DEFAULT_SEED);
+    let until = args.until.unwrap_or(3600.0);
     let (sources, env, prog, proc) = match load_proc(&args.file, &args.proc, "run") {
         Ok(loaded) => loaded,
         Err(code) => return code,
@@ -116,7 +136,7 @@ pub fn run(args: &RunArgs) -> ExitCode {
             Err(msg) => return super::bad_input(msg),
         }
     }
-    if args.until.is_nan() || args.until < 0.0 {
+    if until.is_nan() || until < 0.0 {
         return super::bad_input("--until must be a non-negative number of seconds");
     }
     let state = match act::initial_state(&prog) {
@@ -124,12 +144,12 @@ pub fn run(args: &RunArgs) -> ExitCode {
         Err(e) => return report_failure(&e, &sources, &[]),
     };
     let opts = RunOptions {
-        until: args.until,
+        until,
         max_steps: args.max_steps,
-        seed: args.seed,
+        seed,
     };
     let mut world: Box<dyn Environment> = match &args.env {
-        None => Box::new(Symbolic::new(state.clone(), args.seed, schedule)),
+        None => Box::new(Symbolic::new(state.clone(), seed, schedule)),
         Some(cmd) => match External::start(cmd, &prog) {
             Ok(e) => Box::new(e),
             Err(e) => return report_failure(&e, &sources, &[]),
@@ -150,7 +170,7 @@ pub fn run(args: &RunArgs) -> ExitCode {
         };
         sink(&Event::Start {
             proc: args.proc.clone(),
-            seed: args.seed,
+            seed,
         });
         runner.run(world.as_mut(), &mut sink)
     };

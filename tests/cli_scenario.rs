@@ -1,0 +1,206 @@
+//! End-to-end tests of `readylog run SCENARIO.toml`, `readylog eval` and
+//! `readylog check --scenario`: the default delivery scenario, outputs, and bad input.
+
+use std::path::PathBuf;
+use std::process::{Command, Output};
+
+fn readylog(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_readylog"))
+        .args(args)
+        .env("NO_COLOR", "1")
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .output()
+        .expect("runs")
+}
+
+fn temp_dir() -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("readylog-cli-scenario-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("temp dir");
+    dir
+}
+
+fn s(b: &[u8]) -> String {
+    String::from_utf8_lossy(b).into_owned()
+}
+
+const DELIVERY: &str = "programs/delivery/delivery.toml";
+
+/// A scenario beside the shipped program and map, with `extra` appended or replacing lines.
+fn scenario_variant(name: &str, edit: impl Fn(String) -> String) -> PathBuf {
+    let text = std::fs::read_to_string(DELIVERY).expect("the default scenario");
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("programs/delivery");
+    let p = dir.join(format!(".test-{}-{name}.toml", std::process::id()));
+    std::fs::write(&p, edit(text)).expect("write");
+    p
+}
+
+#[test]
+fn the_default_delivery_run_serves_every_request_without_collisions() {
+    let dir = temp_dir();
+    let trace = dir.join("d.jsonl");
+    let replay = dir.join("d.html");
+    let svg = dir.join("d.svg");
+    let out = readylog(&[
+        "run",
+        DELIVERY,
+        "--quiet",
+        "--trace",
+        trace.to_str().unwrap(),
+        "--replay",
+        replay.to_str().unwrap(),
+        "--svg",
+        svg.to_str().unwrap(),
+    ]);
+    assert_eq!(out.status.code(), Some(0), "{}", s(&out.stderr));
+    let text = s(&out.stdout);
+    assert!(
+        text.contains("summary: office scenario `delivery`, seed 1"),
+        "{text}"
+    );
+    let metric = |name: &str| -> f64 {
+        let line = text
+            .lines()
+            .find(|l| l.trim_start().starts_with(&format!("{name} ")))
+            .unwrap_or_else(|| panic!("no metric {name} in {text}"));
+        line.split_whitespace().last().unwrap().parse().unwrap()
+    };
+    assert_eq!(metric("served_ratio"), 1.0, "{text}");
+    assert_eq!(metric("collisions"), 0.0, "{text}");
+    let lines = std::fs::read_to_string(&trace).expect("trace written");
+    let first: serde_json::Value = serde_json::from_str(lines.lines().next().unwrap()).unwrap();
+    assert_eq!(first["kind"], "scenario");
+    assert!(lines.contains("\"kind\":\"frame\""));
+    assert!(lines.contains("\"robot\":\"courier2\""));
+    assert!(
+        lines
+            .lines()
+            .last()
+            .unwrap()
+            .contains("\"kind\":\"metrics\"")
+    );
+    let html = std::fs::read_to_string(&replay).expect("replay written");
+    assert!(html.starts_with("<!DOCTYPE html>") || html.starts_with("<!doctype html>"));
+    let svg = std::fs::read_to_string(&svg).expect("svg written");
+    assert!(svg.contains("<svg"));
+}
+
+#[test]
+fn the_same_seed_gives_the_same_trace() {
+    let dir = temp_dir();
+    let (a, b) = (dir.join("a.jsonl"), dir.join("b.jsonl"));
+    for p in [&a, &b] {
+        let out = readylog(&[
+            "run",
+            DELIVERY,
+            "--quiet",
+            "--seed",
+            "3",
+            "--until",
+            "60",
+            "--trace",
+            p.to_str().unwrap(),
+        ]);
+        assert_eq!(out.status.code(), Some(0), "{}", s(&out.stderr));
+    }
+    assert_eq!(std::fs::read(&a).unwrap(), std::fs::read(&b).unwrap());
+}
+
+#[test]
+fn check_against_the_scenario_passes_for_the_courier() {
+    let out = readylog(&[
+        "check",
+        "programs/delivery/courier.rlg",
+        "--scenario",
+        DELIVERY,
+    ]);
+    assert_eq!(out.status.code(), Some(0), "{}", s(&out.stderr));
+}
+
+#[test]
+fn a_program_that_does_not_fit_the_world_is_bad_input() {
+    let dir = temp_dir();
+    let p = dir.join("wrong.rlg");
+    std::fs::write(
+        &p,
+        "extern domain Room = { mailroom, moon }\nextern action fly(to: Room) { }\nextern sensed fluent here: int = 0\nproc main() { fly(moon); }\n",
+    )
+    .unwrap();
+    let out = readylog(&["check", p.to_str().unwrap(), "--scenario", DELIVERY]);
+    assert_eq!(out.status.code(), Some(2));
+    let err = s(&out.stderr);
+    assert!(err.contains("E0123"), "{err}");
+    assert!(err.contains("no member `moon`"), "{err}");
+    assert!(err.contains("no skill `fly`"), "{err}");
+    assert!(err.contains("is a `Room`, not a `int`"), "{err}");
+    assert!(err.contains("wrong.rlg:1:"), "{err}");
+}
+
+#[test]
+fn bad_scenarios_are_errors_with_file_and_line() {
+    let cases: [(&str, fn(String) -> String, &str); 4] = [
+        (
+            "unknown",
+            |t| t.replace("seed = 1", "seed = 1\ncolour = 2"),
+            "unknown field `colour`",
+        ),
+        (
+            "duration",
+            |t| t.replace("duration = 400.0", "duration = -5.0"),
+            "`duration` must be a positive",
+        ),
+        (
+            "program",
+            |t| t.replacen("program = \"courier.rlg\"", "program = \"nobody.rlg\"", 1),
+            "no program file",
+        ),
+        (
+            "map",
+            |t| t.replace("map = \"office.map\"", "map = \"missing.map\""),
+            "missing.map",
+        ),
+    ];
+    for (name, edit, want) in cases {
+        let p = scenario_variant(name, edit);
+        let out = readylog(&["run", p.to_str().unwrap(), "--quiet"]);
+        let _ = std::fs::remove_file(&p);
+        assert_eq!(out.status.code(), Some(2), "{name}: {}", s(&out.stderr));
+        let err = s(&out.stderr);
+        assert!(err.contains(want), "{name}: {err}");
+        assert!(err.contains(".toml"), "{name}: the file is named: {err}");
+    }
+}
+
+#[test]
+fn bad_arguments_are_bad_input() {
+    let out = readylog(&["run", DELIVERY, "--until", "-1"]);
+    assert_eq!(out.status.code(), Some(2));
+    let out = readylog(&["run", "nowhere.toml"]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(s(&out.stderr).contains("nowhere.toml"));
+    let out = readylog(&["eval", DELIVERY, "--runs", "0"]);
+    assert_eq!(out.status.code(), Some(2));
+    let out = readylog(&["run", "programs/classic/elevator.rlg", "--replay", "x.html"]);
+    assert_eq!(out.status.code(), Some(2));
+}
+
+#[test]
+fn eval_gives_the_same_table_with_one_and_two_jobs() {
+    let run = |jobs: &str| {
+        let out = readylog(&[
+            "eval", DELIVERY, "--runs", "2", "--jobs", jobs, "--until", "60", "--json",
+        ]);
+        assert_eq!(out.status.code(), Some(0), "{}", s(&out.stderr));
+        s(&out.stdout)
+    };
+    let one = run("1");
+    assert_eq!(one, run("2"));
+    let j: serde_json::Value = serde_json::from_str(one.trim()).unwrap();
+    assert_eq!(j["runs"], 2);
+    for key in ["served_ratio", "collisions"] {
+        let m = &j["metrics"][key];
+        assert!(
+            m["mean"].is_number() && m["std"].is_number() && m["ci95"].is_number(),
+            "{key}: {j}"
+        );
+    }
+}
