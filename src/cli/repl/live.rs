@@ -30,6 +30,8 @@ pub struct Live {
     pub runner: LiveRunner,
     /// The symbolic world it acts in.
     pub world: Symbolic,
+    /// Paused at a breakpoint: going on takes that transition without stopping again.
+    pub at_break: bool,
 }
 
 impl Session {
@@ -52,8 +54,9 @@ impl Session {
             what,
             runner,
             world,
+            at_break: false,
         });
-        self.drive(steps, false, None);
+        self.drive(steps, None);
     }
 
     /// The seed of the next run: the one set, then the next ones.
@@ -71,14 +74,15 @@ impl Session {
             );
         }
         let until = until.unwrap_or(self.state.time + self.limits.0);
-        self.drive(steps, true, Some(until));
+        self.drive(steps, Some(until));
     }
 
     /// Runs the live run until it ends or pauses, then reports how.
-    fn drive(&mut self, steps: Option<u64>, resume: bool, until: Option<f64>) {
+    fn drive(&mut self, steps: Option<u64>, until: Option<f64>) {
         let Some(live) = self.live.as_mut() else {
             return;
         };
+        let resume = std::mem::take(&mut live.at_break);
         self.cancel.store(false, Ordering::SeqCst);
         let pauses = Pauses {
             actions: Vec::new(),
@@ -138,6 +142,7 @@ impl Session {
                 println!("paused at the time limit after {n}, at t = {t} (`:run` goes on)");
             }
             Ok(Paused::Break(at)) => {
+                live.at_break = true;
                 let at = if self.compiled.prog.proc_named(&at).is_some() {
                     format!("entering `{at}`")
                 } else {

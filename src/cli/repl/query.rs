@@ -95,7 +95,6 @@ impl Session {
         if self.report(&diags, &scratch(&self.loaded.sources, &name, text)) {
             return None;
         }
-        self.abandon();
         self.loaded.sources.add(SourceFile::new(name, text));
         let cp = Arc::make_mut(&mut self.compiled);
         cp.sources = self.loaded.sources.clone();
