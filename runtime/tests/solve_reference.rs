@@ -89,7 +89,18 @@ fn values_match_an_explicit_state_expectimax() {
 
 #[test]
 fn discounted_values_match_the_discounted_expectimax() {
-    for h in [3, 6, 8] {
+    // Without memo, horizon 8 takes too long for a debug build; 3 and 6 compare both.
+    let prog = solve_common::compiled(DELIVERY);
+    let mut sem = readylog_runtime::trans::Semantics::new(&prog);
+    let cfg = solve_common::config(&prog, 8, true, 0.9);
+    let eight = solve_common::solve(&prog, &mut sem, "deliver", cfg).unwrap();
+    let r = reference_discounted((1, 1, false, 2, 2), 8, 0.9);
+    assert!(
+        (eight.value - r).abs() < 1e-9,
+        "H=8: engine {}, reference {r}",
+        eight.value
+    );
+    for h in [3, 6] {
         let (a, b) = plan_both(DELIVERY, "deliver", h, 0.9);
         let r = reference_discounted((1, 1, false, 2, 2), h, 0.9);
         assert!(

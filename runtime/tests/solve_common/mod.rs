@@ -60,7 +60,8 @@ pub fn config(prog: &Program, h: u32, memo: bool, discount: f64) -> SolveConfig 
     }
 }
 
-fn solve(
+/// Plans `proc` with `cfg` on the node tables of `sem`.
+pub fn solve(
     prog: &Program,
     sem: &mut Semantics<'_>,
     proc: &str,
