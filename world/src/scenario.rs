@@ -7,6 +7,7 @@ use crate::bind::{self, LoadError, Observer, Outcome, RobotProgram, RunLimits};
 use crate::model::{RobotSpec, WorldModel};
 use crate::office::{OfficeConfig, OfficeWorld};
 use crate::params::SimParams;
+use crate::soccer::{SoccerConfig, SoccerWorld};
 use readylog_runtime::RunError;
 use serde::Deserialize;
 use std::fmt;
@@ -32,7 +33,7 @@ struct Raw {
     #[serde(default)]
     office: Option<OfficeConfig>,
     #[serde(default)]
-    soccer: Option<toml::Value>,
+    soccer: Option<SoccerConfig>,
 }
 
 fn default_seed() -> u64 {
@@ -48,6 +49,8 @@ fn default_max_steps() -> u64 {
 pub enum WorldConfig {
     /// The office floor.
     Office(Box<OfficeConfig>),
+    /// The soccer field.
+    Soccer(Box<SoccerConfig>),
 }
 
 /// A loaded scenario.
@@ -179,14 +182,15 @@ impl Scenario {
                     Some("see docs/scenarios.md"),
                 ));
             }
-            ("soccer", ..) => {
+            ("soccer", None, Some(c)) => WorldConfig::Soccer(Box::new(c)),
+            ("soccer", _, None) => {
                 return Err(err(
                     at(raw.world.span()),
-                    "the soccer world is not available in this build".into(),
-                    None,
+                    "a soccer scenario needs a `[soccer]` table (it may be empty)".into(),
+                    Some("add `[soccer]`; its keys are in docs/worlds.md"),
                 ));
             }
-            (k @ "office", ..) => {
+            (k @ ("office" | "soccer"), ..) => {
                 return Err(err(
                     at(raw.world.span()),
                     format!("a `{k}` scenario has a table of another world"),
@@ -224,6 +228,7 @@ impl Scenario {
     pub fn kind(&self) -> &'static str {
         match self.world {
             WorldConfig::Office(_) => "office",
+            WorldConfig::Soccer(_) => "soccer",
         }
     }
 
@@ -240,6 +245,8 @@ impl Scenario {
                 OfficeWorld::new(cfg, &self.robots, self.base_dir(), self.params, seed)
                     .map(|w| Box::new(w) as Box<dyn WorldModel>)
             }
+            WorldConfig::Soccer(cfg) => SoccerWorld::new(cfg, &self.robots, self.params, seed)
+                .map(|w| Box::new(w) as Box<dyn WorldModel>),
         };
         built.map_err(|m| ScenarioError {
             file: self.path.display().to_string(),
