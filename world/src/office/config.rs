@@ -26,6 +26,10 @@ pub struct OfficeConfig {
     /// The doors, in the order of the `Door` domain.
     #[serde(default)]
     pub doors: Vec<DoorConfig>,
+    /// Doors closed at the start whatever the layout says (names); the robots believe them
+    /// open until they see them (so a route through one is re-planned). Default none.
+    #[serde(default)]
+    pub closed: Vec<String>,
     /// The people who walk about.
     #[serde(default)]
     pub people: PeopleConfig,

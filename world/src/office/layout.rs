@@ -246,11 +246,17 @@ pub fn doors(
             name: d.name.clone(),
             cells,
             rect: bbox,
-            open: d.open,
+            open: d.open && !cfg.closed.contains(&d.name),
             close_rate,
             reopen_rate,
             next_flip: f64::INFINITY,
         });
+    }
+    if let Some(bad) = cfg.closed.iter().find(|c| !names.contains(c)) {
+        return Err(format!(
+            "`office.closed`: unknown door `{bad}` (doors: {})",
+            names.join(", ")
+        ));
     }
     Ok(out)
 }

@@ -216,7 +216,16 @@ impl OfficeWorld {
     }
 
     fn place_robots(&mut self, robots: &[RobotSpec]) -> Result<(), String> {
-        let belief = self.closed_mask();
+        // Doors of `office.closed` were closed before the run: the robots believe them open
+        // until they see them.
+        let unknown = self.door_ids.iter().enumerate().fold(0u64, |m, (i, h)| {
+            let named = self
+                .doors
+                .get(*h)
+                .is_some_and(|d| self.cfg.closed.contains(&d.name));
+            if named { m | (1 << i) } else { m }
+        });
+        let belief = self.closed_mask() & !unknown;
         let r = self.cfg.robot.radius;
         for (i, spec) in robots.iter().enumerate() {
             let key = format!("robots[{i}]");
