@@ -204,3 +204,61 @@ fn eval_gives_the_same_table_with_one_and_two_jobs() {
         );
     }
 }
+
+#[test]
+fn three_couriers_serve_each_of_twenty_requests_exactly_once() {
+    let trace = temp_dir().join("team.jsonl");
+    let out = readylog(&[
+        "run",
+        "programs/delivery/team.toml",
+        "--quiet",
+        "--trace",
+        trace.to_str().unwrap(),
+    ]);
+    assert_eq!(out.status.code(), Some(0), "{}", s(&out.stderr));
+    let lines = std::fs::read_to_string(&trace).unwrap();
+    let mut drops = std::collections::BTreeMap::<i64, Vec<String>>::new();
+    for l in lines.lines() {
+        let j: serde_json::Value = serde_json::from_str(l).unwrap();
+        if j["kind"] != "action" {
+            continue;
+        }
+        let action = j["action"].as_str().unwrap_or("");
+        if let Some(r) = action
+            .strip_prefix("drop(")
+            .and_then(|a| a.strip_suffix(')'))
+        {
+            drops
+                .entry(r.parse().unwrap())
+                .or_default()
+                .push(j["robot"].as_str().unwrap().into());
+        }
+    }
+    let served: Vec<i64> = drops.keys().copied().collect();
+    assert_eq!(
+        served,
+        (1..=20).collect::<Vec<_>>(),
+        "{drops:?}\n{}",
+        s(&out.stdout)
+    );
+    for (r, who) in &drops {
+        assert_eq!(who.len(), 1, "request {r} served by {who:?}");
+    }
+    let couriers: std::collections::BTreeSet<&String> = drops.values().flatten().collect();
+    assert_eq!(couriers.len(), 3, "every courier served some: {drops:?}");
+}
+
+#[test]
+fn over_ten_seeds_nearly_every_request_is_served_without_collisions() {
+    // The full figure is `readylog eval programs/delivery/delivery.toml --runs 100`.
+    let out = readylog(&["eval", DELIVERY, "--runs", "10", "--jobs", "2", "--json"]);
+    assert_eq!(out.status.code(), Some(0), "{}", s(&out.stderr));
+    let j: serde_json::Value = serde_json::from_str(s(&out.stdout).trim()).unwrap();
+    let served = j["metrics"]["served_ratio"]["mean"].as_f64().unwrap();
+    assert!(served >= 0.95, "served {served}: {j}");
+    assert_eq!(
+        j["metrics"]["collisions"]["mean"].as_f64(),
+        Some(0.0),
+        "{j}"
+    );
+}
