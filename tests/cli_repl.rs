@@ -95,8 +95,26 @@ fn a_missing_file_is_bad_input() {
         .output()
         .unwrap();
     assert_eq!(out.status.code(), Some(2));
-    let text = String::from_utf8(out.stdout).unwrap() + &String::from_utf8(out.stderr).unwrap();
-    assert!(text.contains("cannot read `missing.rlg`"), "{text}");
+    let err = String::from_utf8(out.stderr).unwrap();
+    assert!(err.contains("cannot read `missing.rlg`"), "{err}");
+    assert!(out.stdout.is_empty());
+}
+
+#[test]
+fn a_file_that_does_not_check_is_bad_input() {
+    let dir = temp_dir("bad");
+    let file = dir.join("bad.rlg");
+    std::fs::write(&file, "fluent x: int = true\n").unwrap();
+    let out = readylog()
+        .arg("repl")
+        .arg(&file)
+        .stdin(Stdio::null())
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    let err = String::from_utf8(out.stderr).unwrap();
+    assert!(err.contains("error[E0103]"), "{err}");
+    let _ = std::fs::remove_dir_all(&dir);
 }
 
 #[test]

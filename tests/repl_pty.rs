@@ -3,7 +3,7 @@
 #![cfg(unix)]
 
 use expectrl::session::OsSession;
-use expectrl::{ControlCode, Eof, Expect, Session};
+use expectrl::{ControlCode, Eof, Expect, Regex, Session};
 use std::path::{Path, PathBuf};
 use std::process::Command;
 use std::time::Duration;
@@ -32,7 +32,7 @@ fn repl(data: &Path, args: &[&str]) -> OsSession {
 }
 
 #[test]
-fn tab_completes_commands_and_declared_names() {
+fn tab_completes_commands_and_names_and_open_braces_continue_the_input() {
     let data = temp_dir("complete");
     let mut s = repl(&data, &["tests/golden/repl/counter.rlg"]);
     s.send(":sta\t").unwrap();
@@ -41,6 +41,12 @@ fn tab_completes_commands_and_declared_names() {
     s.expect(PROMPT).unwrap();
     s.send("batt\t + 1\r").unwrap();
     s.expect("11 : int").unwrap();
+    s.expect(PROMPT).unwrap();
+    // Braces left open continue the input on the next line.
+    s.send("proc back() {\r").unwrap();
+    s.send("  go(hall);\r").unwrap();
+    s.send("}\r").unwrap();
+    s.expect(Regex("proc back\r?\n")).unwrap();
     s.expect(PROMPT).unwrap();
     s.send_line(":quit").unwrap();
     s.expect(Eof).unwrap();

@@ -132,3 +132,76 @@ fn remap(v: &Value, old: &[String], new: &HashMap<&str, u32>) -> Option<Value> {
         v => v.clone(),
     })
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use readylog_lang::check::{check, load};
+    use readylog_runtime::{act, compile};
+
+    fn program(text: &str) -> (Program, Env) {
+        let (loaded, diags) = load("t.rlg", text.to_string(), &mut |_| Err("no".into()));
+        assert!(diags.is_empty(), "{diags:?}");
+        let (env, diags) = check(&loaded);
+        assert!(diags.is_empty(), "{diags:?}");
+        (compile(&loaded, &env), env)
+    }
+
+    fn value(p: &Program, s: &State, name: &str, args: &[Value]) -> Value {
+        let Some(readylog_runtime::ir::Named::Fluent(f)) = p.names.get(name) else {
+            panic!("no fluent {name}");
+        };
+        readylog_runtime::eval::Ctx::new(p, s)
+            .fluent(*f, args)
+            .unwrap()
+    }
+
+    #[test]
+    fn fitting_fluents_keep_their_values_and_symbols_are_renumbered() {
+        let (op, oenv) = program(
+            "domain R = { a, b }\nfluent at: R = a\nfluent n(r: R): int = 0\n\
+             fluent k(i: int): int = 0\nfluent m: int = 1\n",
+        );
+        let mut s = act::initial_state(&op).unwrap();
+        let sym_b = Value::Sym(op.symbols.iter().position(|x| x == "b").unwrap() as u32);
+        let f = |n: &str| match op.names[n] {
+            readylog_runtime::ir::Named::Fluent(f) => f,
+            _ => unreachable!(),
+        };
+        s.set(&op, f("at"), &[], sym_b.clone());
+        s.set(&op, f("n"), &[sym_b.clone()], Value::Int(4));
+        s.set(&op, f("k"), &[Value::Int(7)], Value::Int(9));
+        s.set(&op, f("m"), &[], Value::Int(5));
+        s.time = 3.0;
+        // A new symbol first renumbers `b`; `m` changes type; `fresh` is new.
+        let (np, nenv) = program(
+            "domain Z = { z }\ndomain R = { a, b }\nfluent at: R = a\nfluent n(r: R): int = 0\n\
+             fluent k(i: int): int = 0\nfluent m: bool = false\nfluent fresh: int = 2\n",
+        );
+        let init = act::initial_state(&np).unwrap();
+        let (got, carried) = carry((&op, &oenv, &s), (&np, &nenv), init, &[]);
+        let new_b = Value::Sym(np.symbols.iter().position(|x| x == "b").unwrap() as u32);
+        assert_ne!(new_b, sym_b, "the test needs `b` renumbered");
+        assert_eq!(value(&np, &got, "at", &[]), new_b);
+        assert_eq!(value(&np, &got, "n", &[new_b]), Value::Int(4));
+        assert_eq!(value(&np, &got, "k", &[Value::Int(7)]), Value::Int(9));
+        assert_eq!(value(&np, &got, "m", &[]), Value::Bool(false));
+        assert_eq!(value(&np, &got, "fresh", &[]), Value::Int(2));
+        assert_eq!(got.time, 3.0);
+        assert_eq!(carried.kept, 3);
+        assert_eq!(carried.reset, ["m", "fresh"]);
+    }
+
+    #[test]
+    fn a_redeclared_fluent_starts_from_its_declaration() {
+        let (op, oenv) = program("fluent x: int = 0\n");
+        let mut s = act::initial_state(&op).unwrap();
+        s.set(&op, 0, &[], Value::Int(8));
+        let (np, nenv) = program("fluent x: int = 3\n");
+        let init = act::initial_state(&np).unwrap();
+        let (got, _) = carry((&op, &oenv, &s), (&np, &nenv), init.clone(), &["x".into()]);
+        assert_eq!(value(&np, &got, "x", &[]), Value::Int(3));
+        let (got, _) = carry((&op, &oenv, &s), (&np, &nenv), init, &[]);
+        assert_eq!(value(&np, &got, "x", &[]), Value::Int(8));
+    }
+}

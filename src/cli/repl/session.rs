@@ -71,6 +71,8 @@ pub struct Session {
     pub color: bool,
     /// Some input failed.
     pub failed: bool,
+    /// Diagnostics go to standard error (while the session starts, before any input).
+    starting: bool,
     inputs: usize,
 }
 
@@ -97,6 +99,7 @@ impl Session {
             limits: (args.until, args.max_steps),
             color,
             failed: false,
+            starting: true,
             inputs: 0,
         };
         let loaded = match &args.file {
@@ -109,6 +112,7 @@ impl Session {
         if s.install(loaded, &[]).is_none() {
             return Err(ExitCode::from(super::super::EXIT_BAD_INPUT));
         }
+        s.starting = false;
         Ok(s)
     }
 
@@ -125,7 +129,11 @@ impl Session {
     /// Prints diagnostics as `check` does; true when one of them is an error.
     pub fn report(&mut self, diags: &[Diagnostic], sources: &SourceMap) -> bool {
         for d in diags {
-            print!("{}", d.render(sources, self.color));
+            if self.starting {
+                eprint!("{}", d.render(sources, super::super::check::use_color()));
+            } else {
+                print!("{}", d.render(sources, self.color));
+            }
         }
         let error = diags.iter().any(|d| d.severity == Severity::Error);
         self.failed |= error;
