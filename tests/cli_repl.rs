@@ -15,8 +15,12 @@ fn readylog() -> Command {
 
 /// Runs the REPL on `file` with `input` on standard input; the transcript and exit code.
 fn transcript(file: &str, input: &str) -> (String, i32) {
-    let mut child = readylog()
-        .args(["repl", "--echo", file])
+    let mut cmd = readylog();
+    cmd.args(["repl", "--echo"]);
+    if !file.is_empty() {
+        cmd.arg(file);
+    }
+    let mut child = cmd
         .env("NO_COLOR", "1")
         .stdin(Stdio::piped())
         .stdout(Stdio::piped())
@@ -85,6 +89,11 @@ fn solve_plans_without_executing() {
 #[test]
 fn reload_keeps_the_state_and_the_typed_declarations() {
     golden("reload", COUNTER);
+}
+
+#[test]
+fn a_session_without_a_file_declares_imports_and_loads() {
+    golden("empty", "");
 }
 
 #[test]
