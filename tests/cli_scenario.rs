@@ -262,3 +262,37 @@ fn over_ten_seeds_nearly_every_request_is_served_without_collisions() {
         "{j}"
     );
 }
+
+#[test]
+fn a_robot_whose_program_fails_names_the_robot_and_exits_1() {
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("programs/delivery");
+    let prog = dir.join(format!(".test-{}-failing.rlg", std::process::id()));
+    std::fs::write(
+        &prog,
+        "extern domain Room = { mailroom, lab }\nfluent n: int? = none\nextern action goto(to: Room) { outcome arrived prob 1 { } }\nproc fetch() { goto(lab); report n! + 1; }\nproc main() { fetch(); }\n",
+    )
+    .unwrap();
+    let name = prog.file_name().unwrap().to_str().unwrap().to_string();
+    let p = scenario_variant("failing", |t| {
+        t.replace(
+            "program = \"courier.rlg\"",
+            &format!("program = \"{name}\""),
+        )
+    });
+    let out = readylog(&["run", p.to_str().unwrap(), "--quiet"]);
+    let _ = std::fs::remove_file(&p);
+    let _ = std::fs::remove_file(&prog);
+    assert_eq!(
+        out.status.code(),
+        Some(1),
+        "{}{}",
+        s(&out.stdout),
+        s(&out.stderr)
+    );
+    let err = s(&out.stderr);
+    assert!(err.contains("robot `courier1`"), "{err}");
+    assert!(
+        err.contains("in procedure fetch, called from main"),
+        "{err}"
+    );
+}

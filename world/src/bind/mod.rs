@@ -18,10 +18,12 @@ mod link;
 mod load;
 pub mod sched;
 pub mod shared;
+pub mod solo;
 
 pub use link::STOPPED;
 pub use load::{LoadError, RobotProgram, load_program};
 pub use sched::{Observer, Outcome};
+pub use solo::SoloEnv;
 
 use crate::model::WorldModel;
 use crate::params::SimParams;

@@ -126,3 +126,31 @@ fn a_world_that_lacks_a_declared_skill_is_a_diagnostic() {
         other => panic!("expected diagnostics, got {other:?}"),
     }
 }
+
+#[test]
+fn one_robot_drives_the_world_without_threads() {
+    use readylog_runtime::{RunOptions, Runner, act};
+    use readylog_world::bind::SoloEnv;
+    let world = Toy::new(1, requests());
+    let delivered = world.delivered.clone();
+    let sig = world.signature();
+    let p = match bind::load_program(program(), "main", "r1", "blue", &sig, "toy") {
+        Ok(p) => p,
+        Err(e) => panic!("{e:?}"),
+    };
+    let mut env = SoloEnv::new(Box::new(world), 0, SimParams::default(), &p.prog);
+    let mut state = act::initial_state(&p.prog).unwrap();
+    env.sense_into(&p.prog, &mut state).unwrap();
+    let opts = RunOptions {
+        until: 100.0,
+        max_steps: 100_000,
+        seed: 1,
+    };
+    let mut runner = Runner::new(&p.prog, &p.sources, p.proc, state, opts);
+    let s = runner.run(&mut env, &mut |_| {}).unwrap();
+    assert_eq!(s.ended, "time limit");
+    let mut served: Vec<i64> = delivered.lock().unwrap().iter().map(|x| x.0).collect();
+    served.sort_unstable();
+    assert_eq!(served, vec![1, 2, 3, 4, 5]);
+    assert!(env.world().status().starts_with("delivered 5"));
+}
