@@ -329,6 +329,14 @@ impl SoccerWorld {
     /// The goalie's spot: on the segment from behind the goal centre to the ball, 0.4 m out
     /// from the line, or where a ball moving at the goal will cross that line.
     fn block_cmd(&self, i: usize) -> OmniCmd {
+        // A goalie reacts to a kick only after the reaction time.
+        if self
+            .ball
+            .kick
+            .is_some_and(|(_, t)| self.time - t < self.reaction())
+        {
+            return self.idle_face_ball(i);
+        }
         let side = self.players[i].side;
         let g = side.own_goal();
         let out = side.dir();

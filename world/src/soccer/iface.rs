@@ -211,7 +211,13 @@ impl SoccerWorld {
                 let d = (b - a).norm();
                 let s = super::ball::speed_for(d, self.cfg.pass_arrive_speed, self.cfg.ball_decel)
                     .min(self.cfg.kick_speed);
-                WVal::Real(self.lane_clear(a, b, s, side.other(), None))
+                WVal::Real(self.lane_clear(
+                    a,
+                    b,
+                    s,
+                    side.other(),
+                    (0.0, super::predict::MARGIN_SHIFT),
+                ))
             }
             "opp_goal" => v2(side.attacked_goal()),
             "own_goal" => v2(side.own_goal()),

@@ -51,7 +51,8 @@ pub struct Stats {
     pub shots: u32,
 }
 
-/// The soccer world.
+/// The soccer world. A clone is an independent copy, RNG included (for experiments).
+#[derive(Clone)]
 pub struct SoccerWorld {
     pub(crate) cfg: SoccerConfig,
     pub(crate) params: SimParams,
@@ -151,6 +152,12 @@ impl SoccerWorld {
     #[must_use]
     pub fn bodies(&self) -> Vec<crate::body::omni::OmniBody> {
         self.players.iter().map(|p| p.body).collect()
+    }
+
+    /// The player holding the ball, by index.
+    #[must_use]
+    pub fn ball_holder(&self) -> Option<usize> {
+        self.ball.owner
     }
 
     /// The robots' physical limits.

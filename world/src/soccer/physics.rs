@@ -18,7 +18,8 @@ const CATCH_ANGLE: f64 = 1.0;
 const CATCH_SLACK: f64 = 0.03;
 /// The speed at which a ball popped loose leaves the robot (m/s).
 const LOOSE_SPEED: f64 = 1.5;
-/// The dribbler loses the ball outright above this multiple of `dribble_speed`.
+/// The dribbler loses the ball outright when it speeds up beyond this multiple of
+/// `dribble_speed` (braking with the ball is fine).
 const DRIBBLE_OVERSPEED: f64 = 1.25;
 
 /// A kick a skill asks for: the direction it means (rad) and the speed it means (m/s).
@@ -33,6 +34,7 @@ impl SoccerWorld {
     pub(crate) fn physics_step(&mut self, dt: f64) {
         let r = self.cfg.robot_radius;
         for p in &mut self.players {
+            p.prev_speed = p.body.vel.norm();
             p.body.step(p.cmd, &self.lim, dt, &mut self.rng);
             let lo = r;
             let (hx, hy) = (20.0 - r, 14.0 - r);
@@ -106,7 +108,7 @@ impl SoccerWorld {
 
     /// A held ball sits in front of its robot; it may be lost (per second at
     /// `dribble_loss_rate`, plus `tackle_rate` for each opponent within `tackle_range`), or at
-    /// once when the robot drives too fast with it.
+    /// once when the robot speeds up too fast with it.
     fn carry_ball(&mut self, i: usize, dt: f64) {
         let r = self.cfg.robot_radius;
         let p = &self.players[i];
@@ -122,7 +124,8 @@ impl SoccerWorld {
                 tackler = Some(o.pos);
             }
         }
-        let overspeed = body.vel.norm() > self.cfg.dribble_speed * DRIBBLE_OVERSPEED;
+        let speed = body.vel.norm();
+        let overspeed = speed > self.cfg.dribble_speed * DRIBBLE_OVERSPEED && speed > p.prev_speed;
         let lose = overspeed || self.rng.random::<f64>() < 1.0 - (-rate * dt).exp();
         self.ball.pos = spot;
         let lever = spot - body.pos;

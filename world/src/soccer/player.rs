@@ -71,6 +71,8 @@ pub struct Player {
     pub next_think: f64,
     /// Whether it touched another robot in the last step.
     pub in_contact: bool,
+    /// Its speed before the last step (m/s).
+    pub prev_speed: f64,
 }
 
 impl Player {
@@ -89,6 +91,7 @@ impl Player {
             cmd: OmniCmd::default(),
             next_think: 0.0,
             in_contact: false,
+            prev_speed: 0.0,
         }
     }
 

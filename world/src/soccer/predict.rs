@@ -4,9 +4,12 @@
 //!
 //! The models: a player reaches a point accelerating at `max_accel` up to `max_speed` after
 //! a reaction time; an opponent stops a kicked ball if it can reach the ball's path before the
-//! ball passes (a logistic of the time margin, scale [`MARGIN_SCALE`]); a kick lands within
-//! the target's reach with the Gaussian direction noise; a dribbler keeps the ball for the
-//! dribble's duration at the loss rates, while opponents who can reach its path press it.
+//! ball passes (a logistic of the time margin, scale [`MARGIN_SCALE`], the aiming time as a
+//! head start; for passes half of it and [`MARGIN_SHIFT`] of slack, fitted to outcomes); a
+//! kick lands within the target's reach with the Gaussian direction noise; a dribbler keeps
+//! the ball for the dribble's duration at `dribble_loss_rate`, and each opponent who can reach
+//! its path presses it for at most [`PRESS_CAP`] at `tackle_rate` (the strongest fully, the
+//! others a quarter). `tests/soccer_calibration.rs` measures the fit.
 
 use super::SoccerWorld;
 use super::ball::{BALL_RADIUS, speed_for, time_to_roll};
@@ -14,10 +17,16 @@ use super::field::{self, GOAL_WIDTH};
 use super::player::Side;
 use crate::math::Vector2;
 
-/// The time a player needs to react to a kick (s).
-const REACTION: f64 = 0.2;
 /// The scale of the logistic of an interception's time margin (s).
 pub(crate) const MARGIN_SCALE: f64 = 0.15;
+/// The slack an interceptor of a pass needs beyond its modelled time (s), fitted (shots
+/// need none).
+pub(crate) const MARGIN_SHIFT: f64 = 0.2;
+/// The fraction of a pass's aiming time that interceptors use to close in, fitted (all of
+/// it for shots).
+const HEAD_START: f64 = 0.5;
+/// How long an opponent who reaches a dribbler's path effectively tackles it (s), fitted.
+pub(crate) const PRESS_CAP: f64 = 0.35;
 /// How far a receiver standing still can reach sideways for a pass (m) at most.
 const RECEIVER_REACH: f64 = 1.5;
 /// Samples along a lane.
@@ -64,6 +73,35 @@ impl SoccerWorld {
         }
     }
 
+    /// The time player `j` needs to notice a kick and get within `reach` of `q`: no
+    /// reaction time for a player already there (the ball just runs into it).
+    pub(crate) fn react_time(&self, j: usize, q: Vector2, reach: f64) -> f64 {
+        let t = self.travel_time(j, q, reach);
+        t + self.reaction().min(t)
+    }
+
+    /// The time a player needs to react to a kick (s): the tactics re-decide every
+    /// `0.4 - 0.3 * opp_skill` s, half that on average, plus 0.1 s.
+    pub(crate) fn reaction(&self) -> f64 {
+        0.1 + 0.5 * self.think_period()
+    }
+
+    /// The time player `i` needs to turn its heading towards `target` before a kick (s).
+    pub(crate) fn aim_time(&self, i: usize, target: Vector2) -> f64 {
+        let b = &self.players[i].body;
+        let d = target - b.pos;
+        let err = crate::math::wrap_angle(d.y.atan2(d.x) - b.theta).abs();
+        let w = self.lim.max_turn_rate;
+        // Accelerating and braking at the angular limit, capped at the top rate.
+        let a = self.lim.max_turn_accel * 0.8;
+        let t = if err < w * w / a {
+            2.0 * (err / a).sqrt()
+        } else {
+            err / w + w / a
+        };
+        t + 0.05
+    }
+
     /// When and where player `i` can first get the ball (it follows the friction law until
     /// the player reaches it; a held ball is reached where it is).
     pub(crate) fn intercept(&self, i: usize) -> (f64, Vector2) {
@@ -90,14 +128,16 @@ impl SoccerWorld {
     }
 
     /// The chance that no player of team `defenders` stops a ball kicked from `a` towards
-    /// `b` at speed `speed` before it gets there (players within `skip` are left out).
+    /// `b` at speed `speed` before it gets there, when the defenders have `head_start`
+    /// seconds to move before the kick (while the kicker aims) and need `slack` seconds more
+    /// than modelled. The last tenth of the lane belongs to the receiver.
     pub(crate) fn lane_clear(
         &self,
         a: Vector2,
         b: Vector2,
         speed: f64,
         defenders: Side,
-        skip: Option<usize>,
+        (head_start, slack): (f64, f64),
     ) -> f64 {
         let len = (b - a).norm();
         if len < 1e-6 {
@@ -106,16 +146,14 @@ impl SoccerWorld {
         let reach = self.cfg.robot_radius + BALL_RADIUS;
         let mut clear = 1.0;
         for j in self.team(defenders) {
-            if Some(j) == skip {
-                continue;
-            }
             let mut worst: f64 = 0.0;
             for k in 1..=LANE_SAMPLES {
-                let u = k as f64 / LANE_SAMPLES as f64;
+                let u = 0.9 * k as f64 / LANE_SAMPLES as f64;
                 let q = a + (b - a) * u;
                 let tb = time_to_roll(speed, self.cfg.ball_decel, len * u).unwrap_or(f64::INFINITY);
-                let to = REACTION + self.travel_time(j, q, reach);
-                worst = worst.max(logistic((tb - to) / MARGIN_SCALE));
+                let to = self.react_time(j, q, reach);
+                let margin = tb + head_start - to - slack;
+                worst = worst.max(logistic(margin / MARGIN_SCALE));
             }
             clear *= 1.0 - worst;
         }
@@ -141,8 +179,8 @@ impl SoccerWorld {
         let flight = time_to_roll(speed, self.cfg.ball_decel, d).unwrap_or(10.0);
         let side = self.players[i].side;
         let catch = self.cfg.robot_radius * 0.84 + BALL_RADIUS;
-        let lateral =
-            catch + (self.lim.max_speed * (flight - REACTION).max(0.0) * 0.5).min(RECEIVER_REACH);
+        let lateral = catch
+            + (self.lim.max_speed * (flight - self.reaction()).max(0.0) * 0.5).min(RECEIVER_REACH);
         let sigma = (d * self.cfg.kick_dir_sigma).max(1e-6);
         let on_target = 2.0 * phi(lateral / sigma) - 1.0;
         let arrive = (speed * speed - 2.0 * self.cfg.ball_decel * d)
@@ -153,7 +191,12 @@ impl SoccerWorld {
         } else {
             1.0
         };
-        on_target * catchable * self.lane_clear(a, b, speed, side.other(), None)
+        let aim = self.aim_time(i, b);
+        let head = (HEAD_START * aim, MARGIN_SHIFT);
+        self.hold_prob(i, aim)
+            * on_target
+            * catchable
+            * self.lane_clear(a, b, speed, side.other(), head)
     }
 
     /// The point of the goal mouth player `i` would aim at and the chance a shot there
@@ -174,7 +217,11 @@ impl SoccerWorld {
             let lo = (g.y - half - y) * cos / sigma;
             let hi = (g.y + half - y) * cos / sigma;
             let on = phi(hi) - phi(lo);
-            let p = on * self.lane_clear(a, aim, self.cfg.kick_speed, side.other(), None);
+            let t_aim = self.aim_time(i, aim);
+            let hold = self.hold_prob(i, t_aim);
+            let p = hold
+                * on
+                * self.lane_clear(a, aim, self.cfg.kick_speed, side.other(), (t_aim, 0.0));
             if p > best.1 + 1e-12 {
                 best = (aim, p);
             }
@@ -195,13 +242,12 @@ impl SoccerWorld {
             for k in 0..=20 {
                 let t = t_total * f64::from(k) / 20.0;
                 let q = p.body.pos + (to - p.body.pos) * (f64::from(k) / 20.0);
-                if REACTION + self.travel_time(j, q, reach) <= t {
+                if self.react_time(j, q, reach) <= t {
                     first = Some(t);
                     break;
                 }
             }
-            // An opponent still near the end keeps pressing for a moment there.
-            exposures.push(first.map_or(0.0, |t| t_total - t + 0.3));
+            exposures.push(first.map_or(0.0, |t| (t_total - t + 0.3).min(PRESS_CAP)));
         }
         exposures.sort_by(|a, b| b.total_cmp(a));
         let press: f64 = exposures
@@ -210,6 +256,27 @@ impl SoccerWorld {
             .map(|(k, e)| if k == 0 { *e } else { 0.25 * e })
             .sum();
         (-(self.cfg.dribble_loss_rate * t_total + self.cfg.tackle_rate * press)).exp()
+    }
+
+    /// The chance that player `i` keeps the ball while it turns on the spot to aim for `t`
+    /// seconds, pressed by the opponents who reach it meanwhile for the rest of that time (1
+    /// when it does not hold the ball).
+    pub(crate) fn hold_prob(&self, i: usize, t: f64) -> f64 {
+        if self.ball.owner != Some(i) {
+            return 1.0;
+        }
+        let reach = self.cfg.robot_radius + BALL_RADIUS + self.cfg.tackle_range;
+        let mut press: Vec<f64> = self
+            .team(self.players[i].side.other())
+            .map(|j| (t - self.react_time(j, self.ball.pos, reach)).max(0.0))
+            .collect();
+        press.sort_by(|a, b| b.total_cmp(a));
+        let p: f64 = press
+            .iter()
+            .enumerate()
+            .map(|(k, e)| if k == 0 { *e } else { 0.25 * e })
+            .sum();
+        (-(self.cfg.dribble_loss_rate * t + self.cfg.tackle_rate * p)).exp()
     }
 
     /// A spot near `near` for player `i` to stand in: inside the field, far from opponents,
@@ -230,7 +297,7 @@ impl SoccerWorld {
                 let d = (c - self.ball.pos).norm();
                 let s = speed_for(d, self.cfg.pass_arrive_speed, self.cfg.ball_decel)
                     .min(self.cfg.kick_speed);
-                let lane = self.lane_clear(self.ball.pos, c, s, side.other(), None);
+                let lane = self.lane_clear(self.ball.pos, c, s, side.other(), (0.0, MARGIN_SHIFT));
                 let score = space + 2.0 * lane - 0.4 * (c - near).norm();
                 if score > best.0 + 1e-12 {
                     best = (score, c);

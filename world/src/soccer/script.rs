@@ -15,8 +15,7 @@ use crate::math::Vector2;
 impl SoccerWorld {
     /// Lets every scripted player whose time has come choose its skill.
     pub(crate) fn think_all(&mut self) {
-        let skill = self.cfg.opp_skill;
-        let period = 0.4 - 0.3 * skill;
+        let period = self.think_period();
         for i in 0..self.players.len() {
             let p = &self.players[i];
             if !p.scripted || self.time < p.next_think {
@@ -42,6 +41,11 @@ impl SoccerWorld {
             self.players[i].done = None;
             self.players[i].next_think = self.time + period;
         }
+    }
+
+    /// How often a scripted player re-decides (s): `0.4 - 0.3 * opp_skill`.
+    pub(crate) fn think_period(&self) -> f64 {
+        0.4 - 0.3 * self.cfg.opp_skill
     }
 
     fn tactic(&self, i: usize) -> SkillKind {

@@ -35,14 +35,19 @@ pub fn world(cfg: &SoccerConfig, n: usize, seed: u64) -> SoccerWorld {
     SoccerWorld::new(cfg, &robots(n), SimParams::default(), seed).expect("valid world")
 }
 
-/// A match of `n` against `n`, both scripted, for `secs` simulated seconds.
-pub fn scripted_match(n: usize, secs: f64, seed: u64) -> SoccerWorld {
+/// A match of `n` against `n`, both scripted, at kick-off.
+pub fn scripted_world(n: usize, seed: u64) -> SoccerWorld {
     let cfg = SoccerConfig {
         opponents: n,
         scripted_ours: true,
         ..SoccerConfig::default()
     };
-    let mut w = world(&cfg, n, seed);
+    world(&cfg, n, seed)
+}
+
+/// A match of `n` against `n`, both scripted, after `secs` simulated seconds.
+pub fn scripted_match(n: usize, secs: f64, seed: u64) -> SoccerWorld {
+    let mut w = scripted_world(n, seed);
     run(&mut w, secs);
     w
 }
