@@ -126,19 +126,93 @@ fn a_file_that_does_not_check_is_bad_input() {
     let _ = std::fs::remove_dir_all(&dir);
 }
 
-#[test]
-fn a_scenario_is_refused_with_a_clear_message() {
-    let out = readylog()
-        .args(["repl", "office.toml"])
-        .stdin(Stdio::null())
-        .output()
+/// The results (not the echoed inputs) of a script against a scenario, and the exit code.
+fn scenario_results(args: &[&str], input: &str) -> (Vec<String>, i32) {
+    let mut child = readylog()
+        .arg("repl")
+        .args(args)
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
         .unwrap();
-    assert_eq!(out.status.code(), Some(2));
-    let err = String::from_utf8(out.stderr).unwrap();
-    assert!(
-        err.contains("scenarios are not supported in the REPL yet"),
-        "{err}"
+    child
+        .stdin
+        .take()
+        .unwrap()
+        .write_all(input.as_bytes())
+        .unwrap();
+    let out = child.wait_with_output().unwrap();
+    let mut lines: Vec<String> = String::from_utf8(out.stdout)
+        .unwrap()
+        .lines()
+        .map(String::from)
+        .collect();
+    lines.extend(
+        String::from_utf8(out.stderr)
+            .unwrap()
+            .lines()
+            .map(String::from),
     );
+    (lines, out.status.code().unwrap_or(-1))
+}
+
+const SCENARIO: &str = "programs/delivery/first.toml";
+
+#[test]
+fn statements_in_a_scenario_move_the_robot_in_its_world() {
+    let script = "self\nhere\n:trace off\ngoto(office1);\nhere\n:world\n:reset\nhere\n";
+    let (lines, code) = scenario_results(&[SCENARIO], script);
+    assert_eq!(code, 0, "{lines:?}");
+    assert_eq!(lines[0], "courier1 : Robot");
+    assert_eq!(lines[1], "mailroom : Room");
+    assert!(
+        lines[2].starts_with("ok: final after 1 action"),
+        "{lines:?}"
+    );
+    assert_eq!(lines[3], "office1 : Room");
+    assert!(
+        lines[4].starts_with("office world `programs/delivery/first.toml`, robot `courier1`"),
+        "{lines:?}"
+    );
+    assert!(
+        lines
+            .iter()
+            .any(|l| l.trim_start().starts_with("distance = ") && l.trim() != "distance = 0"),
+        "{lines:?}"
+    );
+    let reset = lines
+        .iter()
+        .position(|l| l.starts_with("state reset"))
+        .unwrap();
+    assert_eq!(lines[reset + 1], "mailroom : Room");
+}
+
+#[test]
+fn a_scenario_robot_is_chosen_by_name() {
+    let (lines, code) = scenario_results(&[SCENARIO, "--robot", "courier2"], "self\n");
+    assert_eq!((code, lines[0].as_str()), (0, "courier2 : Robot"));
+    let (lines, code) = scenario_results(&[SCENARIO, "--robot", "nobody"], "self\n");
+    assert_eq!(code, 2);
+    assert!(
+        lines
+            .iter()
+            .any(|l| l.contains("no robot `nobody` (it has courier1, courier2)")),
+        "{lines:?}"
+    );
+    let (lines, code) = scenario_results(&["missing.toml"], "");
+    assert_eq!(code, 2);
+    assert!(
+        lines.iter().any(|l| l.contains("missing.toml")),
+        "{lines:?}"
+    );
+}
+
+#[test]
+fn world_without_a_scenario_says_so() {
+    let (text, code) = transcript(COUNTER, ":world\n");
+    assert_eq!(code, 1);
+    assert!(text.contains("no scenario is loaded"), "{text}");
 }
 
 #[test]

@@ -96,9 +96,7 @@ impl Session {
             ":exog" if !rest.is_empty() => self.exog(rest),
             ":break" => self.breakpoint(rest),
             ":watch" => self.watch_command(rest),
-            ":world" => {
-                self.complain("no scenario is loaded: scenarios are not supported in the REPL yet")
-            }
+            ":world" => self.show_world(),
             ":seed" => match rest.parse::<u64>() {
                 Ok(n) => {
                     self.seed = (n, 0);

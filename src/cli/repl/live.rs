@@ -92,7 +92,11 @@ impl Session {
         };
         let breaks = &self.breaks;
         let (trace, history, watches) = (self.trace, &mut self.history, &mut self.watches);
-        let world = &mut live.world;
+        let world: &mut dyn readylog_runtime::Environment =
+            match self.world.as_mut().and_then(|w| w.env.as_mut()) {
+                Some(solo) => solo,
+                None => &mut live.world,
+            };
         let (result, state, taken) = live.runner.with_dependent_mut(|g, runner| {
             let mut pauses = pauses;
             for b in breaks {

@@ -15,6 +15,7 @@ mod plan;
 mod query;
 mod session;
 mod show;
+mod world;
 
 use clap::Args;
 use session::Session;
@@ -27,8 +28,12 @@ use std::sync::atomic::{AtomicBool, Ordering};
 /// Arguments of `readylog repl`.
 #[derive(Args, Debug)]
 pub struct ReplArgs {
-    /// A program (.rlg) to start from; a scenario (.toml) is not supported yet.
+    /// A program (.rlg) to start from, or a scenario (.toml): then statements run in its
+    /// world, driven by one robot's program.
     pub file: Option<PathBuf>,
+    /// With a scenario: the robot whose program the session runs (the first by default).
+    #[arg(long, value_name = "NAME")]
+    pub robot: Option<String>,
     /// Seed of the first run's random choices; each later run uses the next seed.
     #[arg(long, default_value_t = super::run::DEFAULT_SEED)]
     pub seed: u64,
@@ -47,14 +52,6 @@ pub struct ReplArgs {
 pub fn run(args: &ReplArgs) -> ExitCode {
     if args.until.is_nan() || args.until <= 0.0 {
         return super::bad_input("--until must be a positive number of seconds");
-    }
-    if let Some(f) = &args.file {
-        if f.extension().is_some_and(|e| e == "toml") {
-            return super::bad_input(format!(
-                "`{}`: scenarios are not supported in the REPL yet; give it a .rlg program",
-                f.display()
-            ));
-        }
     }
     let terminal = std::io::stdin().is_terminal() && std::io::stdout().is_terminal();
     let color = terminal && std::env::var_os("NO_COLOR").is_none();

@@ -10,7 +10,8 @@ use readylog_lang::{Diagnostic, FileId, Severity, SourceFile, SourceMap};
 use readylog_runtime::event::Event;
 use readylog_runtime::ir::{Ex, Program};
 use readylog_runtime::value::Value;
-use readylog_runtime::{State, act, compile};
+use readylog_runtime::{Binding, State, act, compile_bound};
+use readylog_world::bind::check::check_against;
 use std::path::PathBuf;
 use std::process::ExitCode;
 use std::sync::Arc;
@@ -71,6 +72,10 @@ pub struct Session {
     pub color: bool,
     /// Some input failed.
     pub failed: bool,
+    /// The scenario's world, when one is loaded.
+    pub world: Option<super::world::Attached>,
+    /// The world's domains and `self` (empty without a world).
+    pub binding: Binding,
     /// Diagnostics go to standard error (while the session starts, before any input).
     starting: bool,
     inputs: usize,
@@ -100,16 +105,34 @@ impl Session {
             color,
             failed: false,
             starting: true,
+            world: None,
+            binding: Binding::default(),
             inputs: 0,
         };
-        let loaded = match &args.file {
+        let mut base = args.file.clone();
+        if let Some(path) = args
+            .file
+            .as_ref()
+            .filter(|f| f.extension().is_some_and(|e| e == "toml"))
+        {
+            let (attached, program, binding) =
+                super::world::open(path, args.robot.as_deref()).map_err(super::super::bad_input)?;
+            s.world = Some(attached);
+            s.binding = binding;
+            base = Some(program);
+        }
+        let loaded = match &base {
             Some(path) => s
                 .read_base(path)
                 .ok_or(ExitCode::from(super::super::EXIT_BAD_INPUT))?,
             None => Loaded::default(),
         };
-        s.base = args.file.clone();
+        s.base = base;
         if s.install(loaded, &[]).is_none() {
+            return Err(ExitCode::from(super::super::EXIT_BAD_INPUT));
+        }
+        if let Err(e) = s.sense() {
+            show::failure(&e, &s.compiled.sources);
             return Err(ExitCode::from(super::super::EXIT_BAD_INPUT));
         }
         s.starting = false;
@@ -212,11 +235,17 @@ impl Session {
     /// in `fresh` start again from their declarations). False, with the errors printed, when
     /// `next` does not check.
     pub fn install(&mut self, next: Loaded, fresh: &[String]) -> Option<migrate::Carried> {
-        let (env, diags) = check(&next);
+        let (env, mut diags) = check(&next);
+        if let Some(w) = self.world.as_ref().filter(|_| diags.is_empty()) {
+            diags = check_against(&next, &env, &w.sig, w.scenario.kind());
+        }
         if self.report(&diags, &next.sources) {
             return None;
         }
-        let prog = compile(&next, &env);
+        let mut prog = compile_bound(&next, &env, &self.binding);
+        if let Some(w) = &mut self.world {
+            w.bind(&mut prog, &env);
+        }
         let initial = match act::initial_state(&prog) {
             Ok(s) => s,
             Err(e) => {
@@ -241,6 +270,14 @@ impl Session {
         self.state = state;
         self.recompile_watches();
         Some(carried)
+    }
+
+    /// With a world: what the robot senses now, written into the state.
+    fn sense(&mut self) -> Result<(), readylog_runtime::RunError> {
+        match &mut self.world {
+            Some(w) => w.sense(&self.compiled.prog, &mut self.state),
+            None => Ok(()),
+        }
     }
 
     /// Drops a paused run, saying so.
@@ -309,15 +346,32 @@ impl Session {
 
     /// `:reset`: the initial state of the current declarations.
     pub fn reset(&mut self) {
+        if let Some(w) = &mut self.world {
+            if let Err(e) = w.rebuild() {
+                return self.complain(e);
+            }
+            let prog = &mut Arc::make_mut(&mut self.compiled).prog;
+            w.bind(prog, &self.env);
+        }
         match act::initial_state(&self.compiled.prog) {
-            Ok(s) => {
+            Ok(mut s) => {
+                if let Some(w) = &mut self.world {
+                    if let Err(e) = w.sense(&self.compiled.prog, &mut s) {
+                        show::failure(&e, &self.compiled.sources);
+                        self.failed = true;
+                        return;
+                    }
+                }
                 self.abandon();
                 self.state = s;
                 self.history.clear();
                 for w in &mut self.watches {
                     w.last = None;
                 }
-                println!("state reset to the initial state, t = 0.0");
+                println!(
+                    "state reset to the initial state, t = {}",
+                    readylog_runtime::value::real(self.state.time)
+                );
             }
             Err(e) => {
                 show::failure(&e, &self.compiled.sources);
