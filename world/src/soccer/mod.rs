@@ -160,14 +160,20 @@ impl SoccerWorld {
         self.ball.owner
     }
 
+    /// The last player to touch the ball, by index.
+    #[must_use]
+    pub fn last_touch(&self) -> Option<usize> {
+        self.ball.last_touch
+    }
+
     /// The robots' physical limits.
     #[must_use]
     pub fn limits(&self) -> OmniLimits {
         self.lim
     }
 
-    /// Whether player `i` is in contact with another robot (contacts may stop it faster
-    /// than its acceleration limit).
+    /// Whether player `i` touched another robot or the scene's edge in the last step
+    /// (contacts may stop it faster than its acceleration limit).
     #[must_use]
     pub fn in_contact(&self, i: usize) -> bool {
         self.players[i].in_contact

@@ -39,13 +39,16 @@ impl SoccerWorld {
             let lo = r;
             let (hx, hy) = (20.0 - r, 14.0 - r);
             let b = &mut p.body;
+            p.in_contact = false;
             if b.pos.x < lo || b.pos.x > hx {
                 b.pos.x = b.pos.x.clamp(lo, hx);
                 b.vel.x = 0.0;
+                p.in_contact = true;
             }
             if b.pos.y < lo || b.pos.y > hy {
                 b.pos.y = b.pos.y.clamp(lo, hy);
                 b.vel.y = 0.0;
+                p.in_contact = true;
             }
         }
         self.resolve_contacts();
@@ -66,9 +69,6 @@ impl SoccerWorld {
     fn resolve_contacts(&mut self) {
         let r = self.cfg.robot_radius;
         let n = self.players.len();
-        for p in &mut self.players {
-            p.in_contact = false;
-        }
         let mut k = 0;
         for i in 0..n {
             for j in i + 1..n {
