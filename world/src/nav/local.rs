@@ -47,6 +47,9 @@ pub struct Window<'a> {
 /// How far ahead each candidate arc is simulated (s), and in how many steps.
 const HORIZON: f64 = 1.2;
 const STEPS: usize = 12;
+/// The least clearance (m, a lower bound) an arc may keep from walls and closed doors,
+/// unless the robot is already nearer and the arc brings it no nearer.
+const WALL_GAP: f64 = 0.05;
 /// Samples of the speed and turning-rate windows.
 const NV: usize = 6;
 const NW: usize = 11;
@@ -55,27 +58,32 @@ fn samples(lo: f64, hi: f64, n: usize) -> impl Iterator<Item = f64> {
     (0..n).map(move |i| lo + (hi - lo) * i as f64 / (n - 1) as f64)
 }
 
-/// The score of one arc (lower is better), `None` when it runs into a wall.
-fn score(w: &Window<'_>, v: f64, om: f64, want: (f64, f64), now_clear: f64) -> Option<f64> {
+/// How far ahead (s) coming within the margin of a mover rules an arc out (beyond, it is
+/// only penalised: the prediction of a person's walk is poor).
+const FIRM: f64 = 0.6;
+
+/// The score of one arc (lower is better), `None` when it runs into a wall, or within the
+/// margin of a mover in the next [`FIRM`] seconds (unless it was already that near and the
+/// arc brings it no nearer).
+fn score(w: &Window<'_>, v: f64, om: f64, want: (f64, f64), now: &Now) -> Option<f64> {
     let dt = HORIZON / STEPS as f64;
     let half = v * dt;
     let dth = om * dt;
     let (mut min_wall, mut min_gap) = (f64::INFINITY, f64::INFINITY);
     let mut p = w.pose;
     for k in 1..=STEPS {
-        // The arc of a body with speed v and rate om, as wheel travel.
-        let b = 1.0;
-        p = integrate_arc(p, [half - dth * b / 2.0, half + dth * b / 2.0], b);
+        // The arc of a body with speed v and rate om, as wheel travel on a unit base.
+        p = integrate_arc(p, [half - dth / 2.0, half + dth / 2.0], 1.0);
         let c = w.map.clearance(p[0], p[1], w.blockers) - w.radius;
-        if c < 0.02 && c < now_clear - 1e-9 {
+        if c < WALL_GAP && c < now.wall - 1e-9 {
             return None;
         }
         min_wall = min_wall.min(c);
         let t = k as f64 * dt;
-        for m in w.movers {
+        for (m, &gap_now) in w.movers.iter().zip(&now.gaps) {
             let (mx, my) = (m.p[0] + m.v[0] * t, m.p[1] + m.v[1] * t);
             let gap = (mx - p[0]).hypot(my - p[1]) - w.radius - m.r;
-            if gap < 0.0 && t < 0.5 {
+            if t <= FIRM && gap < w.margin && gap < gap_now - 1e-9 {
                 return None;
             }
             min_gap = min_gap.min(gap / (1.0 + 0.5 * t));
@@ -91,6 +99,12 @@ fn score(w: &Window<'_>, v: f64, om: f64, want: (f64, f64), now_clear: f64) -> O
     Some(cost)
 }
 
+/// The robot's clearances now: from the walls and from each mover.
+struct Now {
+    wall: f64,
+    gaps: Vec<f64>,
+}
+
 /// The command `(v, omega)` the window chooses given the tracker's wish; braking when every
 /// arc is inadmissible.
 #[must_use]
@@ -99,7 +113,14 @@ pub fn choose(w: &Window<'_>, want: (f64, f64)) -> (f64, f64) {
     let (dv, dw) = (w.accel.0 * w.period, w.accel.1 * w.period);
     let (vlo, vhi) = ((v0 - dv).max(0.0), (v0 + dv).min(w.max.0));
     let (wlo, whi) = ((om0 - dw).max(-w.max.1), (om0 + dw).min(w.max.1));
-    let now_clear = w.map.clearance(w.pose[0], w.pose[1], w.blockers) - w.radius;
+    let now = Now {
+        wall: w.map.clearance(w.pose[0], w.pose[1], w.blockers) - w.radius,
+        gaps: w
+            .movers
+            .iter()
+            .map(|m| (m.p[0] - w.pose[0]).hypot(m.p[1] - w.pose[1]) - w.radius - m.r)
+            .collect(),
+    };
     let wish = (
         want.0.clamp(vlo, vhi.max(vlo)),
         want.1.clamp(wlo, whi.max(wlo)),
@@ -109,7 +130,7 @@ pub fn choose(w: &Window<'_>, want: (f64, f64)) -> (f64, f64) {
         .flat_map(|v| samples(wlo, whi.max(wlo), NW).map(move |om| (v, om)))
         .chain(std::iter::once(wish));
     for (v, om) in candidates {
-        if let Some(c) = score(w, v, om, want, now_clear)
+        if let Some(c) = score(w, v, om, want, &now)
             && best.is_none_or(|(b, _)| c < b)
         {
             best = Some((c, (v, om)));

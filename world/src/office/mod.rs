@@ -7,11 +7,13 @@
 //! programs are written against.
 
 pub mod config;
+mod events;
 pub mod layout;
 mod model;
 pub mod people;
 mod plan;
 mod scene;
+mod sense;
 pub mod skills;
 mod step;
 pub mod world;

@@ -1,7 +1,8 @@
 //! People: each walks to a random spot of a random room on a grid path, dwells there a
 //! while, and walks on. A simple crowd: people push away from each other within a metre,
-//! never walk into a wall, stop short of a robot (keeping the robots' safety margin), and
-//! turn back to another room after three seconds of being blocked.
+//! never walk into a wall, stop short of a robot (keeping the robots' safety margin) and
+//! step back for two seconds to make room for a robot that has blocked them for a second,
+//! and turn back to another room after three seconds of being blocked.
 
 use super::layout::Room;
 use crate::nav::floor::{FloorMap, Rect};
@@ -30,6 +31,8 @@ pub struct Person {
     pub blocked: f64,
     /// When the person next asks for a delivery (s).
     pub next_request: f64,
+    /// Until when the person steps back to make room for a robot (s).
+    pub yield_until: f64,
 }
 
 /// What a person's step sees.
@@ -40,15 +43,23 @@ pub struct Surroundings<'a> {
     pub closed: &'a [Rect],
     /// The other people's positions (including this one, skipped by index).
     pub others: &'a [[f64; 2]],
-    /// Robots as `[x, y, r]`.
-    pub robots: &'a [[f64; 3]],
+    /// Robots as `[x, y, r, heading]`.
+    pub robots: &'a [[f64; 4]],
     /// The gap people keep from robots (m).
     pub margin: f64,
     /// Body radius (m).
     pub radius: f64,
     /// Walking speed (m/s).
     pub speed: f64,
+    /// The time now (s).
+    pub time: f64,
 }
+
+/// What people keep from robots beyond the robots' safety margin (m).
+const BUFFER: f64 = 0.05;
+/// Seconds blocked by a robot before a person steps back, and for how long.
+const PATIENCE: f64 = 1.0;
+const YIELD: f64 = 2.0;
 
 /// A uniformly random spot of `room` free for a disc of `clear` m, at least 1 m from the
 /// room's goal (where robots stop), or the goal itself after 30 tries.
@@ -69,6 +80,12 @@ impl Person {
     /// One step of `dt`: walk along the route (if any), pushed by the crowd, stopping short
     /// of walls and robots. Returns true when the route's end was reached.
     pub fn walk(&mut self, me: usize, s: &Surroundings<'_>, dt: f64) -> bool {
+        if s.time < self.yield_until {
+            // Yielding counts as being blocked: long enough, and the person turns back.
+            self.blocked += dt;
+            self.give_way(s, dt);
+            return false;
+        }
         if self.route.path.len() < 2 {
             self.v = [0.0, 0.0];
             return false;
@@ -94,7 +111,12 @@ impl Person {
         if sp > s.speed {
             v = [v[0] * s.speed / sp, v[1] * s.speed / sp];
         }
-        for cand in [v, [s.speed * dx / n, s.speed * dy / n]] {
+        let straight = [s.speed * dx / n, s.speed * dy / n];
+        // With the crowd's push, without it, then sliding along a wall on either axis.
+        for cand in [v, straight, [straight[0], 0.0], [0.0, straight[1]]] {
+            if cand[0].hypot(cand[1]) < 0.2 * s.speed {
+                continue;
+            }
             let q = [self.p[0] + cand[0] * dt, self.p[1] + cand[1] * dt];
             if self.free_at(q, s) {
                 self.p = q;
@@ -105,7 +127,62 @@ impl Person {
         }
         self.v = [0.0, 0.0];
         self.blocked += dt;
+        if self.blocked > PATIENCE && self.near_robot(s, 2.0 * s.margin + 0.5) {
+            self.yield_until = s.time + YIELD;
+        }
         false
+    }
+
+    fn near_robot(&self, s: &Surroundings<'_>, gap: f64) -> bool {
+        s.robots
+            .iter()
+            .any(|r| (self.p[0] - r[0]).hypot(self.p[1] - r[1]) - r[2] - s.radius < gap)
+    }
+
+    /// Steps out of the way of the nearest robot within a metre and a half, at half speed:
+    /// sideways off its heading line if that is clear of walls, else straight away from it,
+    /// else sliding along a wall.
+    fn give_way(&mut self, s: &Surroundings<'_>, dt: f64) {
+        let nearest = s
+            .robots
+            .iter()
+            .map(|r| ((self.p[0] - r[0]).hypot(self.p[1] - r[1]), r))
+            .filter(|(d, _)| *d < 1.5 && *d > 1e-9)
+            .min_by(|a, b| a.0.total_cmp(&b.0));
+        self.v = [0.0, 0.0];
+        let Some((d, r)) = nearest else {
+            return;
+        };
+        let sp = 0.5 * s.speed;
+        let rel = [(self.p[0] - r[0]) / d, (self.p[1] - r[1]) / d];
+        let h = [r[3].cos(), r[3].sin()];
+        let along = rel[0] * h[0] + rel[1] * h[1];
+        let mut side = [rel[0] - along * h[0], rel[1] - along * h[1]];
+        let n = side[0].hypot(side[1]);
+        side = if n < 0.1 {
+            [-h[1], h[0]]
+        } else {
+            [side[0] / n, side[1] / n]
+        };
+        let away = [sp * rel[0], sp * rel[1]];
+        let candidates = [
+            [sp * side[0], sp * side[1]],
+            away,
+            [away[0], 0.0],
+            [0.0, away[1]],
+        ];
+        for v in candidates {
+            let q = [self.p[0] + v[0] * dt, self.p[1] + v[1] * dt];
+            let nearer = s.robots.iter().any(|o| {
+                (q[0] - o[0]).hypot(q[1] - o[1]) < (self.p[0] - o[0]).hypot(self.p[1] - o[1])
+                    && (q[0] - o[0]).hypot(q[1] - o[1]) < o[2] + s.radius + 0.02
+            });
+            if !nearer && !s.map.disc_hits(q[0], q[1], s.radius, s.closed) {
+                self.p = q;
+                self.v = v;
+                return;
+            }
+        }
     }
 
     fn free_at(&self, q: [f64; 2], s: &Surroundings<'_>) -> bool {
@@ -115,7 +192,7 @@ impl Person {
         s.robots.iter().all(|r| {
             let now = (self.p[0] - r[0]).hypot(self.p[1] - r[1]);
             let then = (q[0] - r[0]).hypot(q[1] - r[1]);
-            then - r[2] - s.radius >= s.margin || then > now
+            then - r[2] - s.radius >= s.margin + BUFFER || then > now
         })
     }
 }

@@ -55,6 +55,34 @@ impl OfficeWorld {
         plan_path(&self.map, &g, &mut pl.space, from, to)
     }
 
+    /// Like [`Self::plan_with`] for a robot, with the cells within `clear` m of each disc
+    /// `[x, y, r]` of `around` blocked too (people it could not get past).
+    pub(crate) fn plan_around(
+        &self,
+        pl: &mut Planning,
+        mask: u64,
+        around: &[[f64; 3]],
+        from: [f64; 2],
+        to: [f64; 2],
+        clear: f64,
+    ) -> Result<Vec<[f64; 2]>, PlanError> {
+        let mut g = (*self.inflated(pl, mask, false)).clone();
+        for d in around {
+            let reach = d[2] + clear;
+            let lo = |v: f64| ((v - reach) / self.map.res).floor().max(0.0) as u32;
+            let hi = |v: f64| ((v + reach) / self.map.res).ceil().max(0.0) as u32;
+            for y in lo(d[1])..=hi(d[1]) {
+                for x in lo(d[0])..=hi(d[0]) {
+                    let [cx, cy] = self.map.centre((x, y));
+                    if (cx - d[0]).hypot(cy - d[1]) < reach {
+                        g.set_free((x, y), false);
+                    }
+                }
+            }
+        }
+        plan_path(&self.map, &g, &mut pl.space, from, to)
+    }
+
     /// The robots' route from room `a`'s goal to room `b`'s with the doors of `mask`
     /// closed, `None` when there is none.
     pub(crate) fn room_route(&self, mask: u64, a: usize, b: usize) -> Option<Arc<Vec<[f64; 2]>>> {

@@ -3,12 +3,12 @@
 
 use super::people::{Surroundings, random_spot};
 use super::skills::Skill;
-use super::world::{OfficeWorld, Parcel, Request, exp_wait};
-use crate::model::{SkillDone, WVal, WorldEvent};
+use super::world::{OfficeWorld, exp_wait};
+use crate::model::SkillDone;
 use crate::nav::goto::{NavEnd, NavStep};
 use crate::nav::local::{Mover, Window, choose};
 use crate::nav::track::Tracker;
-use crate::sensor::{noisy_pose, scan};
+use crate::sensor::noisy_pose;
 use rand::Rng;
 
 /// How far (m) the local planner looks for people, robots and closed doors.
@@ -54,104 +54,16 @@ impl OfficeWorld {
         }
     }
 
-    fn create_request(&mut self, from: usize, to: usize) {
-        if self.requests.len() >= self.cfg.requests.max as usize {
-            return;
-        }
-        let id = self.requests.len() as u32 + 1;
-        let g = self.rooms[from].goal;
-        let a = f64::from(id) * 2.4;
-        let p = [g[0] + 0.4 * a.cos(), g[1] + 0.4 * a.sin()];
-        let parcel = self.parcels.insert(Parcel {
-            request: id,
-            p,
-            holder: None,
-        });
-        self.requests.push(Request {
-            id,
-            from,
-            to,
-            at: self.time,
-            parcel,
-            end: None,
-        });
-        self.events.push(WorldEvent {
-            robot: None,
-            name: "request".into(),
-            args: vec![
-                WVal::Int(i64::from(id)),
-                WVal::Sym(self.rooms[from].name.clone()),
-                WVal::Sym(self.rooms[to].name.clone()),
-            ],
-        });
-    }
-
-    fn requests_due(&mut self) {
-        while let Some(&(at, a, b)) = self.scheduled.get(self.next_scheduled) {
-            if at > self.time + 1e-9 {
-                break;
-            }
-            self.next_scheduled += 1;
-            self.create_request(a, b);
-        }
-        let rate = self.cfg.people.request_rate;
-        let handles: Vec<_> = self.people.iter().map(|(h, _)| h).collect();
-        for h in handles {
-            let p = self.people.get(h).expect("live person");
-            if p.next_request > self.time {
-                continue;
-            }
-            let from = p.room;
-            let wait = exp_wait(&mut self.rng, rate);
-            self.people.get_mut(h).expect("live person").next_request += wait;
-            let to: Vec<usize> = self
-                .request_rooms
-                .iter()
-                .copied()
-                .filter(|&r| r != from)
-                .collect();
-            if !to.is_empty() {
-                let b = to[self.rng.random_range(0..to.len())];
-                self.create_request(from, b);
-            }
-        }
-    }
-
-    fn doors_due(&mut self) {
-        for d in 0..self.door_ids.len() {
-            let door = self.door(d);
-            if door.next_flip > self.time {
-                continue;
-            }
-            if door.open {
-                let rect = door.rect;
-                let rr = self.cfg.robot.radius + 0.05;
-                let pr = self.cfg.people.radius + 0.05;
-                let busy = self
-                    .robots
-                    .iter()
-                    .any(|(_, c)| rect.distance(c.body.pose[0], c.body.pose[1]) < rr)
-                    || self
-                        .people
-                        .iter()
-                        .any(|(_, p)| rect.distance(p.p[0], p.p[1]) < pr);
-                if busy {
-                    let h = self.door_ids[d];
-                    self.doors.get_mut(h).expect("live door").next_flip = self.time + 1.0;
-                    continue;
-                }
-            }
-            self.flip_door(d);
-        }
-    }
-
     fn step_people(&mut self, dt: f64) {
         let mut people = std::mem::take(&mut self.people);
         let others: Vec<[f64; 2]> = people.iter().map(|(_, p)| p.p).collect();
-        let robots: Vec<[f64; 3]> = self
+        let robots: Vec<[f64; 4]> = self
             .robots
             .iter()
-            .map(|(_, c)| [c.body.pose[0], c.body.pose[1], self.cfg.robot.radius])
+            .map(|(_, c)| {
+                let [x, y, th] = c.body.pose;
+                [x, y, self.cfg.robot.radius, th]
+            })
             .collect();
         let closed = self.closed_rects();
         let mask = self.closed_mask();
@@ -164,6 +76,7 @@ impl OfficeWorld {
             margin: self.cfg.nav.safety_margin,
             radius: pc.radius,
             speed: pc.speed,
+            time: self.time,
         };
         for (k, (_, p)) in people.iter_mut().enumerate() {
             if p.route.path.is_empty() {
@@ -318,10 +231,7 @@ impl OfficeWorld {
                 NavStep::Plan => {
                     let reason = g.replan.clone().unwrap_or_default();
                     let belief = self.robot(i).belief;
-                    let planned = {
-                        let mut pl = self.planning.lock().unwrap_or_else(|e| e.into_inner());
-                        self.plan_with(&mut pl, belief, false, [pose[0], pose[1]], g.goal)
-                    };
+                    let planned = self.replan(i, belief, &reason, g.goal);
                     match planned {
                         Ok(path) => {
                             if reason.starts_with("door") {
@@ -354,6 +264,32 @@ impl OfficeWorld {
             }
         }
         (Some(Skill::Goto(g, label)), (0.0, 0.0), None)
+    }
+
+    /// A new path for robot `i`: after no progress, first one around the people standing
+    /// within 3 m (if there is one), else the plain plan.
+    fn replan(
+        &self,
+        i: usize,
+        belief: u64,
+        reason: &str,
+        goal: [f64; 2],
+    ) -> Result<Vec<[f64; 2]>, readylog_planner::PlanError> {
+        let [x, y, _] = self.robot(i).body.pose;
+        let mut pl = self.planning.lock().unwrap_or_else(|e| e.into_inner());
+        if reason == "no progress" {
+            let standing: Vec<[f64; 3]> = self
+                .people
+                .iter()
+                .filter(|(_, p)| (p.p[0] - x).hypot(p.p[1] - y) < 3.0)
+                .map(|(_, p)| [p.p[0], p.p[1], self.cfg.people.radius])
+                .collect();
+            let clear = self.cfg.robot.radius + self.cfg.nav.safety_margin;
+            if let Ok(p) = self.plan_around(&mut pl, belief, &standing, [x, y], goal, clear) {
+                return Ok(p);
+            }
+        }
+        self.plan_with(&mut pl, belief, false, [x, y], goal)
     }
 
     fn move_robot(&mut self, i: usize, dt: f64) {
@@ -405,68 +341,6 @@ impl OfficeWorld {
         self.counters.distance += (x - ox).hypot(y - oy);
         if let Some(room) = self.room_at(x, y) {
             self.robot_mut(i).here = room;
-        }
-    }
-
-    fn sense_laser(&mut self, i: usize) {
-        let pose = self.robot(i).body.pose;
-        let mut discs: Vec<[f64; 3]> = self
-            .people
-            .iter()
-            .map(|(_, p)| [p.p[0], p.p[1], self.cfg.people.radius])
-            .collect();
-        for (j, &h) in self.robot_ids.iter().enumerate() {
-            let o = self.robots.get(h).expect("live robot").body.pose;
-            if j != i {
-                discs.push([o[0], o[1], self.cfg.robot.radius]);
-            }
-        }
-        let closed = self.closed_rects();
-        let mut out = std::mem::take(&mut self.robot_mut(i).scan);
-        scan(
-            &self.cfg.laser,
-            &self.map,
-            &closed,
-            &discs,
-            pose,
-            &mut self.rng,
-            &mut out,
-        );
-        let min = out.iter().copied().fold(self.cfg.laser.range, f64::min);
-        let c = self.robot_mut(i);
-        c.scan = out;
-        c.min_range = min;
-        self.sense_doors(i);
-    }
-
-    fn sense_doors(&mut self, i: usize) {
-        let [x, y, _] = self.robot(i).body.pose;
-        for d in 0..self.door_ids.len() {
-            let door = self.door(d);
-            if door.rect.distance(x, y) > self.cfg.door_sense_range {
-                continue;
-            }
-            let bit = 1u64 << d;
-            let closed = !door.open;
-            let name = door.name.clone();
-            let c = self.robot(i);
-            if (c.belief & bit != 0) == closed {
-                continue;
-            }
-            let ahead = match &c.skill {
-                Some(Skill::Goto(g, _)) if closed => {
-                    let t = &g.tracker;
-                    let rest = &t.path[t.seg.min(t.path.len())..];
-                    self.doors_along(rest).iter().any(|&(k, _)| k == d)
-                }
-                _ => false,
-            };
-            let c = self.robot_mut(i);
-            c.belief ^= bit;
-            if ahead && let Some(Skill::Goto(g, _)) = &mut c.skill {
-                g.replan = Some(format!("door {name} closed"));
-                g.reroutes.push(name);
-            }
         }
     }
 }

@@ -295,6 +295,7 @@ impl OfficeWorld {
                 dwell_until: dwell,
                 blocked: 0.0,
                 next_request,
+                yield_until: 0.0,
             });
         }
     }
@@ -355,6 +356,30 @@ impl OfficeWorld {
         self.robot(i).body.wheels
     }
 
+    /// Opens or closes door `name` now (a scripted event), raising `door_opened` or
+    /// `door_closed` when its state changes.
+    ///
+    /// # Errors
+    /// An unknown door.
+    pub fn set_door_open(&mut self, name: &str, open: bool) -> Result<(), String> {
+        let d = (0..self.door_ids.len())
+            .find(|&i| self.door(i).name == name)
+            .ok_or_else(|| format!("unknown door `{name}`"))?;
+        if self.door(d).open != open {
+            self.flip_door(d);
+        }
+        Ok(())
+    }
+
+    /// Whether door `name` is open now (`None` for an unknown door).
+    #[must_use]
+    pub fn door_is_open(&self, name: &str) -> Option<bool> {
+        self.doors
+            .iter()
+            .find(|(_, d)| d.name == name)
+            .map(|(_, d)| d.open)
+    }
+
     /// The floor.
     #[must_use]
     pub fn floor(&self) -> &FloorMap {
@@ -371,6 +396,12 @@ impl OfficeWorld {
     #[must_use]
     pub fn counters(&self) -> &Counters {
         &self.counters
+    }
+
+    /// The people, in slot order.
+    #[must_use]
+    pub fn people(&self) -> Vec<&Person> {
+        self.people.iter().map(|(_, p)| p).collect()
     }
 
     /// The people's positions.
