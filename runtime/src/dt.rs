@@ -21,6 +21,10 @@ use std::sync::Arc;
 
 mod expansion;
 
+/// A wall clock in milliseconds from any origin, supplied by an embedder that wants
+/// planning times (`readylog run --timings`); the runtime itself never reads the time of day.
+pub type Clock = fn() -> f64;
+
 /// A node of a policy, by index in [`Policies`].
 pub type PolicyId = u32;
 

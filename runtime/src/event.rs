@@ -92,6 +92,13 @@ pub enum Event {
         size: usize,
         /// Configurations expanded.
         nodes: u64,
+        /// Transposition-table hits.
+        hits: u64,
+        /// The largest size of the transposition table.
+        peak: usize,
+        /// Wall-clock planning time in milliseconds: only with `--timings` (never in a
+        /// deterministic trace otherwise).
+        time_ms: Option<f64>,
     },
     /// A plan broke and is searched again.
     Replan {
@@ -188,10 +195,19 @@ impl Event {
                 success,
                 size,
                 nodes,
-            } => json!({
-                "kind": "solve", "t": time, "line": line, "value": value, "success": success,
-                "size": size, "nodes": nodes
-            }),
+                hits,
+                peak,
+                time_ms,
+            } => {
+                let mut o = json!({
+                    "kind": "solve", "t": time, "line": line, "value": value, "success": success,
+                    "size": size, "nodes": nodes, "hits": hits, "peak": peak
+                });
+                if let Some(ms) = time_ms {
+                    o["time_ms"] = json!(ms);
+                }
+                o
+            }
             Event::Replan { time, line, reason } => {
                 json!({"kind": "replan", "t": time, "line": line, "reason": reason})
             }
@@ -263,9 +279,12 @@ impl Event {
                 success,
                 size,
                 nodes,
+                time_ms,
+                ..
             } => format!(
-                "{}  solve (line {line}): value {value:.4}, success {success:.4}, policy of {size} nodes, {nodes} expanded",
-                t(time)
+                "{}  solve (line {line}): value {value:.4}, success {success:.4}, policy of {size} nodes, {nodes} expanded{}",
+                t(time),
+                time_ms.map_or(String::new(), |ms| format!(", {ms:.3} ms"))
             ),
             Event::Replan { time, line, reason } => {
                 format!("{}  replan (line {line}): {reason}", t(time))

@@ -63,7 +63,9 @@ impl Semantics<'_> {
     ) -> Result<u32, RunError> {
         let loc = self.prog.stmts[sid as usize].1;
         let mut policies = std::mem::take(&mut self.policies);
+        let started = self.clock.map(|c| c());
         let sol = Solver::new(self, &mut policies, cfg).solve(body, s);
+        let time_ms = self.clock.zip(started).map(|(c, t0)| c() - t0);
         self.policies = policies;
         let sol = sol.map_err(|e| e.at(loc))?;
         let size = policy_size(&self.policies, sol.policy);
@@ -72,7 +74,8 @@ impl Semantics<'_> {
             value: sol.value,
             success: sol.success,
             size,
-            nodes: sol.stats.nodes,
+            stats: sol.stats,
+            time_ms,
         });
         Ok(sol.policy)
     }

@@ -64,8 +64,10 @@ pub enum Note {
         success: f64,
         /// Policy nodes.
         size: usize,
-        /// Configurations expanded.
-        nodes: u64,
+        /// Configurations expanded, table hits, peak table size.
+        stats: crate::dt::SolveStats,
+        /// Wall-clock planning time, when a [`Semantics::clock`] is set.
+        time_ms: Option<f64>,
     },
     /// A plan no longer fits the world; searching again.
     Replan {
@@ -94,6 +96,8 @@ pub struct Semantics<'p> {
     pub policies: crate::dt::Policies,
     /// Whether `solve` memoises (on by default).
     pub memo: bool,
+    /// A wall clock to time each `solve` with (none by default: traces stay deterministic).
+    pub clock: Option<crate::dt::Clock>,
     /// Online: the outcome of the last action done (`Some(None)` for a deterministic one),
     /// so an executing policy follows the branch of the outcome that happened.
     pub last_outcome: Option<Option<usize>>,
@@ -118,6 +122,7 @@ impl<'p> Semantics<'p> {
             time_limit: 3600.0,
             policies: crate::dt::Policies::default(),
             memo: true,
+            clock: None,
             last_outcome: None,
             exog_seen: false,
             depth: 0,

@@ -54,6 +54,10 @@ pub struct RunArgs {
     /// Print only the summary.
     #[arg(long)]
     pub quiet: bool,
+    /// Add each `solve`'s wall-clock planning time (`time_ms`) to its trace line; off by
+    /// default, so that traces are deterministic.
+    #[arg(long)]
+    pub timings: bool,
     /// Scenarios: write a self-contained HTML replay of the run to this file.
     #[arg(long, value_name = "FILE")]
     pub replay: Option<PathBuf>,
@@ -156,6 +160,9 @@ pub fn run(args: &RunArgs) -> ExitCode {
         },
     };
     let mut runner = Runner::new(&prog, &sources, proc, state, opts);
+    if args.timings {
+        runner.sem.clock = Some(super::solve::wall_ms);
+    }
     let mut lines: Vec<String> = Vec::new();
     let quiet = args.quiet;
     let mut out = std::io::stdout().lock();

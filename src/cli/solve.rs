@@ -30,6 +30,20 @@ pub struct SolveArgs {
     /// The most configurations to expand.
     #[arg(long, default_value_t = 50_000_000)]
     pub budget: u64,
+    /// Show the wall-clock planning time in the statistics (`--json` always has `time_ms`).
+    #[arg(long)]
+    pub timings: bool,
+}
+
+/// Milliseconds of wall-clock time since the first call: the clock `--timings` gives the
+/// runtime, which never reads the time itself.
+pub(crate) fn wall_ms() -> f64 {
+    static START: std::sync::OnceLock<std::time::Instant> = std::sync::OnceLock::new();
+    START
+        .get_or_init(std::time::Instant::now)
+        .elapsed()
+        .as_secs_f64()
+        * 1000.0
 }
 
 const MAX_LINES: usize = 2_000;
@@ -99,8 +113,13 @@ pub fn run(args: &SolveArgs) -> ExitCode {
             lines.len() - MAX_LINES
         );
     }
+    let time = if args.timings {
+        format!(", {time_ms:.3} ms")
+    } else {
+        String::new()
+    };
     println!(
-        "stats:        {} nodes, {} cache hits, {} reward evaluations, peak table {}, policy of {size} nodes, {time_ms:.3} ms",
+        "stats:        {} nodes, {} cache hits, {} reward evaluations, peak table {}, policy of {size} nodes{time}",
         sol.stats.nodes, sol.stats.cache_hits, sol.stats.rewards, sol.stats.peak_table
     );
     ExitCode::from(super::EXIT_OK)
