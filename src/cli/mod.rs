@@ -9,6 +9,7 @@ mod fmt;
 mod plan;
 mod plan_continuous;
 mod plan_grid;
+mod repl;
 mod run;
 mod run_world;
 mod solve;
@@ -66,6 +67,12 @@ enum Command {
     /// Plan a procedure offline as the body of a `solve`: print the value, the success
     /// probability, the policy as a tree, and the planner's statistics.
     Solve(solve::SolveArgs),
+    /// Write, run, inspect and debug a program interactively (docs/repl.md).
+    ///
+    /// Declarations, statements (run now, with their trace) and expressions (evaluated, with
+    /// their type), and `:commands` (`:help`). Without a terminal it reads standard input and
+    /// prints the results without prompts; it then exits 1 if any input failed.
+    Repl(repl::ReplArgs),
     /// Plan a path on a grid map (.map) or in a continuous world (.toml).
     Plan(plan::PlanArgs),
     /// Benchmarks that check every answer while they time it.
@@ -91,6 +98,7 @@ pub fn main() -> ExitCode {
         Command::Run(a) => run::run(a),
         Command::Eval(a) => eval::run(a),
         Command::Solve(a) => solve::run(a),
+        Command::Repl(a) => repl::run(a),
         Command::Fmt(a) => fmt::run(a),
         Command::Plan(a) => plan::run(a),
         Command::Bench(a) => bench::run(a),
