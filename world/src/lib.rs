@@ -13,7 +13,7 @@ pub mod model;
 pub mod nav;
 pub mod office;
 pub mod params;
-pub mod scenario;
 pub mod render;
+pub mod scenario;
 pub mod sensor;
 pub mod soccer;

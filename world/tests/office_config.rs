@@ -66,8 +66,14 @@ fn the_documented_defaults_are_the_defaults() {
     assert_eq!(doc.robot, bare.robot);
     assert_eq!(doc.nav, bare.nav);
     assert!((doc.laser.fov - bare.laser.fov).abs() < 1e-5);
-    assert_eq!((doc.laser.beams, doc.laser.range), (bare.laser.beams, bare.laser.range));
-    assert_eq!((doc.laser.noise, doc.laser.near), (bare.laser.noise, bare.laser.near));
+    assert_eq!(
+        (doc.laser.beams, doc.laser.range),
+        (bare.laser.beams, bare.laser.range)
+    );
+    assert_eq!(
+        (doc.laser.noise, doc.laser.near),
+        (bare.laser.noise, bare.laser.near)
+    );
     assert_eq!(doc.grasp_success, bare.grasp_success);
     assert_eq!(doc.open_success, bare.open_success);
     assert!((doc.door_reopen_rate - bare.door_reopen_rate).abs() < 1e-6);
@@ -125,7 +131,10 @@ fn rooms_and_doors_are_checked() {
         "rooms = [{ name = \"a\", rect = [0.2, 0.2, 4.0, 4.0], goal = [2.0, 2.0] }]\n\
          doors = [{ name = \"d\", rect = [0.0, 0.0, 0.1, 0.1] }]",
     );
-    assert!(e.contains("office.doors[0].rect") && e.contains("covers no free"), "{e}");
+    assert!(
+        e.contains("office.doors[0].rect") && e.contains("covers no free"),
+        "{e}"
+    );
     let e = inline("rooms = []");
     assert!(e.contains("no rooms"), "{e}");
 }
