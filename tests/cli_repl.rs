@@ -27,12 +27,8 @@ fn transcript(file: &str, input: &str) -> (String, i32) {
         .stderr(Stdio::piped())
         .spawn()
         .unwrap();
-    child
-        .stdin
-        .take()
-        .unwrap()
-        .write_all(input.as_bytes())
-        .unwrap();
+    // A REPL that stops early (bad arguments) closes its input: that is not this test's error.
+    let _ = child.stdin.take().unwrap().write_all(input.as_bytes());
     let out = child.wait_with_output().unwrap();
     let mut text = String::from_utf8(out.stdout).unwrap();
     text.push_str(&String::from_utf8(out.stderr).unwrap());
@@ -136,12 +132,8 @@ fn scenario_results(args: &[&str], input: &str) -> (Vec<String>, i32) {
         .stderr(Stdio::piped())
         .spawn()
         .unwrap();
-    child
-        .stdin
-        .take()
-        .unwrap()
-        .write_all(input.as_bytes())
-        .unwrap();
+    // A REPL that stops early (bad arguments) closes its input: that is not this test's error.
+    let _ = child.stdin.take().unwrap().write_all(input.as_bytes());
     let out = child.wait_with_output().unwrap();
     let mut lines: Vec<String> = String::from_utf8(out.stdout)
         .unwrap()
@@ -206,6 +198,18 @@ fn a_scenario_robot_is_chosen_by_name() {
         lines.iter().any(|l| l.contains("missing.toml")),
         "{lines:?}"
     );
+}
+
+#[test]
+fn loading_a_program_leaves_the_scenarios_world() {
+    let script =
+        ":load tests/golden/repl/counter.rlg\nat\n:world\n:load programs/delivery/first.toml\n";
+    let (lines, code) = scenario_results(&[SCENARIO], script);
+    assert_eq!(code, 1, "{lines:?}");
+    assert_eq!(lines[0], "loaded `tests/golden/repl/counter.rlg`");
+    assert_eq!(lines[1], "hall : Room");
+    assert!(lines[2].contains("no scenario is loaded"), "{lines:?}");
+    assert!(lines[3].contains("`:load` takes a program"), "{lines:?}");
 }
 
 #[test]

@@ -321,7 +321,14 @@ impl Session {
     }
 
     /// `:load FILE`: a new session from the file (typed declarations and state dropped).
+    /// A scenario's world is left: the program runs against its own action models again.
     pub fn load_file(&mut self, path: PathBuf) {
+        if path.extension().is_some_and(|e| e == "toml") {
+            return self.complain(format!(
+                "`:load` takes a program; start `readylog repl {}` for a scenario",
+                path.display()
+            ));
+        }
         let Some(next) = self.read_base(&path) else {
             return;
         };
@@ -333,6 +340,8 @@ impl Session {
             std::mem::replace(&mut self.compiled, empty),
             std::mem::take(&mut self.env),
             std::mem::replace(&mut self.state, State::empty(&Program::default())),
+            self.world.take(),
+            std::mem::take(&mut self.binding),
         );
         if self.install(next, &[]).is_some() {
             self.base = Some(path.clone());
@@ -340,7 +349,7 @@ impl Session {
             self.history.clear();
             println!("loaded `{}`", path.display());
         } else {
-            (self.compiled, self.env, self.state) = old;
+            (self.compiled, self.env, self.state, self.world, self.binding) = old;
         }
     }
 
