@@ -57,6 +57,17 @@ fn sensed(w: &SoccerWorld, i: usize, name: &str) -> WVal {
 #[test]
 fn goto_pose_and_turn_to_arrive() {
     let mut w = quiet(3);
+    w.start(1, "goto_pose", &[WVal::Pose(6.0, 3.0, 1.0)])
+        .unwrap();
+    w.step(0.01);
+    let f = w.frame();
+    assert_eq!(
+        f.bodies[1].action.as_deref(),
+        Some("goto_pose(6.00, 3.00, 1.00)")
+    );
+    assert_eq!(f.bodies[1].path.last(), Some(&[6.0, 3.0]));
+    assert_eq!(f.bodies.last().unwrap().name, "ball");
+    assert_eq!(f.score, Some([0, 0]));
     let d = finish(&mut w, 1, "goto_pose", &[WVal::Pose(6.0, 3.0, 1.0)], 20.0);
     assert_eq!(d.outcome, "arrived");
     let b = w.bodies()[1];

@@ -112,6 +112,18 @@ impl SoccerWorld {
         }
     }
 
+    /// Where player `i`'s skill is heading, drawn as a path from the robot: the pose of
+    /// `goto_pose`, the target of `dribble_to`, the interception point of `intercept_ball`.
+    fn skill_path(&self, i: usize) -> Vec<[f64; 2]> {
+        let p = &self.players[i];
+        let to = match p.skill.as_ref().map(|s| &s.kind) {
+            Some(SkillKind::Goto { to, .. } | SkillKind::Dribble { to }) => *to,
+            Some(SkillKind::Intercept) => self.intercept(i).1,
+            _ => return Vec::new(),
+        };
+        vec![[p.body.pos.x, p.body.pos.y], [to.x, to.y]]
+    }
+
     /// The skill `action(args)` for robot `i` and how long it may take (s).
     fn make_skill(
         &self,
@@ -361,7 +373,8 @@ impl WorldModel for SoccerWorld {
         let mut bodies: Vec<BodyFrame> = self
             .players
             .iter()
-            .map(|p| BodyFrame {
+            .enumerate()
+            .map(|(i, p)| BodyFrame {
                 name: p.name.clone(),
                 kind: if p.side == Side::Ours {
                     BodyKind::Robot
@@ -374,7 +387,7 @@ impl WorldModel for SoccerWorld {
                 radius: r,
                 team: Some(self.team_name(p.side).to_string()),
                 action: p.skill.as_ref().map(|s| s.label.clone()),
-                path: Vec::new(),
+                path: self.skill_path(i),
                 program: None,
             })
             .collect();
