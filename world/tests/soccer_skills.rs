@@ -201,6 +201,16 @@ fn bad_calls_are_refused_and_halt_silences_a_skill() {
             .unwrap_err()
             .contains("nobody")
     );
+    assert!(
+        w.start(1, "pass_to", &[WVal::Sym("defender".into())])
+            .unwrap_err()
+            .contains("team mate")
+    );
+    assert!(
+        w.start(1, "pass_to", &[WVal::Sym("opp2".into())])
+            .unwrap_err()
+            .contains("team mate")
+    );
     assert!(w.call(1, "pass_prob", &[WVal::Int(3)]).is_err());
     assert!(
         w.call(1, "no_such_fn", &[])

@@ -167,6 +167,12 @@ impl SoccerWorld {
             }
             "pass_to" => {
                 let to = self.player_arg(action, &args[0])?;
+                if to == i || self.players[to].side != self.players[i].side {
+                    return Err(format!(
+                        "`pass_to`: `{}` is not a team mate of `{}`",
+                        self.players[to].name, self.players[i].name
+                    ));
+                }
                 (SkillKind::Pass { to, kicked: None }, 4.0)
             }
             "shoot" => (

@@ -166,9 +166,10 @@ impl SoccerWorld {
         self.ball.pos
     }
 
-    /// The chance that a pass from player `i` to player `to` is received.
+    /// The chance that a pass from player `i` to player `to` is received (0 when `to` is not
+    /// a team mate).
     pub(crate) fn pass_prob(&self, i: usize, to: usize) -> f64 {
-        if i == to {
+        if i == to || self.players[to].side != self.players[i].side {
             return 0.0;
         }
         let a = self.kick_origin();
