@@ -41,25 +41,28 @@ fn grasp_frequency_matches_grasp_success() {
 #[test]
 fn open_door_frequency_matches_open_success() {
     let p = 0.6;
-    let (n, mut opened) = (300, 0);
-    for seed in 0..n {
-        let cfg = config(&format!("open_success = {p}\ndoor_reopen_rate = 0.0\n"));
-        let mut w = world(&cfg, &[robot("r1", [6.4, 8.0, -1.57])], u64::from(seed));
+    let cfg = config(&format!("open_success = {p}\ndoor_reopen_rate = 0.0\n"));
+    let mut w = world(&cfg, &[robot("r1", [6.4, 8.0, -1.57])], 9);
+    let (n, mut opened) = (400, 0);
+    let door = WVal::Sym("d_mailroom_s".into());
+    for _ in 0..n {
         w.set_door_open("d_mailroom_s", false).unwrap();
         let d = run_skill(
             &mut w,
             0,
             "open_door",
-            &[WVal::Sym("d_mailroom_s".into())],
+            std::slice::from_ref(&door),
             5.0,
             |_| {},
         )
         .unwrap();
+        let open = w.door_is_open("d_mailroom_s");
         if d.outcome == "opened" {
             opened += 1;
-            assert_eq!(w.door_is_open("d_mailroom_s"), Some(true));
+            assert_eq!(open, Some(true));
         } else {
-            assert_eq!(w.door_is_open("d_mailroom_s"), Some(false));
+            assert_eq!(open, Some(false));
+            assert_eq!(d.reason.as_deref(), Some("d_mailroom_s did not open"));
         }
     }
     within(opened, n, p);

@@ -3,7 +3,7 @@
 
 use super::floor::FloorMap;
 use readylog_planner::PlanError;
-use readylog_planner::grid::{Cell, Grid, SearchSpace, theta_star};
+use readylog_planner::grid::{Cell, Grid, SearchSpace, jps, string_pull, theta_star};
 
 /// The free cell of `grid` nearest (by cell centres) to `(x, y)` within `reach` cells,
 /// searched ring by ring; the nearest of a ring by Euclidean distance, ties to the first.
@@ -63,6 +63,36 @@ pub fn plan_path(
     let found = theta_star(grid, space, s, g, None)?;
     let mut pts = vec![from];
     pts.extend(found.cells.iter().map(|&c| map.centre(c)));
+    pts.push(to);
+    pts.dedup_by(|a, b| (a[0] - b[0]).hypot(a[1] - b[1]) < 1e-9);
+    Ok(pts)
+}
+
+/// Like [`plan_path`] but cheaper, for people: jump point search (optimal 8-connected)
+/// then string pulling, instead of Theta*.
+///
+/// # Errors
+/// As [`plan_path`].
+pub fn plan_walk(
+    map: &FloorMap,
+    grid: &Grid,
+    space: &mut SearchSpace,
+    from: [f64; 2],
+    to: [f64; 2],
+) -> Result<Vec<[f64; 2]>, PlanError> {
+    use readylog_planner::error::Endpoint;
+    let cells = |m: f64| (m / map.res).ceil() as u32;
+    let s = nearest_free(map, grid, from[0], from[1], cells(1.0))
+        .ok_or(PlanError::InCollision(Endpoint::Start))?;
+    let g = nearest_free(map, grid, to[0], to[1], cells(0.4))
+        .ok_or(PlanError::InCollision(Endpoint::Goal))?;
+    let found = jps(grid, space, s, g, None)?;
+    let mut pts = vec![from];
+    pts.extend(
+        string_pull(grid, &found.cells)
+            .iter()
+            .map(|&c| map.centre(c)),
+    );
     pts.push(to);
     pts.dedup_by(|a, b| (a[0] - b[0]).hypot(a[1] - b[1]) < 1e-9);
     Ok(pts)

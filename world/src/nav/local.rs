@@ -4,7 +4,6 @@
 //! doors, with penalties for coming within the safety margin of people and robots.
 
 use super::floor::{FloorMap, Rect};
-use crate::body::diff_drive::integrate_arc;
 
 /// A moving disc the robot must keep clear of (a person, another robot).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -65,24 +64,33 @@ const FIRM: f64 = 0.6;
 /// The score of one arc (lower is better), `None` when it runs into a wall, or within the
 /// margin of a mover in the next [`FIRM`] seconds (unless it was already that near and the
 /// arc brings it no nearer).
-fn score(w: &Window<'_>, v: f64, om: f64, want: (f64, f64), now: &Now) -> Option<f64> {
+fn score(w: &Window<'_>, v: f64, om: f64, want: (f64, f64), now: &Now<'_>) -> Option<f64> {
     let dt = HORIZON / STEPS as f64;
-    let half = v * dt;
-    let dth = om * dt;
+    // One step of the arc in the body frame, and the heading's turn per step: the arc is
+    // followed by rotating the heading vector, with no trigonometry in the loop.
+    let (sn, cs) = (om * dt).sin_cos();
+    let chord = if (om * dt).abs() < 1e-9 {
+        [v * dt, 0.0]
+    } else {
+        let r = v / om;
+        [r * sn, r * (1.0 - cs)]
+    };
     let (mut min_wall, mut min_gap) = (f64::INFINITY, f64::INFINITY);
-    let mut p = w.pose;
+    let [mut x, mut y, _] = w.pose;
+    let [mut hx, mut hy] = now.heading;
     for k in 1..=STEPS {
-        // The arc of a body with speed v and rate om, as wheel travel on a unit base.
-        p = integrate_arc(p, [half - dth / 2.0, half + dth / 2.0], 1.0);
-        let c = w.map.clearance(p[0], p[1], w.blockers) - w.radius;
+        x += hx * chord[0] - hy * chord[1];
+        y += hy * chord[0] + hx * chord[1];
+        (hx, hy) = (hx * cs - hy * sn, hx * sn + hy * cs);
+        let c = w.map.clearance(x, y, w.blockers) - w.radius;
         if c < WALL_GAP && c < now.wall - 1e-9 {
             return None;
         }
         min_wall = min_wall.min(c);
         let t = k as f64 * dt;
-        for (m, &gap_now) in w.movers.iter().zip(&now.gaps) {
-            let (mx, my) = (m.p[0] + m.v[0] * t, m.p[1] + m.v[1] * t);
-            let gap = (mx - p[0]).hypot(my - p[1]) - w.radius - m.r;
+        for &(m, gap_now) in &now.near {
+            let (dx, dy) = (m.p[0] + m.v[0] * t - x, m.p[1] + m.v[1] * t - y);
+            let gap = (dx * dx + dy * dy).sqrt() - w.radius - m.r;
             if t <= FIRM && gap < w.margin && gap < gap_now - 1e-9 {
                 return None;
             }
@@ -100,9 +108,11 @@ fn score(w: &Window<'_>, v: f64, om: f64, want: (f64, f64), now: &Now) -> Option
 }
 
 /// The robot's clearances now: from the walls and from each mover.
-struct Now {
+struct Now<'a> {
     wall: f64,
-    gaps: Vec<f64>,
+    /// The movers that could come within the margin during the horizon, with their gaps.
+    near: Vec<(&'a Mover, f64)>,
+    heading: [f64; 2],
 }
 
 /// The command `(v, omega)` the window chooses given the tracker's wish; braking when every
@@ -115,11 +125,19 @@ pub fn choose(w: &Window<'_>, want: (f64, f64)) -> (f64, f64) {
     let (wlo, whi) = ((om0 - dw).max(-w.max.1), (om0 + dw).min(w.max.1));
     let now = Now {
         wall: w.map.clearance(w.pose[0], w.pose[1], w.blockers) - w.radius,
-        gaps: w
+        near: w
             .movers
             .iter()
-            .map(|m| (m.p[0] - w.pose[0]).hypot(m.p[1] - w.pose[1]) - w.radius - m.r)
+            .map(|m| {
+                let gap = (m.p[0] - w.pose[0]).hypot(m.p[1] - w.pose[1]) - w.radius - m.r;
+                (m, gap)
+            })
+            .filter(|(m, gap)| {
+                let closing = HORIZON * (w.max.0 + m.v[0].hypot(m.v[1]));
+                *gap < w.margin + closing + 0.1
+            })
             .collect(),
+        heading: [w.pose[2].cos(), w.pose[2].sin()],
     };
     let wish = (
         want.0.clamp(vlo, vhi.max(vlo)),

@@ -2,7 +2,7 @@
 //! routes between rooms memoised by the set of closed doors, and the doors along a path.
 
 use super::world::OfficeWorld;
-use crate::nav::global::{path_length, plan_path};
+use crate::nav::global::{path_length, plan_path, plan_walk};
 use crate::sensor::laser::cast_rect;
 use readylog_planner::PlanError;
 use readylog_planner::grid::{Cell, Grid, SearchSpace, inflate};
@@ -52,6 +52,9 @@ impl OfficeWorld {
         to: [f64; 2],
     ) -> Result<Vec<[f64; 2]>, PlanError> {
         let g = self.inflated(pl, mask, person);
+        if person {
+            return plan_walk(&self.map, &g, &mut pl.space, from, to);
+        }
         plan_path(&self.map, &g, &mut pl.space, from, to)
     }
 

@@ -67,15 +67,16 @@ impl OfficeWorld {
             .collect();
         let closed = self.closed_rects();
         let mask = self.closed_mask();
-        let pc = self.cfg.people.clone();
+        let pc = &self.cfg.people;
+        let (radius, speed, dwell) = (pc.radius, pc.speed, pc.dwell);
         let s = Surroundings {
             map: &self.map,
             closed: &closed,
             others: &others,
             robots: &robots,
             margin: self.cfg.nav.safety_margin,
-            radius: pc.radius,
-            speed: pc.speed,
+            radius,
+            speed,
             time: self.time,
         };
         for (k, (_, p)) in people.iter_mut().enumerate() {
@@ -109,7 +110,7 @@ impl OfficeWorld {
             if p.walk(k, &s, dt) {
                 p.room = p.target;
                 p.route = Tracker::default();
-                p.dwell_until = self.time + exp_wait(&mut self.rng, 1.0 / pc.dwell.max(1e-3));
+                p.dwell_until = self.time + exp_wait(&mut self.rng, 1.0 / dwell.max(1e-3));
             } else if p.blocked > 3.0 {
                 p.route = Tracker::default();
                 p.blocked = 0.0;
@@ -266,7 +267,7 @@ impl OfficeWorld {
         (Some(Skill::Goto(g, label)), (0.0, 0.0), None)
     }
 
-    /// A new path for robot `i`: after no progress, first one around the people standing
+    /// A new path for robot `i`: after no progress, first one around the people and robots
     /// within 3 m (if there is one), else the plain plan.
     fn replan(
         &self,
@@ -278,12 +279,19 @@ impl OfficeWorld {
         let [x, y, _] = self.robot(i).body.pose;
         let mut pl = self.planning.lock().unwrap_or_else(|e| e.into_inner());
         if reason == "no progress" {
-            let standing: Vec<[f64; 3]> = self
+            let near = |p: [f64; 2]| (p[0] - x).hypot(p[1] - y) < 3.0;
+            let mut standing: Vec<[f64; 3]> = self
                 .people
                 .iter()
-                .filter(|(_, p)| (p.p[0] - x).hypot(p.p[1] - y) < 3.0)
+                .filter(|(_, p)| near(p.p))
                 .map(|(_, p)| [p.p[0], p.p[1], self.cfg.people.radius])
                 .collect();
+            for (j, &h) in self.robot_ids.iter().enumerate() {
+                let [ox, oy, _] = self.robots.get(h).expect("live robot").body.pose;
+                if j != i && near([ox, oy]) {
+                    standing.push([ox, oy, self.cfg.robot.radius]);
+                }
+            }
             let clear = self.cfg.robot.radius + self.cfg.nav.safety_margin;
             if let Ok(p) = self.plan_around(&mut pl, belief, &standing, [x, y], goal, clear) {
                 return Ok(p);
