@@ -169,7 +169,7 @@ mod tests {
             _ => unreachable!(),
         };
         s.set(&op, f("at"), &[], sym_b.clone());
-        s.set(&op, f("n"), &[sym_b.clone()], Value::Int(4));
+        s.set(&op, f("n"), std::slice::from_ref(&sym_b), Value::Int(4));
         s.set(&op, f("k"), &[Value::Int(7)], Value::Int(9));
         s.set(&op, f("m"), &[], Value::Int(5));
         s.time = 3.0;
