@@ -7,6 +7,7 @@
 //! inputs come from standard input and the results are printed without prompts or colour.
 
 mod commands;
+mod decls;
 mod editor;
 mod input;
 mod live;
