@@ -1,5 +1,5 @@
 //! A REPL session: the declarations (from a file and typed), the compiled program, the
-//! current state, and the settings; declarations are added, replaced and reloaded here.
+//! current state and the settings; checking and installing a new set of declarations.
 
 use super::input::{self, Kind};
 use super::live::Live;
