@@ -2,7 +2,8 @@
 //! while, and walks on. A simple crowd: people push away from each other within a metre,
 //! never walk into a wall, stop short of a robot (keeping the robots' safety margin) and
 //! step back for two seconds to make room for a robot that has blocked them for a second,
-//! and turn back to another room after three seconds of being blocked.
+//! turn back to another room after three seconds of being blocked, and squeeze past robots
+//! (touching none) after eight.
 
 use super::layout::Room;
 use crate::nav::floor::{FloorMap, Rect};
@@ -60,6 +61,14 @@ const BUFFER: f64 = 0.05;
 /// Seconds blocked by a robot before a person steps back, and for how long.
 const PATIENCE: f64 = 1.0;
 const YIELD: f64 = 2.0;
+/// Seconds blocked after which a person gives up keeping the margin from robots.
+const JAM: f64 = 8.0;
+
+/// `v` turned by `a` radians.
+fn turned(v: [f64; 2], a: f64) -> [f64; 2] {
+    let (s, c) = a.sin_cos();
+    [c * v[0] - s * v[1], s * v[0] + c * v[1]]
+}
 
 /// A uniformly random spot of `room` free for a disc of `clear` m, at least 1 m from the
 /// room's goal (where robots stop), or the goal itself after 30 tries.
@@ -112,13 +121,20 @@ impl Person {
             v = [v[0] * s.speed / sp, v[1] * s.speed / sp];
         }
         let straight = [s.speed * dx / n, s.speed * dy / n];
-        // With the crowd's push, without it, then sliding along a wall on either axis.
-        for cand in [v, straight, [straight[0], 0.0], [0.0, straight[1]]] {
+        // With the crowd's push, without it, then turned ever more to slide past a corner.
+        let turns = [0.6, -0.6, 1.2, -1.2].map(|a| turned(straight, a));
+        // Blocked long (a jam in a doorway), a person squeezes past robots, touching none.
+        let gap = if self.blocked > JAM {
+            0.0
+        } else {
+            s.margin + BUFFER
+        };
+        for cand in [v, straight].into_iter().chain(turns) {
             if cand[0].hypot(cand[1]) < 0.2 * s.speed {
                 continue;
             }
             let q = [self.p[0] + cand[0] * dt, self.p[1] + cand[1] * dt];
-            if self.free_at(q, s) {
+            if self.free_at(q, s, gap) {
                 self.p = q;
                 self.v = cand;
                 self.blocked = 0.0;
@@ -140,8 +156,8 @@ impl Person {
     }
 
     /// Steps out of the way of the nearest robot within a metre and a half, at half speed:
-    /// sideways off its heading line if that is clear of walls, else straight away from it,
-    /// else sliding along a wall.
+    /// sideways off its heading line (either side) if that is clear of walls, else straight
+    /// away from it, else turned ever more from straight away.
     fn give_way(&mut self, s: &Surroundings<'_>, dt: f64) {
         let nearest = s
             .robots
@@ -165,19 +181,13 @@ impl Person {
             [side[0] / n, side[1] / n]
         };
         let away = [sp * rel[0], sp * rel[1]];
-        let candidates = [
-            [sp * side[0], sp * side[1]],
-            away,
-            [away[0], 0.0],
-            [0.0, away[1]],
-        ];
+        let side = [sp * side[0], sp * side[1]];
+        let candidates = [side, [-side[0], -side[1]], away]
+            .into_iter()
+            .chain([0.8, -0.8, 1.6, -1.6].map(|a| turned(away, a)));
         for v in candidates {
             let q = [self.p[0] + v[0] * dt, self.p[1] + v[1] * dt];
-            let nearer = s.robots.iter().any(|o| {
-                (q[0] - o[0]).hypot(q[1] - o[1]) < (self.p[0] - o[0]).hypot(self.p[1] - o[1])
-                    && (q[0] - o[0]).hypot(q[1] - o[1]) < o[2] + s.radius + 0.02
-            });
-            if !nearer && !s.map.disc_hits(q[0], q[1], s.radius, s.closed) {
+            if self.free_at(q, s, s.margin + BUFFER) {
                 self.p = q;
                 self.v = v;
                 return;
@@ -185,14 +195,15 @@ impl Person {
         }
     }
 
-    fn free_at(&self, q: [f64; 2], s: &Surroundings<'_>) -> bool {
+    /// Whether `q` is clear of walls and keeps `gap` from every robot (or moves away from it).
+    fn free_at(&self, q: [f64; 2], s: &Surroundings<'_>, gap: f64) -> bool {
         if s.map.disc_hits(q[0], q[1], s.radius, s.closed) {
             return false;
         }
         s.robots.iter().all(|r| {
             let now = (self.p[0] - r[0]).hypot(self.p[1] - r[1]);
             let then = (q[0] - r[0]).hypot(q[1] - r[1]);
-            then - r[2] - s.radius >= s.margin + BUFFER || then > now
+            then - r[2] - s.radius >= gap || then > now
         })
     }
 }

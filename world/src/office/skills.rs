@@ -31,8 +31,8 @@ pub enum Timed {
     Grab(u32),
     /// `drop(r)`.
     Drop(u32),
-    /// `open_door(d)`.
-    Open(usize),
+    /// `open_door(d)`: the door's index and name.
+    Open(usize, String),
     /// `wait(d)`.
     Wait,
     /// `give_up(r, why)`.
@@ -49,7 +49,7 @@ impl Skill {
             Skill::Timed(t, _) => match t {
                 Timed::Grab(r) => format!("grab({r})"),
                 Timed::Drop(r) => format!("drop({r})"),
-                Timed::Open(d) => format!("open_door({d})"),
+                Timed::Open(_, name) => format!("open_door({name})"),
                 Timed::Wait => "wait".into(),
                 Timed::GiveUp(r, _) => format!("give_up({r})"),
             },
@@ -137,7 +137,7 @@ impl OfficeWorld {
                 let d = (0..self.door_ids.len())
                     .find(|&i| self.door(i).name == name)
                     .ok_or_else(|| format!("`open_door`: unknown door `{name}`"))?;
-                Ok(Skill::Timed(Timed::Open(d), now + OPEN_TIME))
+                Ok(Skill::Timed(Timed::Open(d, name.into()), now + OPEN_TIME))
             }
             "wait" => {
                 arity(action, args, 1)?;
@@ -165,7 +165,7 @@ impl OfficeWorld {
         match t {
             Timed::Grab(r) => self.grab(i, r),
             Timed::Drop(r) => self.put_down(i, r),
-            Timed::Open(d) => self.open(i, d),
+            Timed::Open(d, _) => self.open(i, d),
             Timed::Wait => done("done", None),
             Timed::GiveUp(r, why) => self.give_up(i, r, why),
         }

@@ -111,9 +111,9 @@ impl OfficeWorld {
                 p.room = p.target;
                 p.route = Tracker::default();
                 p.dwell_until = self.time + exp_wait(&mut self.rng, 1.0 / dwell.max(1e-3));
-            } else if p.blocked > 3.0 {
+            } else if p.blocked > 3.0 && p.blocked <= 3.0 + 1.5 * dt {
+                // Three seconds blocked: another room (the count goes on, see `people`).
                 p.route = Tracker::default();
-                p.blocked = 0.0;
                 p.dwell_until = self.time;
             }
             if let Some(r) = self
