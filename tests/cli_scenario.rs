@@ -23,6 +23,9 @@ fn s(b: &[u8]) -> String {
     String::from_utf8_lossy(b).into_owned()
 }
 
+/// A named edit of the default scenario and the message it must cause.
+type Edit = (&'static str, fn(String) -> String, &'static str);
+
 const DELIVERY: &str = "programs/delivery/delivery.toml";
 
 /// A scenario beside the shipped program and map, with `extra` appended or replacing lines.
@@ -137,7 +140,7 @@ fn a_program_that_does_not_fit_the_world_is_bad_input() {
 
 #[test]
 fn bad_scenarios_are_errors_with_file_and_line() {
-    let cases: [(&str, fn(String) -> String, &str); 4] = [
+    let cases: [Edit; 4] = [
         (
             "unknown",
             |t| t.replace("seed = 1", "seed = 1\ncolour = 2"),
