@@ -58,6 +58,7 @@ pub struct Goto {
     /// Replans caused by a closed route, with their reasons.
     pub reroutes: Vec<String>,
     deadline: f64,
+    started: f64,
     best: f64,
     since: f64,
     recoveries: u32,
@@ -75,6 +76,7 @@ impl Goto {
             replan: Some("start".into()),
             reroutes: Vec::new(),
             deadline: f64::INFINITY,
+            started: 0.0,
             best: f64::INFINITY,
             since: 0.0,
             recoveries: 0,
@@ -85,6 +87,7 @@ impl Goto {
     /// Takes a new plan at time `now`; the first one sets the deadline.
     pub fn set_path(&mut self, path: Vec<[f64; 2]>, now: f64, cfg: &NavConfig) {
         if self.deadline.is_infinite() {
+            self.started = now;
             self.deadline =
                 now + cfg.timeout_base + cfg.timeout_factor * path_length(&path) / cfg.max_speed;
         }
@@ -100,7 +103,8 @@ impl Goto {
             return NavStep::Plan;
         }
         if now > self.deadline {
-            return NavStep::End(NavEnd::Timeout, format!("timeout after {now:.1} s"));
+            let took = now - self.started;
+            return NavStep::End(NavEnd::Timeout, format!("timeout after {took:.1} s"));
         }
         let max = (cfg.max_speed, cfg.max_omega);
         let d = (self.goal[0] - pose[0]).hypot(self.goal[1] - pose[1]);
@@ -182,5 +186,25 @@ mod tests {
             assert!(t < 100.0);
         }
         assert_eq!(plans, 2);
+    }
+
+    #[test]
+    fn past_the_deadline_is_a_timeout_after_the_time_taken() {
+        let cfg = NavConfig {
+            timeout_base: 1.0,
+            timeout_factor: 1.0,
+            ..NavConfig::default()
+        };
+        let mut g = Goto::new([8.0, 0.0], None);
+        // Planned at t = 100 s: 8 m at 0.8 m/s, deadline 100 + 1 + 10 s.
+        g.set_path(vec![[0.0, 0.0], [8.0, 0.0]], 100.0, &cfg);
+        assert!(matches!(
+            g.control(110.5, [5.0, 0.0, 0.0], &cfg, 1.0),
+            NavStep::Want(..)
+        ));
+        assert_eq!(
+            g.control(111.5, [6.0, 0.0, 0.0], &cfg, 1.0),
+            NavStep::End(NavEnd::Timeout, "timeout after 11.5 s".into())
+        );
     }
 }
