@@ -329,21 +329,19 @@ impl SoccerWorld {
     /// The goalie's spot: on the segment from behind the goal centre to the ball, 0.4 m out
     /// from the line, or where a ball moving at the goal will cross that line.
     fn block_cmd(&self, i: usize) -> OmniCmd {
-        // A goalie reacts to a kick only after the reaction time.
-        if self
+        // A goalie reads a kick's direction only after the reaction time; until then it
+        // keeps to the line between the ball and the goal.
+        let reacting = self
             .ball
             .kick
-            .is_some_and(|(_, t)| self.time - t < self.reaction())
-        {
-            return self.idle_face_ball(i);
-        }
+            .is_some_and(|(_, t)| self.time - t < self.reaction());
         let side = self.players[i].side;
         let g = side.own_goal();
         let out = side.dir();
         let x_k = g.x + out * 0.4;
         let bp = self.ball.pos;
         let bv = self.ball.vel;
-        let y = if bv.x * out < -0.5 && (bp.x - x_k) * out > 0.0 {
+        let y = if !reacting && bv.x * out < -0.5 && (bp.x - x_k) * out > 0.0 {
             bp.y + bv.y * (x_k - bp.x) / bv.x
         } else {
             let back = Vector2::new(g.x - out * 0.5, g.y);

@@ -22,6 +22,9 @@ const LOOSE_SPEED: f64 = 1.5;
 /// `dribble_speed` (braking with the ball is fine).
 const DRIBBLE_OVERSPEED: f64 = 1.25;
 
+/// How far apart (m) two robots must get for their contact to end.
+const CONTACT_GAP: f64 = 0.05;
+
 /// A kick a skill asks for: the direction it means (rad) and the speed it means (m/s).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub(crate) struct Kick {
@@ -65,7 +68,8 @@ impl SoccerWorld {
     }
 
     /// Discs that overlap are pushed apart and lose the velocity that moves them into each
-    /// other (a contact stops a robot); a contact that begins is counted.
+    /// other (a contact stops a robot); a contact that begins is counted (it ends when the
+    /// discs are 5 cm apart).
     fn resolve_contacts(&mut self) {
         let r = self.cfg.robot_radius;
         let n = self.players.len();
@@ -100,7 +104,9 @@ impl SoccerWorld {
                         self.stats.collisions += 1;
                     }
                 }
-                self.contacts[k] = touching;
+                // A contact lasts until the discs are CONTACT_GAP apart, so that one push
+                // is counted once even when the discs flicker in and out of touch.
+                self.contacts[k] = touching || (self.contacts[k] && dist < 2.0 * r + CONTACT_GAP);
                 k += 1;
             }
         }

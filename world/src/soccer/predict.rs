@@ -15,7 +15,7 @@ use super::SoccerWorld;
 use super::ball::{BALL_RADIUS, speed_for, time_to_roll};
 use super::field::{self, GOAL_WIDTH};
 use super::player::Side;
-use crate::math::Vector2;
+use crate::math::{Point2, Vector2, distance_point_segment2};
 
 /// The scale of the logistic of an interception's time margin (s).
 pub(crate) const MARGIN_SCALE: f64 = 0.15;
@@ -29,6 +29,9 @@ const HEAD_START: f64 = 0.5;
 pub(crate) const PRESS_CAP: f64 = 0.35;
 /// How far a receiver standing still can reach sideways for a pass (m) at most.
 const RECEIVER_REACH: f64 = 1.5;
+/// The chance that a robot standing in a kick's path stops it (it may step away while the
+/// kicker aims), fitted.
+const IN_PATH: f64 = 0.7;
 /// Samples along a lane.
 const LANE_SAMPLES: usize = 12;
 
@@ -130,7 +133,8 @@ impl SoccerWorld {
     /// The chance that no player of team `defenders` stops a ball kicked from `a` towards
     /// `b` at speed `speed` before it gets there, when the defenders have `head_start`
     /// seconds to move before the kick (while the kicker aims) and need `slack` seconds more
-    /// than modelled. The last tenth of the lane belongs to the receiver.
+    /// than modelled; a robot standing in the path stops the ball with [`IN_PATH`]. The last
+    /// tenth of the lane belongs to the receiver.
     pub(crate) fn lane_clear(
         &self,
         a: Vector2,
@@ -145,8 +149,15 @@ impl SoccerWorld {
         }
         let reach = self.cfg.robot_radius + BALL_RADIUS;
         let mut clear = 1.0;
+        let end = Point2::from(a + (b - a) * 0.9);
         for j in self.team(defenders) {
-            let mut worst: f64 = 0.0;
+            // A robot already standing in the ball's path stops it.
+            let o = Point2::from(self.players[j].body.pos);
+            let mut worst: f64 = if distance_point_segment2(&o, &Point2::from(a), &end) < reach {
+                IN_PATH
+            } else {
+                0.0
+            };
             for k in 1..=LANE_SAMPLES {
                 let u = 0.9 * k as f64 / LANE_SAMPLES as f64;
                 let q = a + (b - a) * u;
