@@ -45,6 +45,11 @@ const CASES: &[(&str, &str, &[&str])] = &[
         "programs/classic/conc.rlg",
         &["--proc", "counters"],
     ),
+    (
+        "delivery_scenario",
+        "tests/fixtures/delivery_golden.toml",
+        &[],
+    ),
 ];
 
 fn root() -> PathBuf {
