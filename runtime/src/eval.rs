@@ -22,9 +22,6 @@ fn err(msg: impl Into<String>) -> RunError {
     RunError::new(msg)
 }
 
-/// Argument lists up to this length are evaluated into a buffer on the Rust stack.
-const INLINE_ARGS: usize = 4;
-
 impl<'a> Ctx<'a> {
     /// A context.
     #[must_use]
@@ -117,7 +114,7 @@ impl<'a> Ctx<'a> {
     }
 
     /// Evaluates `args` (in the frame at `fr[base]`) and hands them to `k`, in a buffer on
-    /// the stack when there are few; `k` may move them out.
+    /// the stack sized to them when there are few; `k` may move them out.
     fn with_args(
         &self,
         args: &[Ex],
@@ -125,18 +122,25 @@ impl<'a> Ctx<'a> {
         base: usize,
         k: impl FnOnce(&Self, &mut [Value], &mut Vec<Value>) -> R,
     ) -> R {
-        if args.len() <= INLINE_ARGS {
-            let mut buf: [Value; INLINE_ARGS] = Default::default();
-            for (slot, a) in buf.iter_mut().zip(args) {
-                *slot = self.ev(a, fr, base)?;
+        match args {
+            [] => k(self, &mut [], fr),
+            [a] => {
+                let mut buf = [self.ev(a, fr, base)?];
+                k(self, &mut buf, fr)
             }
-            return k(self, &mut buf[..args.len()], fr);
+            [a, b] => {
+                let x = self.ev(a, fr, base)?;
+                let mut buf = [x, self.ev(b, fr, base)?];
+                k(self, &mut buf, fr)
+            }
+            _ => {
+                let mut vals = Vec::with_capacity(args.len());
+                for a in args {
+                    vals.push(self.ev(a, fr, base)?);
+                }
+                k(self, &mut vals, fr)
+            }
         }
-        let mut vals = Vec::with_capacity(args.len());
-        for a in args {
-            vals.push(self.ev(a, fr, base)?);
-        }
-        k(self, &mut vals, fr)
     }
 
     /// Evaluates a list of arguments.
@@ -551,5 +555,44 @@ pub fn equal(x: &Value, y: &Value) -> bool {
         (Value::Int(a), Value::Real(b)) | (Value::Real(b), Value::Int(a)) => (*a as f64) == *b,
         (Value::Real(a), Value::Real(b)) => a == b,
         _ => x == y,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use readylog_lang::check::{check, load};
+
+    fn program(text: &str) -> Program {
+        let (loaded, d) = load("t.rlg", text.to_string(), &mut |_| Err("none".into()));
+        assert!(d.is_empty(), "{d:?}");
+        let (env, d) = check(&loaded);
+        assert!(d.is_empty(), "{d:?}");
+        crate::compile(&loaded, &env)
+    }
+
+    #[test]
+    fn call_frames_on_the_frame_vector_keep_arguments_and_quantifier_slots_apart() {
+        // The reward is evaluated with an empty frame: the quantifiers grow it to reach
+        // their slots while other arguments of the same call are already evaluated.
+        let prog = program(
+            "domain D = 1..3
+             fn g(x: int): bool = x == 2
+             fn f(a: int, b: bool): int = if b then a else 0
+             fn h(a: int, b: int): int = a * 10 + b
+             fn five(a: int, b: int, c: int, d: int, e: int): int = a + b + c + d + e
+             reward = f(7, exists x in D: g(x)) + h(sum y in D: y, count z in D: z > 1)
+               + (sum w in D: h(w, w)) + five(1, 2, 3, 4, sum v in D: f(v, g(v)));",
+        );
+        let s = crate::act::initial_state(&prog).unwrap();
+        let (_, r) = prog.reward.as_ref().unwrap();
+        let mut frame = Vec::new();
+        let v = Ctx::new(&prog, &s).eval(r, &mut frame).unwrap();
+        assert_eq!(v, Value::Int(7 + 62 + 66 + 12));
+        // A frame long enough for the quantifiers comes back as long as it was: the calls'
+        // frames are taken off again.
+        let mut frame = vec![Value::Int(5); 8];
+        let again = Ctx::new(&prog, &s).eval(r, &mut frame).unwrap();
+        assert_eq!((again, frame.len()), (Value::Int(7 + 62 + 66 + 12), 8));
     }
 }
