@@ -120,8 +120,8 @@ fn the_readylog_team_beats_the_scripted_team_by_two_goals_a_match() {
 }
 
 /// Issue 8 asks the planned team to beat its ablation. It does not yet: over 50 seeds of
-/// the 10-minute match the goal differences are level (+8.6 planned, +8.8 rules, each
-/// with a 95% interval of about 1.3), and over seeds 1..3 the rules lead.
+/// the 10-minute match the goal differences are level (+6.5 planned, +6.3 rules, each
+/// with a 95% interval of about 1.1), and over seeds 1..3 the rules lead (+5.7 to +4.3).
 #[test]
 #[ignore = "the planned team and the rule ablation are level over 50 seeds (issue 8)"]
 fn the_planned_team_does_better_than_the_ablation() {
