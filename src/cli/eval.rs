@@ -131,6 +131,7 @@ fn one(sc: &Scenario, seed: u64, until: Option<f64>) -> RunMetrics {
         duration: until.unwrap_or(sc.duration),
         seed,
         max_steps: sc.max_steps,
+        clock: None,
     };
     let out = bind::run(world, programs, sc.params, limits, &mut ()).map_err(|e| e.message)?;
     for (robot, end) in &out.ends {

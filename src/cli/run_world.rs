@@ -176,6 +176,9 @@ pub fn run(args: &RunArgs) -> ExitCode {
         duration,
         seed,
         max_steps: args.max_steps,
+        clock: args
+            .timings
+            .then_some(super::solve::wall_ms as readylog_runtime::dt::Clock),
     };
     let result = bind::run(world, programs, sc.params, limits, &mut rec);
     rec.flush_all();

@@ -301,6 +301,7 @@ impl Scenario {
             duration: duration.unwrap_or(self.duration),
             seed,
             max_steps: self.max_steps,
+            clock: None,
         };
         Ok(bind::run(world, programs, self.params, limits, observer))
     }

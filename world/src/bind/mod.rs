@@ -44,6 +44,8 @@ pub struct RunLimits {
     pub seed: u64,
     /// Transitions each program may take.
     pub max_steps: u64,
+    /// A wall clock to time each `solve` with (`--timings`); `None` keeps traces deterministic.
+    pub clock: Option<readylog_runtime::dt::Clock>,
 }
 
 /// Runs every robot's program in `world` until the duration, the world's end, or every
@@ -78,7 +80,8 @@ pub fn run(
                 max_steps: limits.max_steps,
                 seed,
             };
-            scope.spawn(move || robot_main(i, r, state, opts, tx, rrx));
+            let clock = limits.clock;
+            scope.spawn(move || robot_main(i, r, state, (opts, clock), tx, rrx));
         }
         drop(tx);
         let sched = sched::Sched::new(Arc::clone(&world), links, rx, params, observer);
@@ -91,7 +94,7 @@ fn robot_main(
     i: usize,
     r: &RobotProgram,
     state: State,
-    opts: RunOptions,
+    (opts, clock): (RunOptions, Option<readylog_runtime::dt::Clock>),
     tx: mpsc::Sender<(usize, ToWorld)>,
     rx: mpsc::Receiver<ToRobot>,
 ) {
@@ -102,6 +105,7 @@ fn robot_main(
     let result = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
         let mut env = RobotEnv::new(i, tx.clone(), rx, &r.prog, &state, Signature::default());
         let mut runner = Runner::new(&r.prog, &r.sources, r.proc, state, opts);
+        runner.sem.clock = clock;
         match runner.run(&mut env, &mut |e| forward(&tx, i, e)) {
             Ok(s) => Ok(Some(s)),
             Err(e) if e.message == STOPPED => Ok(None),

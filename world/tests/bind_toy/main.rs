@@ -54,6 +54,7 @@ fn run(
         duration: 200.0,
         seed,
         max_steps: 100_000,
+        clock: None,
     };
     let mut log = Log::default();
     let out = bind::run(
