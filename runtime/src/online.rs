@@ -100,6 +100,20 @@ impl<'p> Runner<'p> {
         env: &mut dyn Environment,
         sink: &mut dyn FnMut(&Event),
     ) -> Result<Summary, RunError> {
+        self.run_loop(env, sink).map_err(|mut e| {
+            // A failure names the procedures it happened in.
+            if e.backtrace.is_empty() {
+                e.backtrace = self.owners(self.node);
+            }
+            e
+        })
+    }
+
+    fn run_loop(
+        &mut self,
+        env: &mut dyn Environment,
+        sink: &mut dyn FnMut(&Event),
+    ) -> Result<Summary, RunError> {
         loop {
             if self.steps >= self.opts.max_steps {
                 return Err(RunError::new(format!(
