@@ -294,8 +294,6 @@ fn a_robot_whose_program_fails_names_the_robot_and_exits_1() {
     );
     let err = s(&out.stderr);
     assert!(err.contains("robot `courier1`"), "{err}");
-    assert!(
-        err.contains("in procedure fetch, called from main"),
-        "{err}"
-    );
+    assert!(err.contains("in procedure fetch"), "{err}");
+    assert!(err.contains("`!` found `none`"), "{err}");
 }
