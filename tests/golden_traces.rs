@@ -50,6 +50,7 @@ const CASES: &[(&str, &str, &[&str])] = &[
         "tests/fixtures/delivery_golden.toml",
         &[],
     ),
+    ("soccer_scenario", "tests/fixtures/soccer_golden.toml", &[]),
 ];
 
 fn root() -> PathBuf {
