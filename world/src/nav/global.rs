@@ -54,18 +54,30 @@ pub fn plan_path(
     from: [f64; 2],
     to: [f64; 2],
 ) -> Result<Vec<[f64; 2]>, PlanError> {
-    use readylog_planner::error::Endpoint;
-    let cells = |m: f64| (m / map.res).ceil() as u32;
-    let s = nearest_free(map, grid, from[0], from[1], cells(1.0))
-        .ok_or(PlanError::InCollision(Endpoint::Start))?;
-    let g = nearest_free(map, grid, to[0], to[1], cells(0.4))
-        .ok_or(PlanError::InCollision(Endpoint::Goal))?;
+    let (s, g) = snap_ends(map, grid, from, to)?;
     let found = theta_star(grid, space, s, g, None)?;
     let mut pts = vec![from];
     pts.extend(found.cells.iter().map(|&c| map.centre(c)));
     pts.push(to);
     pts.dedup_by(|a, b| (a[0] - b[0]).hypot(a[1] - b[1]) < 1e-9);
     Ok(pts)
+}
+
+/// The free cells a plan from `from` to `to` starts and ends at: the start within 1 m, the
+/// goal within 0.4 m.
+fn snap_ends(
+    map: &FloorMap,
+    grid: &Grid,
+    from: [f64; 2],
+    to: [f64; 2],
+) -> Result<(Cell, Cell), PlanError> {
+    use readylog_planner::error::Endpoint;
+    let cells = |m: f64| (m / map.res).ceil() as u32;
+    let s = nearest_free(map, grid, from[0], from[1], cells(1.0))
+        .ok_or(PlanError::InCollision(Endpoint::Start))?;
+    let g = nearest_free(map, grid, to[0], to[1], cells(0.4))
+        .ok_or(PlanError::InCollision(Endpoint::Goal))?;
+    Ok((s, g))
 }
 
 /// Like [`plan_path`] but cheaper, for people: jump point search (optimal 8-connected)
@@ -80,12 +92,7 @@ pub fn plan_walk(
     from: [f64; 2],
     to: [f64; 2],
 ) -> Result<Vec<[f64; 2]>, PlanError> {
-    use readylog_planner::error::Endpoint;
-    let cells = |m: f64| (m / map.res).ceil() as u32;
-    let s = nearest_free(map, grid, from[0], from[1], cells(1.0))
-        .ok_or(PlanError::InCollision(Endpoint::Start))?;
-    let g = nearest_free(map, grid, to[0], to[1], cells(0.4))
-        .ok_or(PlanError::InCollision(Endpoint::Goal))?;
+    let (s, g) = snap_ends(map, grid, from, to)?;
     let found = jps(grid, space, s, g, None)?;
     let mut pts = vec![from];
     pts.extend(
