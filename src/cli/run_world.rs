@@ -24,12 +24,16 @@ struct Recorder {
 
 impl Recorder {
     fn emit(&mut self, robot: &str, e: &Event) {
-        if let Some(t) = &mut self.trace {
-            let mut j = e.to_json();
+        let json = (self.trace.is_some() || self.frames.is_some()).then(|| e.to_json());
+        if let (Some(t), Some(j)) = (&mut self.trace, &json) {
+            let mut j = j.clone();
             if let Some(o) = j.as_object_mut() {
                 o.insert("robot".into(), robot.into());
             }
             t.push(j.to_string());
+        }
+        if self.quiet && self.frames.is_none() {
+            return;
         }
         let text = e.text();
         if !self.quiet {
@@ -37,8 +41,12 @@ impl Recorder {
             let _ = writeln!(std::io::stdout(), "{robot:>10} {text}");
         }
         if self.frames.is_some() {
+            let time = json
+                .as_ref()
+                .and_then(|j| j.get("t"))
+                .and_then(serde_json::Value::as_f64);
             self.log.push(LogLine {
-                time: event_time(e),
+                time: time.unwrap_or(0.0),
                 robot: robot.to_string(),
                 text: text.trim_start().to_string(),
             });
@@ -116,13 +124,6 @@ impl Observer for Recorder {
             });
         }
     }
-}
-
-fn event_time(e: &Event) -> f64 {
-    e.to_json()
-        .get("t")
-        .and_then(serde_json::Value::as_f64)
-        .unwrap_or(0.0)
 }
 
 /// Runs `readylog run SCENARIO.toml`.

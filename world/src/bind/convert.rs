@@ -1,8 +1,8 @@
 //! Values across the border: a world's named [`WVal`]s and a program's [`Value`]s.
 
 use crate::model::WVal;
-use readylog_runtime::Value;
 use readylog_runtime::ir::{FluentId, Named, Program};
+use readylog_runtime::{ActionCall, Report, Value};
 use std::collections::HashMap;
 
 /// A program's symbol table, by name.
@@ -79,6 +79,40 @@ impl Symbols {
     /// Several world values as program values.
     pub fn values(&self, vs: &[WVal]) -> Result<Vec<Value>, String> {
         vs.iter().map(|v| self.value(v)).collect()
+    }
+
+    /// A sensed value from the world as a report for `prog`; `None` when the program does
+    /// not declare the fluent.
+    pub fn sensed(
+        &self,
+        prog: &Program,
+        name: &str,
+        args: &[WVal],
+        v: &WVal,
+    ) -> Result<Option<Report>, String> {
+        let Some(f) = fluent_named(prog, name) else {
+            return Ok(None);
+        };
+        Ok(Some(Report::Sensed(f, self.values(args)?, self.value(v)?)))
+    }
+
+    /// An exogenous event from the world as a report for `prog`; `None` when the program does
+    /// not declare that exogenous action.
+    pub fn exog(
+        &self,
+        prog: &Program,
+        name: &str,
+        args: &[WVal],
+    ) -> Result<Option<Report>, String> {
+        match prog.names.get(name) {
+            Some(Named::Action(a)) if prog.actions[*a as usize].is_exogenous => {
+                Ok(Some(Report::Exog(ActionCall {
+                    action: *a,
+                    args: self.values(args)?.into(),
+                })))
+            }
+            _ => Ok(None),
+        }
     }
 }
 

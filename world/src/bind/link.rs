@@ -1,11 +1,11 @@
 //! The messages between a robot's program thread and the world's scheduler, and the robot
 //! side: an [`Environment`] that forwards to the scheduler and waits for its answer.
 
-use super::convert::{Symbols, fluent_named, instance_key};
+use super::convert::{Symbols, instance_key};
 use crate::model::WVal;
 use readylog_runtime::env::Signature;
 use readylog_runtime::event::Event;
-use readylog_runtime::ir::{FluentId, Named, Program};
+use readylog_runtime::ir::{FluentId, Program};
 use readylog_runtime::{ActionCall, Environment, Report, RunError, State, Summary, Value, act};
 use std::collections::HashMap;
 use std::sync::mpsc::{Receiver, Sender};
@@ -183,28 +183,15 @@ impl RobotEnv {
                     .transpose()
                     .map_err(bad)?,
             }),
-            WReport::Exog(name, args) => match prog.names.get(&name) {
-                Some(Named::Action(a)) if prog.actions[*a as usize].is_exogenous => {
-                    Some(Report::Exog(ActionCall {
-                        action: *a,
-                        args: self.syms.values(&args).map_err(bad)?.into(),
-                    }))
-                }
-                _ => None,
-            },
+            WReport::Exog(name, args) => self.syms.exog(prog, &name, &args).map_err(bad)?,
             WReport::Sensed(name, args, value) => {
-                let Some(f) = fluent_named(prog, &name) else {
-                    return Ok(None);
-                };
-                let value = self.syms.value(&value).map_err(bad)?;
-                if let Some(i) = self.shared_index.get(&instance_key(&name, &args)) {
-                    self.shared[*i].last = value.clone();
+                let r = self.syms.sensed(prog, &name, &args, &value).map_err(bad)?;
+                if let Some(Report::Sensed(_, _, v)) = &r {
+                    if let Some(i) = self.shared_index.get(&instance_key(&name, &args)) {
+                        self.shared[*i].last = v.clone();
+                    }
                 }
-                Some(Report::Sensed(
-                    f,
-                    self.syms.values(&args).map_err(bad)?,
-                    value,
-                ))
+                r
             }
         })
     }

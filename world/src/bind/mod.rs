@@ -31,7 +31,7 @@ use convert::Symbols;
 use link::{RobotEnv, ToRobot, ToWorld, forward};
 use readylog_runtime::env::Signature;
 use readylog_runtime::ir::Native;
-use readylog_runtime::{RunError, RunOptions, Runner, State, act};
+use readylog_runtime::{Report, RunError, RunOptions, Runner, State, act};
 use std::sync::mpsc;
 use std::sync::{Arc, Mutex};
 
@@ -149,13 +149,12 @@ fn initial_state(
     state.time = w.time();
     let syms = Symbols::of(&r.prog);
     for (name, args, v) in sensed {
-        let Some(f) = convert::fluent_named(&r.prog, &name) else {
-            continue;
-        };
-        let bad = |m: String| RunError::new(format!("the world's `{name}` for `{}`: {m}", r.name));
-        let args = syms.values(&args).map_err(bad)?;
-        let v = syms.value(&v).map_err(bad)?;
-        state.set(&r.prog, f, &args, v);
+        let report = syms
+            .sensed(&r.prog, &name, &args, &v)
+            .map_err(|m| RunError::new(format!("the world's `{name}` for `{}`: {m}", r.name)))?;
+        if let Some(Report::Sensed(f, args, v)) = report {
+            state.set(&r.prog, f, &args, v);
+        }
     }
     Ok(state)
 }

@@ -2,11 +2,11 @@
 //! [`Environment::advance`]. The other robots of the world stand still. This is how the REPL
 //! (and an embedder) runs statements against a scenario's world.
 
-use super::convert::{Symbols, fluent_named, instance_key};
+use super::convert::{Symbols, instance_key};
 use crate::model::{WVal, WorldEvent, WorldModel};
 use crate::params::SimParams;
 use readylog_runtime::env::Signature;
-use readylog_runtime::ir::{Named, Program};
+use readylog_runtime::ir::Program;
 use readylog_runtime::{ActionCall, Environment, Report, RunError, State, act};
 use std::collections::HashMap;
 
@@ -81,32 +81,18 @@ impl SoloEnv {
         prog: &Program,
         (name, args, v): (String, Vec<WVal>, WVal),
     ) -> Result<Option<Report>, RunError> {
-        let bad = |m: String| RunError::new(format!("the world's `{name}`: {m}"));
-        let Some(f) = fluent_named(prog, &name) else {
-            return Ok(None);
-        };
-        let args = self.syms.values(&args).map_err(bad)?;
-        let v = self.syms.value(&v).map_err(bad)?;
-        Ok(Some(Report::Sensed(f, args, v)))
+        self.syms
+            .sensed(prog, &name, &args, &v)
+            .map_err(|m| RunError::new(format!("the world's `{name}`: {m}")))
     }
 
     fn exog(&self, prog: &Program, e: WorldEvent) -> Result<Option<Report>, RunError> {
         if e.robot.is_some_and(|r| r != self.robot) {
             return Ok(None);
         }
-        match prog.names.get(&e.name) {
-            Some(Named::Action(a)) if prog.actions[*a as usize].is_exogenous => {
-                let args = self
-                    .syms
-                    .values(&e.args)
-                    .map_err(|m| RunError::new(format!("the world's `{}`: {m}", e.name)))?;
-                Ok(Some(Report::Exog(ActionCall {
-                    action: *a,
-                    args: args.into(),
-                })))
-            }
-            _ => Ok(None),
-        }
+        self.syms
+            .exog(prog, &e.name, &e.args)
+            .map_err(|m| RunError::new(format!("the world's `{}`: {m}", e.name)))
     }
 }
 
