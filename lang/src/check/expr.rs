@@ -79,7 +79,9 @@ impl Checker {
         };
         if let Some(Ty::Domain(d, name)) = base {
             let info = &self.env.domains[*d];
-            if info.is_extern && info.members == Members::Unknown {
+            // A world binds its robots' names into its extern domains (listed members or
+            // not); `self` is one of them there.
+            if info.is_extern {
                 return Ty::Domain(*d, name.clone());
             }
         }
