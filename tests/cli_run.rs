@@ -228,3 +228,21 @@ fn a_fluent_with_int_parameters_assigned_none_reads_none() {
         "{text}"
     );
 }
+
+#[test]
+fn a_builtin_called_with_its_own_arity_beside_a_declaration_of_its_name() {
+    // Both worlds offer a sensed fluent `pose`; the constructor `pose(x, y, th)` still works.
+    let p = temp(
+        "builtin_shadow.rlg",
+        "sensed fluent pose: pose = pose(1, 2, 0.5)\n\
+         fn ahead(d: real): pose = pose(pose.x + d, pose.y, pose.theta)\n\
+         proc main() { report \"now \", pose, \" ahead \", ahead(2.0); }\n",
+    );
+    let out = readylog(&["run", p.to_str().unwrap()]);
+    assert!(out.status.success(), "{}", s(&out.stderr));
+    assert!(
+        s(&out.stdout).contains("report: now pose(1.0, 2.0, 0.5) ahead pose(3.0, 2.0, 0.5)"),
+        "{}",
+        s(&out.stdout)
+    );
+}

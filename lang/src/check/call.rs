@@ -8,6 +8,26 @@ use crate::ast::Expr;
 use crate::code::Code;
 use crate::span::Span;
 
+/// Whether the built-in function `name` takes `n` arguments.
+pub fn builtin_takes(name: &str, n: usize) -> bool {
+    match name {
+        "abs" | "sqrt" | "floor" | "ceil" | "round" | "sin" | "cos" | "exp" | "log" | "norm"
+        | "len" => n == 1,
+        "min" | "max" | "atan2" | "dist" | "dot" | "vec2" | "linear" => n == 2,
+        "clamp" | "vec3" | "pose" | "toward" => n == 3,
+        "angle" => n == 1 || n == 2,
+        "now" => n == 0,
+        _ => false,
+    }
+}
+
+/// Whether a call of a declared name with `params` parameters means the built-in of the same
+/// name instead: it does when the argument count fits the built-in but not the declaration
+/// (`pose(x, y, th)` beside a world's `sensed fluent pose: pose`).
+pub fn builtin_instead(name: &str, params: usize, n: usize) -> bool {
+    params != n && builtin_takes(name, n)
+}
+
 impl Checker {
     pub(crate) fn call_expr(
         &mut self,
@@ -24,7 +44,20 @@ impl Checker {
             );
             return Ty::Error;
         }
-        match self.env.lookup(name) {
+        let lookup = match self.env.lookup(name) {
+            Some(NameKind::Fn(i))
+                if builtin_instead(name, self.env.fns[i].params.len(), args.len()) =>
+            {
+                None
+            }
+            Some(NameKind::Fluent(i))
+                if builtin_instead(name, self.env.fluents[i].params.len(), args.len()) =>
+            {
+                None
+            }
+            other => other,
+        };
+        match lookup {
             Some(NameKind::Fn(i)) => {
                 let sig = self.env.fns[i].clone();
                 self.args(name, "function", &sig.params, args, span);

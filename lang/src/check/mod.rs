@@ -17,6 +17,7 @@ mod stmt;
 mod suggest;
 pub mod types;
 
+pub use call::{builtin_instead, builtin_takes};
 pub use env::Env;
 pub use load::{Program, Reader, load, read_from_disk};
 pub use types::Ty;

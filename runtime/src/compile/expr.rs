@@ -4,6 +4,7 @@ use super::Compiler;
 use crate::ir::*;
 use crate::value::Value;
 use readylog_lang::ast::{BinOp, Expr, ExprKind, UnOp};
+use readylog_lang::check::builtin_instead;
 use std::sync::Arc;
 
 impl Compiler<'_> {
@@ -101,9 +102,14 @@ impl Compiler<'_> {
 
     fn call(&mut self, name: &str, args: &[Expr]) -> Ex {
         let args: Vec<Ex> = args.iter().map(|a| self.expr(a)).collect();
+        let builtin = |arity: usize| builtin_instead(name, arity, args.len());
         match self.prog.names.get(name).copied() {
-            Some(Named::Fluent(f)) => return Ex::Fluent(f, args),
-            Some(Named::Fn(f)) => return Ex::Fn(f, args),
+            Some(Named::Fluent(f)) if !builtin(self.prog.fluents[f as usize].arity) => {
+                return Ex::Fluent(f, args);
+            }
+            Some(Named::Fn(f)) if !builtin(self.prog.fns[f as usize].arity) => {
+                return Ex::Fn(f, args);
+            }
             _ => {}
         }
         let b = match name {
