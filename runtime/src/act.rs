@@ -6,18 +6,16 @@ use crate::ir::*;
 use crate::state::State;
 use crate::value::Value;
 
-/// The frame of an action's body with its arguments bound.
-fn frame(a: &Action, args: &[Value]) -> Vec<Value> {
-    let mut f = args.to_vec();
-    f.resize(a.locals.max(a.arity as u16) as usize, Value::None);
-    f
+/// Runs `k` on the frame of an action's body with its arguments bound.
+fn frame<T>(a: &Action, args: &[Value], k: impl FnOnce(&mut Vec<Value>) -> T) -> T {
+    crate::eval::with_frame(args, a.locals.max(a.arity as u16) as usize, k)
 }
 
 /// Whether `requires` holds.
 pub fn possible(prog: &Program, s: &State, a: ActionId, args: &[Value]) -> Result<bool, RunError> {
     let act = &prog.actions[a as usize];
     match &act.requires {
-        Some(c) => Ctx::new(prog, s).truth(c, &mut frame(act, args)),
+        Some(c) => frame(act, args, |f| Ctx::new(prog, s).truth(c, f)),
         None => Ok(true),
     }
 }
@@ -31,12 +29,20 @@ pub fn outcomes(
     args: &[Value],
 ) -> Result<Vec<(usize, f64)>, RunError> {
     let act = &prog.actions[a as usize];
+    frame(act, args, |f| outcomes_in(prog, s, act, f))
+}
+
+fn outcomes_in(
+    prog: &Program,
+    s: &State,
+    act: &Action,
+    f: &mut Vec<Value>,
+) -> Result<Vec<(usize, f64)>, RunError> {
     let ctx = Ctx::new(prog, s);
-    let mut f = frame(act, args);
     let mut out = Vec::new();
     let mut total = 0.0;
     for (i, o) in act.outcomes.iter().enumerate() {
-        let p = ctx.eval(&o.prob, &mut f)?.as_f64().unwrap_or(f64::NAN);
+        let p = ctx.eval(&o.prob, f)?.as_f64().unwrap_or(f64::NAN);
         if !(0.0..=1.0).contains(&p) {
             return Err(RunError::new(format!(
                 "the probability of outcome `{}` of `{}` is {p}, outside [0, 1] in this state",
@@ -45,7 +51,7 @@ pub fn outcomes(
         }
         total += p;
         let ok = match &o.requires {
-            Some(r) => ctx.truth(r, &mut f)?,
+            Some(r) => ctx.truth(r, f)?,
             None => true,
         };
         if ok && p > 0.0 {
@@ -70,14 +76,23 @@ pub fn apply(
     outcome: Option<usize>,
 ) -> Result<State, RunError> {
     let act = &prog.actions[a as usize];
+    frame(act, args, |f| apply_in(prog, s, act, outcome, f))
+}
+
+fn apply_in(
+    prog: &Program,
+    s: &State,
+    act: &Action,
+    outcome: Option<usize>,
+    f: &mut Vec<Value>,
+) -> Result<State, RunError> {
     let ctx = Ctx::new(prog, s);
-    let mut f = frame(act, args);
     let effs = match outcome {
         Some(i) => &act.outcomes[i].effects,
         None => &act.effects,
     };
     let mut writes = Vec::new();
-    collect(&ctx, effs, &mut f, &mut writes)?;
+    collect(&ctx, effs, f, &mut writes)?;
     let mut next = s.clone();
     for (fl, fargs, v) in writes {
         if !next.set(prog, fl, &fargs, v) {
@@ -88,7 +103,7 @@ pub fn apply(
         }
     }
     if let Some(d) = &act.duration {
-        let secs = ctx.eval(d, &mut f)?.as_f64().unwrap_or(0.0);
+        let secs = ctx.eval(d, f)?.as_f64().unwrap_or(0.0);
         if secs < 0.0 {
             return Err(RunError::new(format!(
                 "`{}` has a negative duration ({secs})",
@@ -104,8 +119,7 @@ pub fn apply(
 pub fn duration(prog: &Program, s: &State, a: ActionId, args: &[Value]) -> Result<f64, RunError> {
     let act = &prog.actions[a as usize];
     match &act.duration {
-        Some(d) => Ok(Ctx::new(prog, s)
-            .eval(d, &mut frame(act, args))?
+        Some(d) => Ok(frame(act, args, |f| Ctx::new(prog, s).eval(d, f))?
             .as_f64()
             .unwrap_or(0.0)),
         None => Ok(0.0),

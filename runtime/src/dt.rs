@@ -174,6 +174,10 @@ pub struct Solver<'a, 'p> {
     depth: u32,
     stop: PolicyId,
     fail: PolicyId,
+    /// The frame the reward is evaluated in, kept to save an allocation per state.
+    frame: Vec<Value>,
+    /// A buffer for a configuration's transitions.
+    trs: Vec<crate::trans::Tr>,
 }
 
 const MAX_DEPTH: u32 = 20_000;
@@ -204,6 +208,8 @@ impl<'a, 'p> Solver<'a, 'p> {
             depth: 0,
             stop,
             fail,
+            frame: Vec::new(),
+            trs: Vec::new(),
         }
     }
 
@@ -243,8 +249,9 @@ impl<'a, 'p> Solver<'a, 'p> {
             }
         }
         self.stats.rewards += 1;
+        self.frame.clear();
         let v = Ctx::new(self.sem.prog, s)
-            .eval(r, &mut Vec::new())?
+            .eval(r, &mut self.frame)?
             .as_f64()
             .ok_or_else(|| RunError::new("the reward is not a number"))?;
         if self.cfg.memo {
@@ -283,13 +290,13 @@ impl<'a, 'p> Solver<'a, 'p> {
     /// The expansion of `(n, s)`, from the table when memoising.
     fn expansion(&mut self, n: NodeId, s: &State) -> Result<Rc<Expansion>, RunError> {
         if !self.cfg.memo {
-            return Ok(Rc::new(expansion::expand(self.sem, n, s)?));
+            return Ok(Rc::new(expansion::expand(self.sem, n, s, &mut self.trs)?));
         }
         let key = (n, s.clone());
         if let Some(e) = self.expansions.get(&key) {
             return Ok(e.clone());
         }
-        let e = Rc::new(expansion::expand(self.sem, n, s)?);
+        let e = Rc::new(expansion::expand(self.sem, n, s, &mut self.trs)?);
         self.expansions.insert(key, e.clone());
         Ok(e)
     }

@@ -16,10 +16,54 @@ pub struct Ctx<'a> {
     pub state: &'a State,
 }
 
-type R = Result<Value, RunError>;
+/// Inside the evaluator errors are boxed, so a result is no larger than a value and
+/// returns in registers; the public functions unbox them.
+type E = Box<RunError>;
+type R = Result<Value, E>;
 
-fn err(msg: impl Into<String>) -> RunError {
-    RunError::new(msg)
+#[cold]
+fn err(msg: impl Into<String>) -> E {
+    Box::new(RunError::new(msg))
+}
+
+/// Spare slots a frame is given so that calls of defined functions, whose frames go on top
+/// of it, do not reallocate it.
+const FRAME_SLACK: usize = 8;
+
+/// A frame holding `values`, with room for the frames of nested calls.
+#[must_use]
+pub fn frame_of(values: &[Value]) -> Vec<Value> {
+    let mut f = Vec::with_capacity(values.len() + FRAME_SLACK);
+    f.extend_from_slice(values);
+    f
+}
+
+thread_local! {
+    /// Frames kept for reuse by [`with_frame`], so evaluating allocates no frame.
+    static FRAMES: std::cell::RefCell<Vec<Vec<Value>>> = const { std::cell::RefCell::new(Vec::new()) };
+}
+
+/// Runs `k` on a frame holding `values` padded with `none` to `size` slots, taken from a
+/// pool of frames kept for reuse (nested uses take different frames).
+pub fn with_frame<T>(values: &[Value], size: usize, k: impl FnOnce(&mut Vec<Value>) -> T) -> T {
+    let mut f = FRAMES
+        .with(|p| p.borrow_mut().pop())
+        .unwrap_or_else(|| Vec::with_capacity(4 * FRAME_SLACK));
+    f.extend_from_slice(values);
+    if f.len() < size {
+        f.resize(size, Value::None);
+    }
+    let r = k(&mut f);
+    f.clear();
+    FRAMES.with(|p| p.borrow_mut().push(f));
+    r
+}
+
+/// Makes room on `frame` for the frames of nested calls.
+fn room(frame: &mut Vec<Value>) {
+    if frame.capacity() - frame.len() < FRAME_SLACK / 2 {
+        frame.reserve(FRAME_SLACK);
+    }
 }
 
 impl<'a> Ctx<'a> {
@@ -34,25 +78,59 @@ impl<'a> Ctx<'a> {
     /// Calls of defined functions keep their frames on `frame` itself, above the caller's
     /// locals, and take them off again before returning: `frame` ends as long as it started
     /// unless a quantifier had to grow it to reach its slot.
-    pub fn eval(&self, e: &Ex, frame: &mut Vec<Value>) -> R {
-        self.ev(e, frame, 0)
+    pub fn eval(&self, e: &Ex, frame: &mut Vec<Value>) -> Result<Value, RunError> {
+        room(frame);
+        self.ev(e, frame, 0).map_err(|e| *e)
     }
 
     /// Evaluates a condition.
     pub fn truth(&self, e: &Ex, frame: &mut Vec<Value>) -> Result<bool, RunError> {
-        self.test(e, frame, 0)
+        room(frame);
+        self.test(e, frame, 0).map_err(|e| *e)
     }
 
-    /// `e` in the frame that starts at `fr[base]`.
+    /// `e` in the frame that starts at `fr[base]`. The common forms are handled here, in a
+    /// small function; the others in [`Ctx::ev_other`].
     fn ev(&self, e: &Ex, fr: &mut Vec<Value>, base: usize) -> R {
         match e {
             Ex::Const(v) => Ok(v.clone()),
             Ex::Local(s) => Ok(fr.get(base + *s as usize).cloned().unwrap_or(Value::None)),
-            Ex::Fluent(f, args) if args.is_empty() => self.fluent(*f, &[]),
-            Ex::Fluent(f, args) => self.with_args(args, fr, base, |c, a, _| c.fluent(*f, a)),
-            Ex::Fn(f, args) => self.with_args(args, fr, base, |c, a, fr| c.call_in(*f, a, fr)),
-            Ex::Builtin(b, args) => self.with_args(args, fr, base, |_, a, _| builtin(*b, a)),
+            Ex::Fluent(f, args) if args.is_empty() => self.fluent_in(*f, &[]),
+            Ex::Bin(op, a, b) => {
+                let x = self.ev(a, fr, base)?;
+                let y = self.ev(b, fr, base)?;
+                if let (Value::Int(p), Value::Int(q)) = (&x, &y) {
+                    if let Some(v) = int_fast(*op, *p, *q) {
+                        return Ok(v);
+                    }
+                }
+                binary_in(*op, &x, &y)
+            }
+            Ex::If(c, a, b) => {
+                if self.test(c, fr, base)? {
+                    self.ev(a, fr, base)
+                } else {
+                    self.ev(b, fr, base)
+                }
+            }
+            Ex::Fn(f, args) => self.call_fn(*f, args, fr, base),
             Ex::Not(_) | Ex::And(..) | Ex::Or(..) => Ok(Value::Bool(self.test(e, fr, base)?)),
+            _ => self.ev_other(e, fr, base),
+        }
+    }
+
+    /// A call of a defined function.
+    #[inline(never)]
+    fn call_fn(&self, f: FnId, args: &[Ex], fr: &mut Vec<Value>, base: usize) -> R {
+        self.with_args(args, fr, base, |c, a, fr| c.call_in(f, a, fr))
+    }
+
+    /// The forms [`Ctx::ev`] leaves out.
+    #[inline(never)]
+    fn ev_other(&self, e: &Ex, fr: &mut Vec<Value>, base: usize) -> R {
+        match e {
+            Ex::Fluent(f, args) => self.with_args(args, fr, base, |c, a, _| c.fluent_in(*f, a)),
+            Ex::Builtin(b, args) => self.with_args(args, fr, base, |_, a, _| builtin(*b, a)),
             Ex::Neg(x) => match self.ev(x, fr, base)? {
                 Value::Int(i) => i
                     .checked_neg()
@@ -63,18 +141,6 @@ impl<'a> Ctx<'a> {
                 Value::Vec3(x, y, z) => Ok(Value::Vec3(-x, -y, -z)),
                 v => Err(err(format!("cannot negate {v:?}"))),
             },
-            Ex::Bin(op, a, b) => {
-                let x = self.ev(a, fr, base)?;
-                let y = self.ev(b, fr, base)?;
-                binary(*op, &x, &y)
-            }
-            Ex::If(c, a, b) => {
-                if self.test(c, fr, base)? {
-                    self.ev(a, fr, base)
-                } else {
-                    self.ev(b, fr, base)
-                }
-            }
             Ex::Quant(kind, slot, range, body) => self.quant(*kind, *slot, range, body, fr, base),
             Ex::List(items) => self.with_args(items, fr, base, |_, a, _| {
                 Ok(Value::List(a.iter_mut().map(std::mem::take).collect()))
@@ -86,7 +152,7 @@ impl<'a> Ctx<'a> {
                 index(l, i)
             }
             Ex::Unwrap(x, loc) => match self.ev(x, fr, base)? {
-                Value::None => Err(err("`!` found `none`").at(*loc)),
+                Value::None => Err(Box::new(RunError::new("`!` found `none`").at(*loc))),
                 v => Ok(v),
             },
             Ex::Coalesce(a, b) => match self.ev(a, fr, base)? {
@@ -96,20 +162,26 @@ impl<'a> Ctx<'a> {
             Ex::Now => Ok(Value::Real(self.state.time)),
             Ex::SelfRef => Ok(self.prog.self_value.clone()),
             Ex::Traj(linear, args) => self.with_args(args, fr, base, |c, a, _| c.traj(*linear, a)),
+            _ => self.ev(e, fr, base),
         }
     }
 
     /// A condition in the frame at `fr[base]`, without building `Value::Bool`s for the
     /// connectives and comparisons.
-    fn test(&self, e: &Ex, fr: &mut Vec<Value>, base: usize) -> Result<bool, RunError> {
+    fn test(&self, e: &Ex, fr: &mut Vec<Value>, base: usize) -> Result<bool, E> {
         match e {
             Ex::Not(x) => Ok(!self.test(x, fr, base)?),
             Ex::And(a, b) => Ok(self.test(a, fr, base)? && self.test(b, fr, base)?),
             Ex::Or(a, b) => Ok(self.test(a, fr, base)? || self.test(b, fr, base)?),
-            e => match self.ev(e, fr, base)? {
-                Value::Bool(b) => Ok(b),
-                v => Err(err(format!("a condition evaluated to {v:?}, not a bool"))),
-            },
+            Ex::Bin(op, a, b) => {
+                let x = self.ev(a, fr, base)?;
+                let y = self.ev(b, fr, base)?;
+                if let Some(t) = compare_fast(*op, &x, &y) {
+                    return Ok(t);
+                }
+                as_truth(binary_in(*op, &x, &y)?)
+            }
+            e => as_truth(self.ev(e, fr, base)?),
         }
     }
 
@@ -145,17 +217,25 @@ impl<'a> Ctx<'a> {
 
     /// Evaluates a list of arguments.
     pub fn args(&self, args: &[Ex], frame: &mut Vec<Value>) -> Result<Vec<Value>, RunError> {
-        args.iter().map(|a| self.ev(a, frame, 0)).collect()
+        room(frame);
+        args.iter()
+            .map(|a| self.ev(a, frame, 0).map_err(|e| *e))
+            .collect()
     }
 
     /// The value of a fluent instance now (continuous fluents at the current time).
-    pub fn fluent(&self, f: FluentId, args: &[Value]) -> R {
+    pub fn fluent(&self, f: FluentId, args: &[Value]) -> Result<Value, RunError> {
+        self.fluent_in(f, args).map_err(|e| *e)
+    }
+
+    #[inline]
+    fn fluent_in(&self, f: FluentId, args: &[Value]) -> R {
         let fl = &self.prog.fluents[f as usize];
         let v = match self.state.get(self.prog, f, args) {
             Some(Value::Traj(t)) => return Ok(Value::Real(t.at(self.state.time))),
             Some(v) => return Ok(v.clone()),
             // A sparse instance never assigned has the declared default.
-            None if fl.dense.is_none() => self.default(f, args)?,
+            None if fl.dense.is_none() => self.default_in(f, args)?,
             None => {
                 return Err(err(format!(
                     "`{}` has no instance for these arguments",
@@ -170,25 +250,30 @@ impl<'a> Ctx<'a> {
     }
 
     /// The declared default of a fluent instance.
-    pub fn default(&self, f: FluentId, args: &[Value]) -> R {
+    pub fn default(&self, f: FluentId, args: &[Value]) -> Result<Value, RunError> {
+        self.default_in(f, args).map_err(|e| *e)
+    }
+
+    fn default_in(&self, f: FluentId, args: &[Value]) -> R {
         let fl = &self.prog.fluents[f as usize];
         match &fl.init {
             Some(init) => {
-                let mut frame = args.to_vec();
+                let mut frame = Vec::with_capacity(fl.locals as usize + FRAME_SLACK);
+                frame.extend_from_slice(args);
                 frame.resize(fl.locals as usize, Value::None);
-                self.eval(init, &mut frame)
+                self.ev(init, &mut frame, 0)
             }
             None => Ok(Value::None),
         }
     }
 
     /// Calls a function.
-    pub fn call(&self, f: FnId, args: Vec<Value>) -> R {
+    pub fn call(&self, f: FnId, args: Vec<Value>) -> Result<Value, RunError> {
         let func = &self.prog.fns[f as usize];
         if let Some(native) = &func.native {
-            return (native.0)(&args).map_err(|m| err(format!("`{}`: {m}", func.name)));
+            return (native.0)(&args).map_err(|m| RunError::new(format!("`{}`: {m}", func.name)));
         }
-        let body = self.body(func)?;
+        let body = self.body(func).map_err(|e| *e)?;
         let mut frame = args;
         frame.resize(func.locals as usize, Value::None);
         self.eval(body, &mut frame)
@@ -211,7 +296,7 @@ impl<'a> Ctx<'a> {
     }
 
     /// The definition of a function, or the error of an extern one without any.
-    fn body(&self, func: &'a Func) -> Result<&'a Ex, RunError> {
+    fn body(&self, func: &'a Func) -> Result<&'a Ex, E> {
         func.body.as_ref().ok_or_else(|| {
             err(format!(
                 "extern fn `{}` has no definition here: give it one (`extern fn {}(...): T = e`) for the symbolic environment, or run it in a world that provides it",
@@ -226,7 +311,7 @@ impl<'a> Ctx<'a> {
             Range::Domain(d) => Ok(self.prog.domains[*d as usize].members.clone()),
             Range::List(e) => match self.eval(e, frame)? {
                 Value::List(items) => Ok(items.to_vec()),
-                v => Err(err(format!("cannot range over {v:?}"))),
+                v => Err(RunError::new(format!("cannot range over {v:?}"))),
             },
         }
     }
@@ -267,14 +352,14 @@ impl<'a> Ctx<'a> {
                 }
                 QuantKind::Exists | QuantKind::Forall => {}
                 QuantKind::Count => count += i64::from(self.test(body, fr, base)?),
-                QuantKind::Sum => sum = binary(BinOp::Add, &sum, &self.ev(body, fr, base)?)?,
+                QuantKind::Sum => sum = binary_in(BinOp::Add, &sum, &self.ev(body, fr, base)?)?,
                 _ => {
                     let v = self.ev(body, fr, base)?;
                     let better = match &acc {
                         None => true,
                         Some((best, _)) => {
-                            let lt = binary(BinOp::Lt, &v, best)? == Value::Bool(true);
-                            let gt = binary(BinOp::Gt, &v, best)? == Value::Bool(true);
+                            let lt = binary_in(BinOp::Lt, &v, best)? == Value::Bool(true);
+                            let gt = binary_in(BinOp::Gt, &v, best)? == Value::Bool(true);
                             if matches!(kind, QuantKind::Min | QuantKind::Argmin) {
                                 lt
                             } else {
@@ -322,6 +407,60 @@ impl<'a> Ctx<'a> {
     }
 }
 
+/// A condition's value as a bool.
+fn as_truth(v: Value) -> Result<bool, E> {
+    match v {
+        Value::Bool(b) => Ok(b),
+        v => Err(err(format!("a condition evaluated to {v:?}, not a bool"))),
+    }
+}
+
+/// What [`binary_in`] gives for two integers, for the operators that cannot fail (and for
+/// `+`, `-`, `*` without overflow); `None` sends the others to [`binary_in`].
+#[inline]
+fn int_fast(op: BinOp, a: i64, b: i64) -> Option<Value> {
+    Some(match op {
+        BinOp::Add => Value::Int(a.checked_add(b)?),
+        BinOp::Sub => Value::Int(a.checked_sub(b)?),
+        BinOp::Mul => Value::Int(a.checked_mul(b)?),
+        BinOp::Eq => Value::Bool(a == b),
+        BinOp::Ne => Value::Bool(a != b),
+        BinOp::Lt => Value::Bool(a < b),
+        BinOp::Le => Value::Bool(a <= b),
+        BinOp::Gt => Value::Bool(a > b),
+        BinOp::Ge => Value::Bool(a >= b),
+        _ => return None,
+    })
+}
+
+/// What [`binary_in`] gives as a bool for comparisons of two integers and (in)equality of
+/// two symbols or two bools; `None` sends the others to [`binary_in`].
+#[inline]
+fn compare_fast(op: BinOp, x: &Value, y: &Value) -> Option<bool> {
+    match (x, y) {
+        (Value::Int(a), Value::Int(b)) => match op {
+            BinOp::Eq => Some(a == b),
+            BinOp::Ne => Some(a != b),
+            BinOp::Lt => Some(a < b),
+            BinOp::Le => Some(a <= b),
+            BinOp::Gt => Some(a > b),
+            BinOp::Ge => Some(a >= b),
+            _ => None,
+        },
+        (Value::Sym(a), Value::Sym(b)) => match op {
+            BinOp::Eq => Some(a == b),
+            BinOp::Ne => Some(a != b),
+            _ => None,
+        },
+        (Value::Bool(a), Value::Bool(b)) => match op {
+            BinOp::Eq => Some(a == b),
+            BinOp::Ne => Some(a != b),
+            _ => None,
+        },
+        _ => None,
+    }
+}
+
 fn index(l: Value, i: Value) -> R {
     match (l, i) {
         (Value::List(items), Value::Int(i)) => usize::try_from(i)
@@ -353,7 +492,7 @@ fn field(v: Value, f: Field) -> R {
     }
 }
 
-fn nums(args: &[Value]) -> Result<Vec<f64>, RunError> {
+fn nums(args: &[Value]) -> Result<Vec<f64>, E> {
     args.iter()
         .map(|a| {
             a.as_f64()
@@ -449,7 +588,11 @@ fn vector(b: Builtin, args: &[Value]) -> R {
 }
 
 /// Applies a binary operator (not `and`, `or`, `??`).
-pub fn binary(op: BinOp, x: &Value, y: &Value) -> R {
+pub fn binary(op: BinOp, x: &Value, y: &Value) -> Result<Value, RunError> {
+    binary_in(op, x, y).map_err(|e| *e)
+}
+
+fn binary_in(op: BinOp, x: &Value, y: &Value) -> R {
     use Value::*;
     if let (Int(a), Int(b)) = (x, y) {
         match op {

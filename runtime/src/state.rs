@@ -15,7 +15,7 @@ type SparseEntry = (FluentId, Arc<[Value]>, Value);
 /// copied only when an action writes them.
 #[derive(Clone, Debug)]
 pub struct State {
-    dense: Arc<Vec<Value>>,
+    dense: Arc<[Value]>,
     sparse: Arc<Vec<SparseEntry>>,
     /// The simulated time in seconds.
     pub time: f64,
@@ -44,7 +44,7 @@ impl State {
     #[must_use]
     pub fn empty(prog: &Program) -> Self {
         State {
-            dense: Arc::new(vec![Value::None; prog.slots]),
+            dense: Arc::from(vec![Value::None; prog.slots]),
             sparse: Arc::new(Vec::new()),
             time: 0.0,
         }

@@ -147,11 +147,16 @@ impl<'p> Semantics<'p> {
     }
 
     pub(crate) fn frame(&self, env: EnvId) -> Vec<Value> {
-        self.nodes.env_values(env).to_vec()
+        crate::eval::frame_of(self.nodes.env_values(env))
+    }
+
+    /// Runs `k` on a frame holding the values of `env` (from the pool of frames).
+    pub(crate) fn with_env<T>(&self, env: EnvId, k: impl FnOnce(&mut Vec<Value>) -> T) -> T {
+        crate::eval::with_frame(self.nodes.env_values(env), 0, k)
     }
 
     pub(crate) fn cond(&self, e: &Ex, env: EnvId, s: &State) -> Result<bool, RunError> {
-        Ctx::new(self.prog, s).truth(e, &mut self.frame(env))
+        self.with_env(env, |f| Ctx::new(self.prog, s).truth(e, f))
     }
 
     fn loc(&self, stmt: StmtId) -> Loc {
@@ -291,8 +296,8 @@ impl<'p> Semantics<'p> {
         let at = |e: RunError| e.at(*loc);
         match stmt {
             Stmt::Action(a, args) => {
-                let args = Ctx::new(prog, s)
-                    .args(args, &mut self.frame(env))
+                let args = self
+                    .with_env(env, |f| Ctx::new(prog, s).args(args, f))
                     .map_err(at)?;
                 if self.possible(*a, &args, s).map_err(at)? {
                     out.push(Tr {
@@ -303,8 +308,8 @@ impl<'p> Semantics<'p> {
                 Ok(())
             }
             Stmt::Call(p, args) => {
-                let args = Ctx::new(prog, s)
-                    .args(args, &mut self.frame(env))
+                let args = self
+                    .with_env(env, |f| Ctx::new(prog, s).args(args, f))
                     .map_err(at)?;
                 let body = self.call_node(*p, args);
                 self.trans(body, s, out).map_err(|e| backtrace(e, prog, *p))

@@ -62,16 +62,22 @@ impl Alt {
     }
 }
 
-/// The expansion of `(n, s)`: `is_final`, then every transition with its successors.
-pub(super) fn expand(sem: &mut Semantics<'_>, n: NodeId, s: &State) -> Result<Expansion, RunError> {
+/// The expansion of `(n, s)`: `is_final`, then every transition with its successors;
+/// `trs` is a buffer for the transitions, cleared first.
+pub(super) fn expand(
+    sem: &mut Semantics<'_>,
+    n: NodeId,
+    s: &State,
+    trs: &mut Vec<Tr>,
+) -> Result<Expansion, RunError> {
     if sem.is_final(n, s)? {
         return Ok(Expansion {
             fin: true,
             alts: Vec::new(),
         });
     }
-    let mut trs = Vec::new();
-    sem.trans(n, s, &mut trs)?;
+    trs.clear();
+    sem.trans(n, s, trs)?;
     let mut alts = Vec::with_capacity(trs.len());
     let mut i = 0;
     while i < trs.len() {
