@@ -89,12 +89,33 @@ pub struct Branch {
 pub struct Policies {
     /// The nodes.
     pub nodes: Vec<PolicyNode>,
+    /// Beside each node: for a marker, the remainder it was planned at and the remainder
+    /// after its silent step, so that executing it can check that the step is still legal.
+    marks: Vec<Option<(NodeId, NodeId)>>,
 }
 
 impl Policies {
     fn add(&mut self, p: PolicyNode) -> PolicyId {
+        self.add_marked(p, None)
+    }
+
+    fn add_marked(&mut self, p: PolicyNode, mark: Option<(NodeId, NodeId)>) -> PolicyId {
         self.nodes.push(p);
+        self.marks.resize(self.nodes.len() - 1, None);
+        self.marks.push(mark);
         (self.nodes.len() - 1) as PolicyId
+    }
+
+    fn truncate(&mut self, len: usize) {
+        self.nodes.truncate(len);
+        self.marks.truncate(len);
+    }
+
+    /// For a marker: the remainder it was planned at and the remainder its silent step
+    /// (a `test`, a `wait_for` that held, a `report`) leads to.
+    #[must_use]
+    pub fn mark(&self, p: PolicyId) -> Option<(NodeId, NodeId)> {
+        self.marks.get(p as usize).copied().flatten()
     }
 }
 
@@ -325,7 +346,7 @@ impl<'a, 'p> Solver<'a, 'p> {
             ));
         };
         let opened = ex.alts.iter().any(Alt::is_silent) && self.open.insert(key.clone());
-        let r = self.best(&ex, &key.1, h);
+        let r = self.best(n, &ex, &key.1, h);
         if opened {
             self.open.remove(&key);
         }
@@ -352,7 +373,13 @@ impl<'a, 'p> Solver<'a, 'p> {
 
     /// The best alternative of an expansion, with its policy node; `None` when there is no
     /// alternative.
-    fn best(&mut self, ex: &Expansion, s: &State, h: u32) -> Result<Option<Res>, RunError> {
+    fn best(
+        &mut self,
+        n: NodeId,
+        ex: &Expansion,
+        s: &State,
+        h: u32,
+    ) -> Result<Option<Res>, RunError> {
         let kids0 = self.kids.len();
         let mut best: Option<Best> = None;
         for (i, alt) in ex.alts.iter().enumerate() {
@@ -370,7 +397,7 @@ impl<'a, 'p> Solver<'a, 'p> {
                     // A loser: its children's policies go (nothing shares them without memo).
                     self.kids.truncate(kids);
                     if !self.cfg.memo {
-                        self.policies.nodes.truncate(pol);
+                        self.policies.truncate(pol);
                     }
                 }
                 _ => {
@@ -395,7 +422,7 @@ impl<'a, 'p> Solver<'a, 'p> {
         let Some(b) = best else {
             return Ok(None);
         };
-        let policy = self.policy_node(&ex.alts[b.alt], kids0);
+        let policy = self.policy_node(n, &ex.alts[b.alt], kids0);
         self.kids.truncate(kids0);
         Ok(Some(Res { policy, ..b.res }))
     }
@@ -413,6 +440,11 @@ impl<'a, 'p> Solver<'a, 'p> {
             }
         };
         self.policies.nodes.drain(to..from);
+        if self.policies.marks.len() > to {
+            self.policies
+                .marks
+                .drain(to..from.min(self.policies.marks.len()));
+        }
         for p in &mut self.policies.nodes[to..] {
             match p {
                 PolicyNode::Act { branches, .. } => {
@@ -468,9 +500,9 @@ impl<'a, 'p> Solver<'a, 'p> {
         }
     }
 
-    /// The policy node of the winning alternative, whose children's policies are on `kids`
-    /// from `k`.
-    fn policy_node(&mut self, alt: &Alt, k: usize) -> PolicyId {
+    /// The policy node of the winning alternative of `(n, _)`, whose children's policies
+    /// are on `kids` from `k`.
+    fn policy_node(&mut self, n: NodeId, alt: &Alt, k: usize) -> PolicyId {
         let kids = &self.kids[k..];
         let node = match alt {
             Alt::Act {
@@ -506,7 +538,11 @@ impl<'a, 'p> Solver<'a, 'p> {
                 tails: kids[1],
             },
         };
-        self.policies.add(node)
+        let mark = match alt {
+            Alt::Silent(next) => Some((n, *next)),
+            _ => None,
+        };
+        self.policies.add_marked(node, mark)
     }
 }
 

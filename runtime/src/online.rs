@@ -615,7 +615,15 @@ impl<'p> Runner<'p> {
             }
             Node::List { list, .. } => owner(list).into_iter().collect(),
             Node::Conc(a, _) | Node::PConc(a, _) | Node::WithCtrl { body: a, .. } => self.owners(a),
-            Node::Stmt { .. } | Node::Planned { .. } | Node::Policy(_) | Node::Nil => Vec::new(),
+            // An executing policy: the procedure of its `solve` statement.
+            Node::Policy(pos) => prog
+                .lists
+                .iter()
+                .position(|l| l.contains(&pos.stmt))
+                .and_then(|l| owner(l as ListId))
+                .into_iter()
+                .collect(),
+            Node::Stmt { .. } | Node::Planned { .. } | Node::Nil => Vec::new(),
         };
         out.dedup();
         out

@@ -61,6 +61,17 @@ impl Semantics<'_> {
         s: &State,
         cfg: SolveConfig,
     ) -> Result<u32, RunError> {
+        self.plan(sid, body, s, cfg).map(|(pol, _)| pol)
+    }
+
+    /// [`Semantics::plan_policy`], with the plan's success probability.
+    fn plan(
+        &mut self,
+        sid: StmtId,
+        body: NodeId,
+        s: &State,
+        cfg: SolveConfig,
+    ) -> Result<(u32, f64), RunError> {
         let loc = self.prog.stmts[sid as usize].1;
         let mut policies = std::mem::take(&mut self.policies);
         let started = self.clock.map(|c| c());
@@ -77,7 +88,59 @@ impl Semantics<'_> {
             stats: sol.stats,
             time_ms,
         });
-        Ok(sol.policy)
+        Ok((sol.policy, sol.success))
+    }
+
+    /// The policy is broken at `pos` (`reason` says why): plans `body` again from `s` with
+    /// the `h` actions left and follows the new policy. A new policy that cannot succeed
+    /// (success probability 0) is a failure of the `solve`, not a plan to wait on.
+    fn replan(
+        &mut self,
+        pos: PolicyPos,
+        body: NodeId,
+        h: u32,
+        s: &State,
+        reason: String,
+        out: &mut Vec<Tr>,
+    ) -> Result<(), RunError> {
+        let loc = self.prog.stmts[pos.stmt as usize].1;
+        self.notes.push(Note::Replan { loc, reason });
+        let mut cfg = self
+            .solve_config(pos.stmt, pos.env, s)
+            .map_err(|e| e.at(loc))?;
+        cfg.horizon = h;
+        let (pol, success) = self.plan(pos.stmt, body, s, cfg)?;
+        if success <= 0.0 {
+            return Err(RunError::new(
+                "`solve` planned again after its policy broke, and no plan succeeds from this state (success probability 0)",
+            )
+            .at(loc)
+            .with_hint("give the body an alternative that can still succeed here, or put the `solve` in a loop that tries again later"));
+        }
+        self.trans_policy(
+            PolicyPos {
+                pol,
+                h,
+                after: false,
+                ..pos
+            },
+            s,
+            out,
+        )
+    }
+
+    /// Whether the silent step of a marker, planned at `before` and leading to `after`, is
+    /// still a transition of `before` in `s` (its `test` still holds), with `before`
+    /// explored as planning explores it.
+    fn marker_holds(&mut self, before: NodeId, after: NodeId, s: &State) -> Result<bool, RunError> {
+        let was = std::mem::replace(&mut self.searching, true);
+        let mut trs = Vec::new();
+        let r = self.trans(before, s, &mut trs);
+        self.searching = was;
+        r?;
+        Ok(trs
+            .iter()
+            .any(|t| matches!(t.step, Step::Tau | Step::Report(_)) && t.next == after))
     }
 
     pub(crate) fn trans_solve(
@@ -123,6 +186,12 @@ impl Semantics<'_> {
         match self.policies.nodes[pos.pol as usize].clone() {
             PolicyNode::Stop | PolicyNode::Fail => Ok(()),
             PolicyNode::Marker(next) => {
+                if let Some((before, after)) = self.policies.mark(pos.pol) {
+                    if !self.marker_holds(before, after, s)? {
+                        let reason = "a `test` the policy relies on no longer holds".to_string();
+                        return self.replan(pos, before, pos.h, s, reason, out);
+                    }
+                }
                 let next = self.at(PolicyPos { pol: next, ..pos });
                 out.push(Tr {
                     step: Step::Tau,
@@ -147,23 +216,8 @@ impl Semantics<'_> {
                 let Step::Wait(stmt, env) = step else {
                     return Ok(());
                 };
-                let Stmt::WaitFor(c) = &self.prog.stmts[stmt as usize].0 else {
-                    return Ok(());
-                };
                 let next = self.at(PolicyPos { pol: next, ..pos });
-                if self.cond(c, env, s)? {
-                    out.push(Tr {
-                        step: Step::Tau,
-                        next,
-                    });
-                } else {
-                    let me = self.at(pos);
-                    out.push(Tr {
-                        step: Step::Wait(stmt, env),
-                        next: me,
-                    });
-                }
-                Ok(())
+                self.wait_step(stmt, env, s, next, |sem| sem.at(pos), out)
             }
             PolicyNode::Act { action, args, .. } if !pos.after => {
                 let next = self.at(PolicyPos { after: true, ..pos });
@@ -200,26 +254,8 @@ impl Semantics<'_> {
                 if h == 0 || self.is_final(body, s)? {
                     return Ok(());
                 }
-                let loc = self.prog.stmts[pos.stmt as usize].1;
-                self.notes.push(Note::Replan {
-                    loc,
-                    reason: "the world differs from every outcome the policy expected".into(),
-                });
-                let mut cfg = self
-                    .solve_config(pos.stmt, pos.env, s)
-                    .map_err(|e| e.at(loc))?;
-                cfg.horizon = h;
-                let pol = self.plan_policy(pos.stmt, body, s, cfg)?;
-                self.trans_policy(
-                    PolicyPos {
-                        pol,
-                        h,
-                        after: false,
-                        ..pos
-                    },
-                    s,
-                    out,
-                )
+                let reason = "the world differs from every outcome the policy expected".into();
+                self.replan(pos, body, h, s, reason, out)
             }
         }
     }

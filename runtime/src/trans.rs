@@ -364,21 +364,14 @@ impl<'p> Semantics<'p> {
                 let n = self.lift(sid, env);
                 self.trans(n, s, out)
             }
-            Stmt::WaitFor(c) => {
-                if self.cond(c, env, s).map_err(at)? {
-                    out.push(Tr {
-                        step: Step::Tau,
-                        next: 0,
-                    });
-                } else {
-                    let me = self.nodes.intern(Node::Stmt { stmt: sid, env });
-                    out.push(Tr {
-                        step: Step::Wait(sid, env),
-                        next: me,
-                    });
-                }
-                Ok(())
-            }
+            Stmt::WaitFor(_) => self.wait_step(
+                sid,
+                env,
+                s,
+                0,
+                |sem| sem.nodes.intern(Node::Stmt { stmt: sid, env }),
+                out,
+            ),
             Stmt::Prob(p, t, e) => {
                 let p = Ctx::new(prog, s)
                     .eval(p, &mut self.frame(env))
@@ -418,6 +411,36 @@ impl<'p> Semantics<'p> {
             }
             Stmt::Let(..) | Stmt::Fail | Stmt::Nil => Ok(()),
         }
+    }
+
+    /// The transition of `wait_for` statement `sid` in frame `env`, for the statement and
+    /// for a policy's wait node alike: a silent step to `done` when its condition holds in
+    /// `s`, else a wait whose remainder is `waiting` (made only then).
+    pub(crate) fn wait_step(
+        &mut self,
+        sid: StmtId,
+        env: EnvId,
+        s: &State,
+        done: NodeId,
+        waiting: impl FnOnce(&mut Self) -> NodeId,
+        out: &mut Vec<Tr>,
+    ) -> Result<(), RunError> {
+        let (Stmt::WaitFor(c), loc) = &self.prog.stmts[sid as usize] else {
+            return Ok(());
+        };
+        if self.cond(c, env, s).map_err(|e| e.at(*loc))? {
+            out.push(Tr {
+                step: Step::Tau,
+                next: done,
+            });
+        } else {
+            let me = waiting(self);
+            out.push(Tr {
+                step: Step::Wait(sid, env),
+                next: me,
+            });
+        }
+        Ok(())
     }
 
     /// Whether action `a` can be done: `requires` holds and, for a stochastic action, some
