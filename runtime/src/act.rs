@@ -1,5 +1,6 @@
 //! Doing an action in a model: preconditions, outcomes and simultaneous effects.
 
+use crate::code::{ActionCode, CEff};
 use crate::error::RunError;
 use crate::eval::Ctx;
 use crate::ir::*;
@@ -14,9 +15,11 @@ fn frame<T>(a: &Action, args: &[Value], k: impl FnOnce(&mut Vec<Value>) -> T) ->
 /// Whether `requires` holds.
 pub fn possible(prog: &Program, s: &State, a: ActionId, args: &[Value]) -> Result<bool, RunError> {
     let act = &prog.actions[a as usize];
-    match &act.requires {
-        Some(c) => frame(act, args, |f| Ctx::new(prog, s).truth(c, f)),
-        None => Ok(true),
+    let code = prog.code().actions.get(a as usize);
+    match (&act.requires, code.and_then(|c| c.requires.as_ref())) {
+        (Some(_), Some(c)) => frame(act, args, |f| Ctx::new(prog, s).run_cond(c, f)),
+        (Some(c), None) => frame(act, args, |f| Ctx::new(prog, s).truth(c, f)),
+        (None, _) => Ok(true),
     }
 }
 
@@ -29,20 +32,27 @@ pub fn outcomes(
     args: &[Value],
 ) -> Result<Vec<(usize, f64)>, RunError> {
     let act = &prog.actions[a as usize];
-    frame(act, args, |f| outcomes_in(prog, s, act, f))
+    let code = prog.code().actions.get(a as usize);
+    frame(act, args, |f| outcomes_in(prog, s, act, code, f))
 }
 
 fn outcomes_in(
     prog: &Program,
     s: &State,
     act: &Action,
+    code: Option<&ActionCode>,
     f: &mut Vec<Value>,
 ) -> Result<Vec<(usize, f64)>, RunError> {
     let ctx = Ctx::new(prog, s);
     let mut out = Vec::new();
     let mut total = 0.0;
     for (i, o) in act.outcomes.iter().enumerate() {
-        let p = ctx.eval(&o.prob, f)?.as_f64().unwrap_or(f64::NAN);
+        let oc = code.and_then(|c| c.outcomes.get(i));
+        let p = match oc {
+            Some((p, _, _)) => ctx.run(p, f)?,
+            None => ctx.eval(&o.prob, f)?,
+        };
+        let p = p.as_f64().unwrap_or(f64::NAN);
         if !(0.0..=1.0).contains(&p) {
             return Err(RunError::new(format!(
                 "the probability of outcome `{}` of `{}` is {p}, outside [0, 1] in this state",
@@ -50,9 +60,10 @@ fn outcomes_in(
             )));
         }
         total += p;
-        let ok = match &o.requires {
-            Some(r) => ctx.truth(r, f)?,
-            None => true,
+        let ok = match (&o.requires, oc.and_then(|c| c.1.as_ref())) {
+            (Some(_), Some(r)) => ctx.run_cond(r, f)?,
+            (Some(r), None) => ctx.truth(r, f)?,
+            (None, _) => true,
         };
         if ok && p > 0.0 {
             out.push((i, p));
@@ -76,13 +87,15 @@ pub fn apply(
     outcome: Option<usize>,
 ) -> Result<State, RunError> {
     let act = &prog.actions[a as usize];
-    frame(act, args, |f| apply_in(prog, s, act, outcome, f))
+    let code = prog.code().actions.get(a as usize);
+    frame(act, args, |f| apply_in(prog, s, act, code, outcome, f))
 }
 
 fn apply_in(
     prog: &Program,
     s: &State,
     act: &Action,
+    code: Option<&ActionCode>,
     outcome: Option<usize>,
     f: &mut Vec<Value>,
 ) -> Result<State, RunError> {
@@ -91,8 +104,15 @@ fn apply_in(
         Some(i) => &act.outcomes[i].effects,
         None => &act.effects,
     };
+    let compiled = code.and_then(|c| match outcome {
+        Some(i) => c.outcomes.get(i).map(|o| &o.2),
+        None => Some(&c.effects),
+    });
     let mut writes = Vec::new();
-    collect(&ctx, effs, f, &mut writes)?;
+    match compiled {
+        Some(ces) => collect_code(&ctx, ces, f, &mut writes)?,
+        None => collect(&ctx, effs, f, &mut writes)?,
+    }
     let mut next = s.clone();
     for (fl, fargs, v) in writes {
         if !next.set(prog, fl, &fargs, v) {
@@ -127,6 +147,33 @@ pub fn duration(prog: &Program, s: &State, a: ActionId, args: &[Value]) -> Resul
 }
 
 type Write = (FluentId, Vec<Value>, Value);
+
+/// [`collect`] for compiled effects.
+fn collect_code(
+    ctx: &Ctx<'_>,
+    effs: &[CEff],
+    f: &mut Vec<Value>,
+    out: &mut Vec<Write>,
+) -> Result<(), RunError> {
+    for e in effs {
+        match e {
+            CEff::Assign(fl, args, v) => {
+                let args = args
+                    .iter()
+                    .map(|a| ctx.run(a, f))
+                    .collect::<Result<Vec<_>, _>>()?;
+                let v = ctx.run(v, f)?;
+                out.push((*fl, args, v));
+            }
+            CEff::If(c, t, o) => {
+                let branch = if ctx.run_cond(c, f)? { t } else { o };
+                collect_code(ctx, branch, f, out)?;
+            }
+            CEff::Other(e) => collect(ctx, std::slice::from_ref(e), f, out)?,
+        }
+    }
+    Ok(())
+}
 
 fn collect(
     ctx: &Ctx<'_>,

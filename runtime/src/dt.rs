@@ -199,6 +199,8 @@ pub struct Solver<'a, 'p> {
     frame: Vec<Value>,
     /// A buffer for a configuration's transitions.
     trs: Vec<crate::trans::Tr>,
+    /// The reward, compiled.
+    reward: Option<crate::code::Code>,
 }
 
 const MAX_DEPTH: u32 = 20_000;
@@ -218,6 +220,7 @@ impl<'a, 'p> Solver<'a, 'p> {
         let fail = policies.add(PolicyNode::Fail);
         Solver {
             sem,
+            reward: cfg.reward.as_ref().map(crate::code::code),
             cfg,
             policies,
             memo: HashMap::default(),
@@ -261,7 +264,7 @@ impl<'a, 'p> Solver<'a, 'p> {
 
     /// R(s).
     fn reward(&mut self, s: &State) -> Result<f64, RunError> {
-        let Some(r) = &self.cfg.reward else {
+        let Some(r) = &self.reward else {
             return Ok(0.0);
         };
         if self.cfg.memo {
@@ -272,7 +275,7 @@ impl<'a, 'p> Solver<'a, 'p> {
         self.stats.rewards += 1;
         self.frame.clear();
         let v = Ctx::new(self.sem.prog, s)
-            .eval(r, &mut self.frame)?
+            .run(r, &mut self.frame)?
             .as_f64()
             .ok_or_else(|| RunError::new("the reward is not a number"))?;
         if self.cfg.memo {

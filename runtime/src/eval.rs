@@ -1,5 +1,6 @@
 //! The projector: what an expression's value is in a state.
 
+use crate::code::{Code, Cond};
 use crate::error::RunError;
 use crate::ir::*;
 use crate::state::State;
@@ -18,8 +19,8 @@ pub struct Ctx<'a> {
 
 /// Inside the evaluator errors are boxed, so a result is no larger than a value and
 /// returns in registers; the public functions unbox them.
-type E = Box<RunError>;
-type R = Result<Value, E>;
+pub(crate) type E = Box<RunError>;
+pub(crate) type R = Result<Value, E>;
 
 #[cold]
 fn err(msg: impl Into<String>) -> E {
@@ -91,7 +92,7 @@ impl<'a> Ctx<'a> {
 
     /// `e` in the frame that starts at `fr[base]`. The common forms are handled here, in a
     /// small function; the others in [`Ctx::ev_other`].
-    fn ev(&self, e: &Ex, fr: &mut Vec<Value>, base: usize) -> R {
+    pub(crate) fn ev(&self, e: &Ex, fr: &mut Vec<Value>, base: usize) -> R {
         match e {
             Ex::Const(v) => Ok(v.clone()),
             Ex::Local(s) => Ok(fr.get(base + *s as usize).cloned().unwrap_or(Value::None)),
@@ -122,7 +123,7 @@ impl<'a> Ctx<'a> {
     /// A call of a defined function.
     #[inline(never)]
     fn call_fn(&self, f: FnId, args: &[Ex], fr: &mut Vec<Value>, base: usize) -> R {
-        self.with_args(args, fr, base, |c, a, fr| c.call_in(f, a, fr))
+        self.with_args(args, fr, base, |c, a, fr| c.call_code(f, a, fr))
     }
 
     /// The forms [`Ctx::ev`] leaves out.
@@ -229,7 +230,7 @@ impl<'a> Ctx<'a> {
     }
 
     #[inline]
-    fn fluent_in(&self, f: FluentId, args: &[Value]) -> R {
+    pub(crate) fn fluent_in(&self, f: FluentId, args: &[Value]) -> R {
         let fl = &self.prog.fluents[f as usize];
         let v = match self.state.get(self.prog, f, args) {
             Some(Value::Traj(t)) => return Ok(Value::Real(t.at(self.state.time))),
@@ -293,6 +294,38 @@ impl<'a> Ctx<'a> {
         let r = self.ev(body, fr, start);
         fr.truncate(start);
         r
+    }
+
+    /// [`Ctx::call_in`] with the function's compiled body.
+    pub(crate) fn call_code(&self, f: FnId, args: &mut [Value], fr: &mut Vec<Value>) -> R {
+        let func = &self.prog.fns[f as usize];
+        if let Some(native) = &func.native {
+            return (native.0)(args).map_err(|m| err(format!("`{}`: {m}", func.name)));
+        }
+        self.body(func)?;
+        let Some(body) = &self.prog.code().fns[f as usize] else {
+            return self.call_in(f, args, fr);
+        };
+        let start = fr.len();
+        fr.extend(args.iter_mut().map(std::mem::take));
+        if fr.len() < start + func.locals as usize {
+            fr.resize(start + func.locals as usize, Value::None);
+        }
+        let r = body(self, fr, start);
+        fr.truncate(start);
+        r
+    }
+
+    /// Evaluates compiled code with locals in `frame`, as [`Ctx::eval`] its expression.
+    pub(crate) fn run(&self, c: &Code, frame: &mut Vec<Value>) -> Result<Value, RunError> {
+        room(frame);
+        c(self, frame, 0).map_err(|e| *e)
+    }
+
+    /// Evaluates a compiled condition, as [`Ctx::truth`] its expression.
+    pub(crate) fn run_cond(&self, c: &Cond, frame: &mut Vec<Value>) -> Result<bool, RunError> {
+        room(frame);
+        c(self, frame, 0).map_err(|e| *e)
     }
 
     /// The definition of a function, or the error of an extern one without any.
@@ -408,7 +441,7 @@ impl<'a> Ctx<'a> {
 }
 
 /// A condition's value as a bool.
-fn as_truth(v: Value) -> Result<bool, E> {
+pub(crate) fn as_truth(v: Value) -> Result<bool, E> {
     match v {
         Value::Bool(b) => Ok(b),
         v => Err(err(format!("a condition evaluated to {v:?}, not a bool"))),
@@ -418,7 +451,7 @@ fn as_truth(v: Value) -> Result<bool, E> {
 /// What [`binary_in`] gives for two integers, for the operators that cannot fail (and for
 /// `+`, `-`, `*` without overflow); `None` sends the others to [`binary_in`].
 #[inline]
-fn int_fast(op: BinOp, a: i64, b: i64) -> Option<Value> {
+pub(crate) fn int_fast(op: BinOp, a: i64, b: i64) -> Option<Value> {
     Some(match op {
         BinOp::Add => Value::Int(a.checked_add(b)?),
         BinOp::Sub => Value::Int(a.checked_sub(b)?),
@@ -436,7 +469,7 @@ fn int_fast(op: BinOp, a: i64, b: i64) -> Option<Value> {
 /// What [`binary_in`] gives as a bool for comparisons of two integers and (in)equality of
 /// two symbols or two bools; `None` sends the others to [`binary_in`].
 #[inline]
-fn compare_fast(op: BinOp, x: &Value, y: &Value) -> Option<bool> {
+pub(crate) fn compare_fast(op: BinOp, x: &Value, y: &Value) -> Option<bool> {
     match (x, y) {
         (Value::Int(a), Value::Int(b)) => match op {
             BinOp::Eq => Some(a == b),
@@ -592,7 +625,7 @@ pub fn binary(op: BinOp, x: &Value, y: &Value) -> Result<Value, RunError> {
     binary_in(op, x, y).map_err(|e| *e)
 }
 
-fn binary_in(op: BinOp, x: &Value, y: &Value) -> R {
+pub(crate) fn binary_in(op: BinOp, x: &Value, y: &Value) -> R {
     use Value::*;
     if let (Int(a), Int(b)) = (x, y) {
         match op {

@@ -71,7 +71,7 @@ impl Semantics<'_> {
                 self.is_final(body, s)
             }
             Stmt::If(c, t, e) => {
-                let branch = if self.cond(c, env, s).map_err(at)? {
+                let branch = if self.cond(sid, c, env, s).map_err(at)? {
                     Some(*t)
                 } else {
                     *e
@@ -85,7 +85,7 @@ impl Semantics<'_> {
                 }
             }
             Stmt::While(c, body) => {
-                if !self.cond(c, env, s).map_err(at)? {
+                if !self.cond(sid, c, env, s).map_err(at)? {
                     return Ok(true);
                 }
                 let n = self.list(*body, 0, env);

@@ -382,6 +382,9 @@ pub struct Program {
     pub self_value: Value,
     /// The procedure each statement list belongs to.
     pub list_owner: Vec<Option<ProcId>>,
+    /// The hot expressions compiled to closures, built on first use by [`Program::code`]
+    /// (so after a world has bound the program; the IR is not changed after that).
+    pub compiled: std::sync::OnceLock<std::sync::Arc<crate::code::ProgramCode>>,
 }
 
 impl Program {
@@ -392,6 +395,13 @@ impl Program {
             Some(Named::Proc(p)) => Some(*p),
             _ => None,
         }
+    }
+
+    /// The compiled form of the program's hot expressions (compiled on the first call).
+    #[must_use]
+    pub fn code(&self) -> &crate::code::ProgramCode {
+        self.compiled
+            .get_or_init(|| std::sync::Arc::new(crate::code::ProgramCode::of(self)))
     }
 
     /// The symbol names, for printing values.

@@ -7,6 +7,7 @@
 //! program's own action models.
 
 pub mod act;
+pub mod code;
 pub mod compile;
 pub mod dt;
 pub mod env;

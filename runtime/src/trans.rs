@@ -155,8 +155,20 @@ impl<'p> Semantics<'p> {
         crate::eval::with_frame(self.nodes.env_values(env), 0, k)
     }
 
-    pub(crate) fn cond(&self, e: &Ex, env: EnvId, s: &State) -> Result<bool, RunError> {
-        self.with_env(env, |f| Ctx::new(self.prog, s).truth(e, f))
+    /// The condition `e` of statement `sid` in frame `env` and state `s` (by its compiled
+    /// form when the statement has one).
+    pub(crate) fn cond(
+        &self,
+        sid: StmtId,
+        e: &Ex,
+        env: EnvId,
+        s: &State,
+    ) -> Result<bool, RunError> {
+        let ctx = Ctx::new(self.prog, s);
+        match self.prog.code().conds.get(sid as usize) {
+            Some(Some(c)) => self.with_env(env, |f| ctx.run_cond(c, f)),
+            _ => self.with_env(env, |f| ctx.truth(e, f)),
+        }
     }
 
     fn loc(&self, stmt: StmtId) -> Loc {
@@ -223,7 +235,10 @@ impl<'p> Semantics<'p> {
                 let Stmt::WithCtrl(c, _) = &self.prog.stmts[stmt as usize].0 else {
                     return Ok(());
                 };
-                if self.cond(c, env, s).map_err(|e| e.at(self.loc(stmt)))? {
+                if self
+                    .cond(stmt, c, env, s)
+                    .map_err(|e| e.at(self.loc(stmt)))?
+                {
                     let start = out.len();
                     self.trans(body, s, out)?;
                     self.wrap(&mut out[start..], |ns, x| {
@@ -315,7 +330,7 @@ impl<'p> Semantics<'p> {
                 self.trans(body, s, out).map_err(|e| backtrace(e, prog, *p))
             }
             Stmt::Test(c) => {
-                if self.cond(c, env, s).map_err(at)? {
+                if self.cond(sid, c, env, s).map_err(at)? {
                     out.push(Tr {
                         step: Step::Tau,
                         next: 0,
@@ -324,7 +339,7 @@ impl<'p> Semantics<'p> {
                 Ok(())
             }
             Stmt::If(c, t, e) => {
-                let branch = if self.cond(c, env, s).map_err(at)? {
+                let branch = if self.cond(sid, c, env, s).map_err(at)? {
                     Some(*t)
                 } else {
                     *e
@@ -338,14 +353,14 @@ impl<'p> Semantics<'p> {
                 }
             }
             Stmt::While(c, body) => {
-                if self.cond(c, env, s).map_err(at)? {
+                if self.cond(sid, c, env, s).map_err(at)? {
                     self.repeat(sid, *body, env, s, out)?;
                 }
                 Ok(())
             }
             Stmt::Loop(body) | Stmt::Star(body) => self.repeat(sid, *body, env, s, out),
             Stmt::Whenever(c, body) => {
-                if self.cond(c, env, s).map_err(at)? {
+                if self.cond(sid, c, env, s).map_err(at)? {
                     self.repeat(sid, *body, env, s, out)?;
                 }
                 Ok(())
@@ -428,7 +443,7 @@ impl<'p> Semantics<'p> {
         let (Stmt::WaitFor(c), loc) = &self.prog.stmts[sid as usize] else {
             return Ok(());
         };
-        if self.cond(c, env, s).map_err(|e| e.at(*loc))? {
+        if self.cond(sid, c, env, s).map_err(|e| e.at(*loc))? {
             out.push(Tr {
                 step: Step::Tau,
                 next: done,

@@ -69,6 +69,8 @@ fn with_compiler<R>(
     c.file = file;
     let r = f(&mut c);
     *prog = c.prog;
+    // The compiled expressions cover the program as it was: compile again on next use.
+    prog.compiled = std::sync::OnceLock::new();
     r
 }
 

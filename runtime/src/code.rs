@@ -1,0 +1,308 @@
+//! Expressions compiled once into closures, for the evaluations `solve` repeats millions of
+//! times (preconditions, outcome probabilities, effects, conditions, rewards, function
+//! bodies).
+//!
+//! A closure does what [`Ctx`]'s tree walker does for its expression, with the same values
+//! and the same errors: the common forms (constants, locals, fluents, operators, `if`, calls
+//! of defined functions, connectives) are compiled; every other form keeps its IR and is
+//! handed to the tree walker.
+
+use crate::eval::{Ctx, E, R, as_truth, binary_in, compare_fast, int_fast};
+use crate::ir::*;
+use crate::value::Value;
+
+/// A compiled expression: its value in a context, with locals in the frame at `fr[base]`.
+pub(crate) type Code = Box<dyn Fn(&Ctx<'_>, &mut Vec<Value>, usize) -> R + Send + Sync>;
+/// A compiled condition.
+pub(crate) type Cond =
+    Box<dyn Fn(&Ctx<'_>, &mut Vec<Value>, usize) -> Result<bool, E> + Send + Sync>;
+
+/// Compiles an expression.
+pub(crate) fn code(e: &Ex) -> Code {
+    match e {
+        Ex::Const(v) => {
+            let v = v.clone();
+            Box::new(move |_, _, _| Ok(v.clone()))
+        }
+        Ex::Local(s) => {
+            let s = *s as usize;
+            Box::new(move |_, fr, base| Ok(fr.get(base + s).cloned().unwrap_or(Value::None)))
+        }
+        Ex::Fluent(f, args) if args.is_empty() => {
+            let f = *f;
+            Box::new(move |c, _, _| c.fluent_in(f, &[]))
+        }
+        Ex::Bin(op, a, b) => {
+            let (op, a, b) = (*op, code(a), code(b));
+            Box::new(move |c, fr, base| {
+                let x = a(c, fr, base)?;
+                let y = b(c, fr, base)?;
+                if let (Value::Int(p), Value::Int(q)) = (&x, &y) {
+                    if let Some(v) = int_fast(op, *p, *q) {
+                        return Ok(v);
+                    }
+                }
+                binary_in(op, &x, &y)
+            })
+        }
+        Ex::If(k, a, b) => {
+            let (k, a, b) = (cond(k), code(a), code(b));
+            Box::new(move |c, fr, base| {
+                if k(c, fr, base)? {
+                    a(c, fr, base)
+                } else {
+                    b(c, fr, base)
+                }
+            })
+        }
+        Ex::Fn(f, args) => call(*f, args),
+        Ex::Fluent(f, args) if args.len() <= 2 => fluent(*f, args),
+        Ex::Neg(x) => neg(x),
+        Ex::Not(_) | Ex::And(..) | Ex::Or(..) => {
+            let t = cond(e);
+            Box::new(move |c, fr, base| Ok(Value::Bool(t(c, fr, base)?)))
+        }
+        _ => {
+            let e = e.clone();
+            Box::new(move |c, fr, base| c.ev(&e, fr, base))
+        }
+    }
+}
+
+/// Compiles a condition.
+pub(crate) fn cond(e: &Ex) -> Cond {
+    match e {
+        Ex::Not(x) => {
+            let x = cond(x);
+            Box::new(move |c, fr, base| Ok(!x(c, fr, base)?))
+        }
+        Ex::And(a, b) => {
+            let (a, b) = (cond(a), cond(b));
+            Box::new(move |c, fr, base| Ok(a(c, fr, base)? && b(c, fr, base)?))
+        }
+        Ex::Or(a, b) => {
+            let (a, b) = (cond(a), cond(b));
+            Box::new(move |c, fr, base| Ok(a(c, fr, base)? || b(c, fr, base)?))
+        }
+        Ex::Bin(op, a, b) => {
+            let (op, a, b) = (*op, code(a), code(b));
+            Box::new(move |c, fr, base| {
+                let x = a(c, fr, base)?;
+                let y = b(c, fr, base)?;
+                if let Some(t) = compare_fast(op, &x, &y) {
+                    return Ok(t);
+                }
+                as_truth(binary_in(op, &x, &y)?)
+            })
+        }
+        e => {
+            let v = code(e);
+            Box::new(move |c, fr, base| as_truth(v(c, fr, base)?))
+        }
+    }
+}
+
+/// `-x`: a constant's negation is worked out here when it cannot fail.
+fn neg(x: &Ex) -> Code {
+    match x {
+        Ex::Const(Value::Int(i)) if i.checked_neg().is_some() => code(&Ex::Const(Value::Int(-i))),
+        Ex::Const(Value::Real(r)) => code(&Ex::Const(Value::Real(-r))),
+        x => {
+            let e = Ex::Neg(Box::new(x.clone()));
+            Box::new(move |c, fr, base| c.ev(&e, fr, base))
+        }
+    }
+}
+
+/// A fluent instance with one or two arguments, evaluated in order.
+fn fluent(f: FluentId, args: &[Ex]) -> Code {
+    let mut args: Vec<Code> = args.iter().map(code).collect();
+    let b = if args.len() == 2 { args.pop() } else { None };
+    let a = args.pop().expect("one or two arguments");
+    match b {
+        None => Box::new(move |c, fr, base| c.fluent_in(f, &[a(c, fr, base)?])),
+        Some(b) => Box::new(move |c, fr, base| {
+            let x = a(c, fr, base)?;
+            c.fluent_in(f, &[x, b(c, fr, base)?])
+        }),
+    }
+}
+
+/// A call of function `f`: the arguments in order, then the call (see [`Ctx::call_code`]).
+fn call(f: FnId, args: &[Ex]) -> Code {
+    let mut args: Vec<Code> = args.iter().map(code).collect();
+    match args.len() {
+        0 => Box::new(move |c, fr, _| c.call_code(f, &mut [], fr)),
+        1 => {
+            let a = args.pop().expect("one argument");
+            Box::new(move |c, fr, base| {
+                let mut buf = [a(c, fr, base)?];
+                c.call_code(f, &mut buf, fr)
+            })
+        }
+        2 => {
+            let b = args.pop().expect("two arguments");
+            let a = args.pop().expect("two arguments");
+            Box::new(move |c, fr, base| {
+                let x = a(c, fr, base)?;
+                let mut buf = [x, b(c, fr, base)?];
+                c.call_code(f, &mut buf, fr)
+            })
+        }
+        _ => Box::new(move |c, fr, base| {
+            let mut vals = Vec::with_capacity(args.len());
+            for a in &args {
+                vals.push(a(c, fr, base)?);
+            }
+            c.call_code(f, &mut vals, fr)
+        }),
+    }
+}
+
+/// A compiled effect.
+pub(crate) enum CEff {
+    /// `f(args) := value`
+    Assign(FluentId, Vec<Code>, Code),
+    /// `if c { } else { }`
+    If(Cond, Vec<CEff>, Vec<CEff>),
+    /// Any other effect, left to the effects interpreter.
+    Other(Eff),
+}
+
+/// Compiles effects.
+pub(crate) fn effects(effs: &[Eff]) -> Vec<CEff> {
+    effs.iter()
+        .map(|e| match e {
+            Eff::Assign(f, args, v) => CEff::Assign(*f, args.iter().map(code).collect(), code(v)),
+            Eff::If(c, t, o) => CEff::If(cond(c), effects(t), effects(o)),
+            e => CEff::Other(e.clone()),
+        })
+        .collect()
+}
+
+/// An action's compiled precondition, outcomes and effects.
+pub(crate) struct ActionCode {
+    /// `requires`.
+    pub requires: Option<Cond>,
+    /// Deterministic effects.
+    pub effects: Vec<CEff>,
+    /// Per outcome: probability, `requires`, effects.
+    pub outcomes: Vec<(Code, Option<Cond>, Vec<CEff>)>,
+}
+
+/// The compiled form of a program's hot expressions, built on first use (see
+/// [`Program::code`]).
+pub struct ProgramCode {
+    /// Function bodies (`None` for an extern function without one).
+    pub(crate) fns: Vec<Option<Code>>,
+    /// Actions.
+    pub(crate) actions: Vec<ActionCode>,
+    /// The condition of each statement that has one (`test`, `if`, `while`, `whenever`,
+    /// `with_ctrl`, `wait_for`).
+    pub(crate) conds: Vec<Option<Cond>>,
+}
+
+impl std::fmt::Debug for ProgramCode {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str("ProgramCode(..)")
+    }
+}
+
+impl ProgramCode {
+    /// Compiles `prog`'s function bodies, actions and statement conditions.
+    #[must_use]
+    pub fn of(prog: &Program) -> Self {
+        let fns = prog.fns.iter().map(|f| f.body.as_ref().map(code)).collect();
+        let actions = prog
+            .actions
+            .iter()
+            .map(|a| ActionCode {
+                requires: a.requires.as_ref().map(cond),
+                effects: effects(&a.effects),
+                outcomes: a
+                    .outcomes
+                    .iter()
+                    .map(|o| {
+                        (
+                            code(&o.prob),
+                            o.requires.as_ref().map(cond),
+                            effects(&o.effects),
+                        )
+                    })
+                    .collect(),
+            })
+            .collect();
+        let conds = prog
+            .stmts
+            .iter()
+            .map(|(s, _)| match s {
+                Stmt::Test(c)
+                | Stmt::If(c, ..)
+                | Stmt::While(c, _)
+                | Stmt::Whenever(c, _)
+                | Stmt::WithCtrl(c, _)
+                | Stmt::WaitFor(c) => Some(cond(c)),
+                _ => None,
+            })
+            .collect();
+        ProgramCode {
+            fns,
+            actions,
+            conds,
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::error::RunError;
+    use readylog_lang::check::{check, load};
+
+    fn program(text: &str) -> Program {
+        let (loaded, d) = load("t.rlg", text.to_string(), &mut |_| Err("none".into()));
+        assert!(d.is_empty(), "{d:?}");
+        let (env, d) = check(&loaded);
+        assert!(d.is_empty(), "{d:?}");
+        crate::compile(&loaded, &env)
+    }
+
+    /// The value (or error) of the tree walker and of the compiled closure, for `e` in `s`.
+    fn both(prog: &Program, e: &Ex, s: &crate::State) -> [Result<Value, RunError>; 2] {
+        let ctx = Ctx::new(prog, s);
+        let walked = ctx.eval(e, &mut vec![Value::None; 4]);
+        let compiled = ctx.run(&code(e), &mut vec![Value::None; 4]);
+        [walked, compiled]
+    }
+
+    #[test]
+    fn compiled_expressions_give_the_tree_walkers_values_and_errors() {
+        let prog = program(
+            "domain D = { a, b, c }
+             fluent n: int = 9223372036854775807
+             fluent d: D = b
+             fluent t(x: D): int = 3
+             fn sel(x: D): int = if x == a then 1 else if x == b then -1 else 0
+             fn two(x: int, y: int): bool = x < y and not (x == y)
+             fn many(p: int, q: int, r: int): int = p * q - r
+             action bump { effect { n := n - 1; } }
+             reward = sel(d) + t(d) + many(2, 3, 4) + (if two(1, 2) then 10 else 20)
+               + (if n + 1 > 0 then 1 else 0) + (sum y in D: t(y));",
+        );
+        let s0 = crate::act::initial_state(&prog).unwrap();
+        let (_, reward) = prog.reward.clone().unwrap();
+        // The reward overflows in `n + 1` in the initial state; one action later it does not.
+        let [w, c] = both(&prog, &reward, &s0);
+        assert!(w.is_err(), "{w:?}");
+        assert_eq!(w, c);
+        let s1 = crate::act::apply(&prog, &s0, 0, &[], None).unwrap();
+        let [w, c] = both(&prog, &reward, &s1);
+        assert!(w.is_ok(), "{w:?}");
+        assert_eq!(w, c);
+        // A condition that is not a bool is the same error both ways.
+        let not_bool = Ex::Not(Box::new(Ex::Const(Value::Int(1))));
+        let [w, c] = both(&prog, &not_bool, &s0);
+        assert!(w.is_err(), "{w:?}");
+        assert_eq!(w, c);
+    }
+}
