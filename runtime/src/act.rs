@@ -31,9 +31,49 @@ pub fn outcomes(
     a: ActionId,
     args: &[Value],
 ) -> Result<Vec<(usize, f64)>, RunError> {
+    let mut out = Vec::new();
+    each_outcome(prog, s, a, args, |i, p| out.push((i, p)))?;
+    Ok(out)
+}
+
+/// Whether some outcome of `a` is possible (as [`outcomes`] is not empty, with the same
+/// errors), without building the list.
+pub fn some_outcome(
+    prog: &Program,
+    s: &State,
+    a: ActionId,
+    args: &[Value],
+) -> Result<bool, RunError> {
+    let mut some = false;
+    each_outcome(prog, s, a, args, |_, _| some = true)?;
+    Ok(some)
+}
+
+/// Hands each possible outcome with its probability to `k`, after checking them all.
+fn each_outcome(
+    prog: &Program,
+    s: &State,
+    a: ActionId,
+    args: &[Value],
+    mut k: impl FnMut(usize, f64),
+) -> Result<(), RunError> {
     let act = &prog.actions[a as usize];
     let code = prog.code().actions.get(a as usize);
-    frame(act, args, |f| outcomes_in(prog, s, act, code, f))
+    let mut out = [(0usize, 0.0f64); 8];
+    let mut n = 0;
+    let mut more = Vec::new();
+    frame(act, args, |f| {
+        outcomes_in(prog, s, act, code, f, &mut |i, p| {
+            if n < out.len() {
+                out[n] = (i, p);
+                n += 1;
+            } else {
+                more.push((i, p));
+            }
+        })
+    })?;
+    out[..n].iter().chain(&more).for_each(|(i, p)| k(*i, *p));
+    Ok(())
 }
 
 fn outcomes_in(
@@ -42,9 +82,9 @@ fn outcomes_in(
     act: &Action,
     code: Option<&ActionCode>,
     f: &mut Vec<Value>,
-) -> Result<Vec<(usize, f64)>, RunError> {
+    out: &mut dyn FnMut(usize, f64),
+) -> Result<(), RunError> {
     let ctx = Ctx::new(prog, s);
-    let mut out = Vec::new();
     let mut total = 0.0;
     for (i, o) in act.outcomes.iter().enumerate() {
         let oc = code.and_then(|c| c.outcomes.get(i));
@@ -66,7 +106,7 @@ fn outcomes_in(
             (None, _) => true,
         };
         if ok && p > 0.0 {
-            out.push((i, p));
+            out(i, p);
         }
     }
     if !act.outcomes.is_empty() && (total - 1.0).abs() > 1e-9 {
@@ -75,7 +115,7 @@ fn outcomes_in(
             act.name
         )));
     }
-    Ok(out)
+    Ok(())
 }
 
 /// The state after doing `a` with `outcome` (an index into its outcomes) in `s`.
@@ -108,19 +148,31 @@ fn apply_in(
         Some(i) => c.outcomes.get(i).map(|o| &o.2),
         None => Some(&c.effects),
     });
-    let mut writes = Vec::new();
-    match compiled {
-        Some(ces) => collect_code(&ctx, ces, f, &mut writes)?,
-        None => collect(&ctx, effs, f, &mut writes)?,
-    }
     let mut next = s.clone();
-    for (fl, fargs, v) in writes {
-        if !next.set(prog, fl, &fargs, v) {
-            return Err(RunError::new(format!(
-                "`{}` assigns `{}` for arguments outside its domains",
-                act.name, prog.fluents[fl as usize].name
-            )));
+    // Effects are simultaneous: every value is computed in `s`, so each write can go into
+    // `next` at once; the first write outside its fluent's domains is reported, after any
+    // error computing the writes, as when the writes were collected first.
+    let mut outside = None;
+    let mut write = |fl: FluentId, fargs: &[Value], v: Value| {
+        if !next.set(prog, fl, fargs, v) && outside.is_none() {
+            outside = Some(fl);
         }
+    };
+    match compiled {
+        Some(ces) => collect_code(&ctx, ces, f, &mut write)?,
+        None => {
+            let mut writes = Vec::new();
+            collect(&ctx, effs, f, &mut writes)?;
+            for (fl, fargs, v) in writes {
+                write(fl, &fargs, v);
+            }
+        }
+    }
+    if let Some(fl) = outside {
+        return Err(RunError::new(format!(
+            "`{}` assigns `{}` for arguments outside its domains",
+            act.name, prog.fluents[fl as usize].name
+        )));
     }
     if let Some(d) = &act.duration {
         let secs = ctx.eval(d, f)?.as_f64().unwrap_or(0.0);
@@ -148,28 +200,38 @@ pub fn duration(prog: &Program, s: &State, a: ActionId, args: &[Value]) -> Resul
 
 type Write = (FluentId, Vec<Value>, Value);
 
-/// [`collect`] for compiled effects.
+/// [`collect`] for compiled effects, handing each write to `out`.
 fn collect_code(
     ctx: &Ctx<'_>,
     effs: &[CEff],
     f: &mut Vec<Value>,
-    out: &mut Vec<Write>,
+    out: &mut dyn FnMut(FluentId, &[Value], Value),
 ) -> Result<(), RunError> {
     for e in effs {
         match e {
+            CEff::Assign(fl, args, v) if args.is_empty() => {
+                let v = ctx.run(v, f)?;
+                out(*fl, &[], v);
+            }
             CEff::Assign(fl, args, v) => {
                 let args = args
                     .iter()
                     .map(|a| ctx.run(a, f))
                     .collect::<Result<Vec<_>, _>>()?;
                 let v = ctx.run(v, f)?;
-                out.push((*fl, args, v));
+                out(*fl, &args, v);
             }
             CEff::If(c, t, o) => {
                 let branch = if ctx.run_cond(c, f)? { t } else { o };
                 collect_code(ctx, branch, f, out)?;
             }
-            CEff::Other(e) => collect(ctx, std::slice::from_ref(e), f, out)?,
+            CEff::Other(e) => {
+                let mut writes = Vec::new();
+                collect(ctx, std::slice::from_ref(e), f, &mut writes)?;
+                for (fl, fargs, v) in writes {
+                    out(fl, &fargs, v);
+                }
+            }
         }
     }
     Ok(())

@@ -30,7 +30,7 @@ pub(crate) fn code(e: &Ex) -> Code {
         }
         Ex::Fluent(f, args) if args.is_empty() => {
             let f = *f;
-            Box::new(move |c, _, _| c.fluent_in(f, &[]))
+            Box::new(move |c, _, _| c.fluent0(f))
         }
         Ex::Bin(op, a, b) => {
             let (op, a, b) = (*op, code(a), code(b));

@@ -224,6 +224,33 @@ impl<'a> Ctx<'a> {
             .collect()
     }
 
+    /// [`Ctx::fluent_in`] for a fluent without parameters.
+    #[inline]
+    pub(crate) fn fluent0(&self, f: FluentId) -> R {
+        let fl = &self.prog.fluents[f as usize];
+        if fl.dense.is_some() {
+            return Ok(match self.state.dense_slot(fl.base) {
+                Value::Traj(t) => Value::Real(t.at(self.state.time)),
+                v => v.clone(),
+            });
+        }
+        self.fluent_in(f, &[])
+    }
+
+    /// [`Ctx::args`] appending the values to `out`.
+    pub(crate) fn args_into(
+        &self,
+        args: &[Ex],
+        frame: &mut Vec<Value>,
+        out: &mut Vec<Value>,
+    ) -> Result<(), RunError> {
+        room(frame);
+        for a in args {
+            out.push(self.ev(a, frame, 0).map_err(|e| *e)?);
+        }
+        Ok(())
+    }
+
     /// The value of a fluent instance now (continuous fluents at the current time).
     pub fn fluent(&self, f: FluentId, args: &[Value]) -> Result<Value, RunError> {
         self.fluent_in(f, args).map_err(|e| *e)

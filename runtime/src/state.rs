@@ -64,6 +64,12 @@ impl State {
         Some(fl.base + idx)
     }
 
+    /// The value in dense slot `i`.
+    #[inline]
+    pub(crate) fn dense_slot(&self, i: usize) -> &Value {
+        &self.dense[i]
+    }
+
     /// The stored value of a fluent instance, if one was stored (`None` means: use the
     /// fluent's default).
     #[must_use]

@@ -105,6 +105,10 @@ pub struct Semantics<'p> {
     /// an executing policy's expectations).
     pub exog_seen: bool,
     depth: u32,
+    /// A buffer for the arguments of actions.
+    args: Vec<Value>,
+    /// The arguments of actions without any, shared.
+    no_args: Arc<[Value]>,
 }
 
 const MAX_DEPTH: u32 = 2_000;
@@ -126,6 +130,8 @@ impl<'p> Semantics<'p> {
             last_outcome: None,
             exog_seen: false,
             depth: 0,
+            args: Vec::new(),
+            no_args: Arc::from(Vec::new()),
         }
     }
 
@@ -311,16 +317,26 @@ impl<'p> Semantics<'p> {
         let at = |e: RunError| e.at(*loc);
         match stmt {
             Stmt::Action(a, args) => {
-                let args = self
-                    .with_env(env, |f| Ctx::new(prog, s).args(args, f))
-                    .map_err(at)?;
-                if self.possible(*a, &args, s).map_err(at)? {
+                let mut vals = std::mem::take(&mut self.args);
+                vals.clear();
+                let r = self
+                    .with_env(env, |f| Ctx::new(prog, s).args_into(args, f, &mut vals))
+                    .and_then(|()| self.possible(*a, &vals, s))
+                    .map_err(at);
+                if let Ok(true) = r {
+                    let args = if vals.is_empty() {
+                        self.no_args.clone()
+                    } else {
+                        Arc::from(&vals[..])
+                    };
                     out.push(Tr {
-                        step: Step::Action(*a, Arc::from(args)),
+                        step: Step::Action(*a, args),
                         next: 0,
                     });
                 }
-                Ok(())
+                vals.clear();
+                self.args = vals;
+                r.map(|_| ())
             }
             Stmt::Call(p, args) => {
                 let args = self
@@ -467,7 +483,7 @@ impl<'p> Semantics<'p> {
         if self.prog.actions[a as usize].outcomes.is_empty() {
             return Ok(true);
         }
-        Ok(!crate::act::outcomes(self.prog, s, a, args)?.is_empty())
+        crate::act::some_outcome(self.prog, s, a, args)
     }
 
     /// The body once more, then the statement again (`while`, `loop`, `star`, `whenever`).
