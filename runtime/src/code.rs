@@ -10,6 +10,7 @@
 use crate::eval::{Ctx, E, R, as_truth, binary_in, compare_fast, int_fast};
 use crate::ir::*;
 use crate::value::Value;
+use readylog_lang::ast::BinOp;
 
 /// A compiled expression: its value in a context, with locals in the frame at `fr[base]`.
 pub(crate) type Code = Box<dyn Fn(&Ctx<'_>, &mut Vec<Value>, usize) -> R + Send + Sync>;
@@ -31,6 +32,20 @@ pub(crate) fn code(e: &Ex) -> Code {
         Ex::Fluent(f, args) if args.is_empty() => {
             let f = *f;
             Box::new(move |c, _, _| c.fluent0(f))
+        }
+        Ex::Bin(op, a, b) if matches!(**b, Ex::Const(_)) => {
+            // A constant right operand is used in place, not cloned.
+            let Ex::Const(k) = &**b else { unreachable!() };
+            let (op, a, k) = (*op, code(a), k.clone());
+            Box::new(move |c, fr, base| {
+                let x = a(c, fr, base)?;
+                if let (Value::Int(p), Value::Int(q)) = (&x, &k) {
+                    if let Some(v) = int_fast(op, *p, *q) {
+                        return Ok(v);
+                    }
+                }
+                binary_in(op, &x, &k)
+            })
         }
         Ex::Bin(op, a, b) => {
             let (op, a, b) = (*op, code(a), code(b));
@@ -84,8 +99,40 @@ pub(crate) fn cond(e: &Ex) -> Cond {
             let (a, b) = (cond(a), cond(b));
             Box::new(move |c, fr, base| Ok(a(c, fr, base)? || b(c, fr, base)?))
         }
-        Ex::Bin(op, a, b) => {
-            let (op, a, b) = (*op, code(a), code(b));
+        Ex::Bin(op, x, y) => compare(*op, x, y),
+        e => {
+            let v = code(e);
+            Box::new(move |c, fr, base| as_truth(v(c, fr, base)?))
+        }
+    }
+}
+
+/// A comparison (or any binary operator) as a condition; a local compared with a constant
+/// is read in place.
+fn compare(op: BinOp, x: &Ex, y: &Ex) -> Cond {
+    match (x, y) {
+        (Ex::Local(i), Ex::Const(k)) => {
+            let (i, k) = (*i as usize, k.clone());
+            Box::new(move |_, fr, base| {
+                if let Some(t) = fr.get(base + i).and_then(|x| compare_fast(op, x, &k)) {
+                    return Ok(t);
+                }
+                let x = fr.get(base + i).cloned().unwrap_or(Value::None);
+                as_truth(binary_in(op, &x, &k)?)
+            })
+        }
+        (a, Ex::Const(k)) => {
+            let (a, k) = (code(a), k.clone());
+            Box::new(move |c, fr, base| {
+                let x = a(c, fr, base)?;
+                if let Some(t) = compare_fast(op, &x, &k) {
+                    return Ok(t);
+                }
+                as_truth(binary_in(op, &x, &k)?)
+            })
+        }
+        (a, b) => {
+            let (a, b) = (code(a), code(b));
             Box::new(move |c, fr, base| {
                 let x = a(c, fr, base)?;
                 let y = b(c, fr, base)?;
@@ -94,10 +141,6 @@ pub(crate) fn cond(e: &Ex) -> Cond {
                 }
                 as_truth(binary_in(op, &x, &y)?)
             })
-        }
-        e => {
-            let v = code(e);
-            Box::new(move |c, fr, base| as_truth(v(c, fr, base)?))
         }
     }
 }
@@ -299,6 +342,18 @@ mod tests {
         let [w, c] = both(&prog, &reward, &s1);
         assert!(w.is_ok(), "{w:?}");
         assert_eq!(w, c);
+        // A local compared with a constant it cannot be compared with (`none < 1`), as a
+        // condition and as a value.
+        let lt = Ex::Bin(
+            BinOp::Lt,
+            Box::new(Ex::Local(3)),
+            Box::new(Ex::Const(Value::Int(1))),
+        );
+        for e in [Ex::Not(Box::new(lt.clone())), lt] {
+            let [w, c] = both(&prog, &e, &s0);
+            assert!(w.is_err(), "{w:?}");
+            assert_eq!(w, c);
+        }
         // A condition that is not a bool is the same error both ways.
         let not_bool = Ex::Not(Box::new(Ex::Const(Value::Int(1))));
         let [w, c] = both(&prog, &not_bool, &s0);
