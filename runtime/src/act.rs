@@ -1,24 +1,25 @@
 //! Doing an action in a model: preconditions, outcomes and simultaneous effects.
 
+use crate::code::{ActionCode, CEff};
 use crate::error::RunError;
 use crate::eval::Ctx;
 use crate::ir::*;
 use crate::state::State;
 use crate::value::Value;
 
-/// The frame of an action's body with its arguments bound.
-fn frame(a: &Action, args: &[Value]) -> Vec<Value> {
-    let mut f = args.to_vec();
-    f.resize(a.locals.max(a.arity as u16) as usize, Value::None);
-    f
+/// Runs `k` on the frame of an action's body with its arguments bound.
+fn frame<T>(a: &Action, args: &[Value], k: impl FnOnce(&mut Vec<Value>) -> T) -> T {
+    crate::eval::with_frame(args, a.locals.max(a.arity as u16) as usize, k)
 }
 
 /// Whether `requires` holds.
 pub fn possible(prog: &Program, s: &State, a: ActionId, args: &[Value]) -> Result<bool, RunError> {
     let act = &prog.actions[a as usize];
-    match &act.requires {
-        Some(c) => Ctx::new(prog, s).truth(c, &mut frame(act, args)),
-        None => Ok(true),
+    let code = prog.code().actions.get(a as usize);
+    match (&act.requires, code.and_then(|c| c.requires.as_ref())) {
+        (Some(_), Some(c)) => frame(act, args, |f| Ctx::new(prog, s).run_cond(c, f)),
+        (Some(c), None) => frame(act, args, |f| Ctx::new(prog, s).truth(c, f)),
+        (None, _) => Ok(true),
     }
 }
 
@@ -30,13 +31,68 @@ pub fn outcomes(
     a: ActionId,
     args: &[Value],
 ) -> Result<Vec<(usize, f64)>, RunError> {
-    let act = &prog.actions[a as usize];
-    let ctx = Ctx::new(prog, s);
-    let mut f = frame(act, args);
     let mut out = Vec::new();
+    each_outcome(prog, s, a, args, |i, p| out.push((i, p)))?;
+    Ok(out)
+}
+
+/// Whether some outcome of `a` is possible (as [`outcomes`] is not empty, with the same
+/// errors), without building the list.
+pub fn some_outcome(
+    prog: &Program,
+    s: &State,
+    a: ActionId,
+    args: &[Value],
+) -> Result<bool, RunError> {
+    let mut some = false;
+    each_outcome(prog, s, a, args, |_, _| some = true)?;
+    Ok(some)
+}
+
+/// Hands each possible outcome with its probability to `k`, after checking them all.
+fn each_outcome(
+    prog: &Program,
+    s: &State,
+    a: ActionId,
+    args: &[Value],
+    mut k: impl FnMut(usize, f64),
+) -> Result<(), RunError> {
+    let act = &prog.actions[a as usize];
+    let code = prog.code().actions.get(a as usize);
+    let mut out = [(0usize, 0.0f64); 8];
+    let mut n = 0;
+    let mut more = Vec::new();
+    frame(act, args, |f| {
+        outcomes_in(prog, s, act, code, f, &mut |i, p| {
+            if n < out.len() {
+                out[n] = (i, p);
+                n += 1;
+            } else {
+                more.push((i, p));
+            }
+        })
+    })?;
+    out[..n].iter().chain(&more).for_each(|(i, p)| k(*i, *p));
+    Ok(())
+}
+
+fn outcomes_in(
+    prog: &Program,
+    s: &State,
+    act: &Action,
+    code: Option<&ActionCode>,
+    f: &mut Vec<Value>,
+    out: &mut dyn FnMut(usize, f64),
+) -> Result<(), RunError> {
+    let ctx = Ctx::new(prog, s);
     let mut total = 0.0;
     for (i, o) in act.outcomes.iter().enumerate() {
-        let p = ctx.eval(&o.prob, &mut f)?.as_f64().unwrap_or(f64::NAN);
+        let oc = code.and_then(|c| c.outcomes.get(i));
+        let p = match oc {
+            Some((p, _, _)) => ctx.run(p, f)?,
+            None => ctx.eval(&o.prob, f)?,
+        };
+        let p = p.as_f64().unwrap_or(f64::NAN);
         if !(0.0..=1.0).contains(&p) {
             return Err(RunError::new(format!(
                 "the probability of outcome `{}` of `{}` is {p}, outside [0, 1] in this state",
@@ -44,12 +100,13 @@ pub fn outcomes(
             )));
         }
         total += p;
-        let ok = match &o.requires {
-            Some(r) => ctx.truth(r, &mut f)?,
-            None => true,
+        let ok = match (&o.requires, oc.and_then(|c| c.1.as_ref())) {
+            (Some(_), Some(r)) => ctx.run_cond(r, f)?,
+            (Some(r), None) => ctx.truth(r, f)?,
+            (None, _) => true,
         };
         if ok && p > 0.0 {
-            out.push((i, p));
+            out(i, p);
         }
     }
     if !act.outcomes.is_empty() && (total - 1.0).abs() > 1e-9 {
@@ -58,7 +115,7 @@ pub fn outcomes(
             act.name
         )));
     }
-    Ok(out)
+    Ok(())
 }
 
 /// The state after doing `a` with `outcome` (an index into its outcomes) in `s`.
@@ -70,25 +127,55 @@ pub fn apply(
     outcome: Option<usize>,
 ) -> Result<State, RunError> {
     let act = &prog.actions[a as usize];
+    let code = prog.code().actions.get(a as usize);
+    frame(act, args, |f| apply_in(prog, s, act, code, outcome, f))
+}
+
+fn apply_in(
+    prog: &Program,
+    s: &State,
+    act: &Action,
+    code: Option<&ActionCode>,
+    outcome: Option<usize>,
+    f: &mut Vec<Value>,
+) -> Result<State, RunError> {
     let ctx = Ctx::new(prog, s);
-    let mut f = frame(act, args);
     let effs = match outcome {
         Some(i) => &act.outcomes[i].effects,
         None => &act.effects,
     };
-    let mut writes = Vec::new();
-    collect(&ctx, effs, &mut f, &mut writes)?;
+    let compiled = code.and_then(|c| match outcome {
+        Some(i) => c.outcomes.get(i).map(|o| &o.2),
+        None => Some(&c.effects),
+    });
     let mut next = s.clone();
-    for (fl, fargs, v) in writes {
-        if !next.set(prog, fl, &fargs, v) {
-            return Err(RunError::new(format!(
-                "`{}` assigns `{}` for arguments outside its domains",
-                act.name, prog.fluents[fl as usize].name
-            )));
+    // Effects are simultaneous: every value is computed in `s`, so each write can go into
+    // `next` at once; the first write outside its fluent's domains is reported, after any
+    // error computing the writes, as when the writes were collected first.
+    let mut outside = None;
+    let mut write = |fl: FluentId, fargs: &[Value], v: Value| {
+        if !next.set(prog, fl, fargs, v) && outside.is_none() {
+            outside = Some(fl);
+        }
+    };
+    match compiled {
+        Some(ces) => collect_code(&ctx, ces, f, &mut write)?,
+        None => {
+            let mut writes = Vec::new();
+            collect(&ctx, effs, f, &mut writes)?;
+            for (fl, fargs, v) in writes {
+                write(fl, &fargs, v);
+            }
         }
     }
+    if let Some(fl) = outside {
+        return Err(RunError::new(format!(
+            "`{}` assigns `{}` for arguments outside its domains",
+            act.name, prog.fluents[fl as usize].name
+        )));
+    }
     if let Some(d) = &act.duration {
-        let secs = ctx.eval(d, &mut f)?.as_f64().unwrap_or(0.0);
+        let secs = ctx.eval(d, f)?.as_f64().unwrap_or(0.0);
         if secs < 0.0 {
             return Err(RunError::new(format!(
                 "`{}` has a negative duration ({secs})",
@@ -104,8 +191,7 @@ pub fn apply(
 pub fn duration(prog: &Program, s: &State, a: ActionId, args: &[Value]) -> Result<f64, RunError> {
     let act = &prog.actions[a as usize];
     match &act.duration {
-        Some(d) => Ok(Ctx::new(prog, s)
-            .eval(d, &mut frame(act, args))?
+        Some(d) => Ok(frame(act, args, |f| Ctx::new(prog, s).eval(d, f))?
             .as_f64()
             .unwrap_or(0.0)),
         None => Ok(0.0),
@@ -113,6 +199,43 @@ pub fn duration(prog: &Program, s: &State, a: ActionId, args: &[Value]) -> Resul
 }
 
 type Write = (FluentId, Vec<Value>, Value);
+
+/// [`collect`] for compiled effects, handing each write to `out`.
+fn collect_code(
+    ctx: &Ctx<'_>,
+    effs: &[CEff],
+    f: &mut Vec<Value>,
+    out: &mut dyn FnMut(FluentId, &[Value], Value),
+) -> Result<(), RunError> {
+    for e in effs {
+        match e {
+            CEff::Assign(fl, args, v) if args.is_empty() => {
+                let v = ctx.run(v, f)?;
+                out(*fl, &[], v);
+            }
+            CEff::Assign(fl, args, v) => {
+                let args = args
+                    .iter()
+                    .map(|a| ctx.run(a, f))
+                    .collect::<Result<Vec<_>, _>>()?;
+                let v = ctx.run(v, f)?;
+                out(*fl, &args, v);
+            }
+            CEff::If(c, t, o) => {
+                let branch = if ctx.run_cond(c, f)? { t } else { o };
+                collect_code(ctx, branch, f, out)?;
+            }
+            CEff::Other(e) => {
+                let mut writes = Vec::new();
+                collect(ctx, std::slice::from_ref(e), f, &mut writes)?;
+                for (fl, fargs, v) in writes {
+                    out(fl, &fargs, v);
+                }
+            }
+        }
+    }
+    Ok(())
+}
 
 fn collect(
     ctx: &Ctx<'_>,

@@ -89,12 +89,33 @@ pub struct Branch {
 pub struct Policies {
     /// The nodes.
     pub nodes: Vec<PolicyNode>,
+    /// Beside each node: for a marker, the remainder it was planned at and the remainder
+    /// after its silent step, so that executing it can check that the step is still legal.
+    marks: Vec<Option<(NodeId, NodeId)>>,
 }
 
 impl Policies {
     fn add(&mut self, p: PolicyNode) -> PolicyId {
+        self.add_marked(p, None)
+    }
+
+    fn add_marked(&mut self, p: PolicyNode, mark: Option<(NodeId, NodeId)>) -> PolicyId {
         self.nodes.push(p);
+        self.marks.resize(self.nodes.len() - 1, None);
+        self.marks.push(mark);
         (self.nodes.len() - 1) as PolicyId
+    }
+
+    fn truncate(&mut self, len: usize) {
+        self.nodes.truncate(len);
+        self.marks.truncate(len);
+    }
+
+    /// For a marker: the remainder it was planned at and the remainder its silent step
+    /// (a `test`, a `wait_for` that held, a `report`) leads to.
+    #[must_use]
+    pub fn mark(&self, p: PolicyId) -> Option<(NodeId, NodeId)> {
+        self.marks.get(p as usize).copied().flatten()
     }
 }
 
@@ -174,6 +195,12 @@ pub struct Solver<'a, 'p> {
     depth: u32,
     stop: PolicyId,
     fail: PolicyId,
+    /// The frame the reward is evaluated in, kept to save an allocation per state.
+    frame: Vec<Value>,
+    /// A buffer for a configuration's transitions.
+    trs: Vec<crate::trans::Tr>,
+    /// The reward, compiled.
+    reward: Option<crate::code::Code>,
 }
 
 const MAX_DEPTH: u32 = 20_000;
@@ -193,6 +220,7 @@ impl<'a, 'p> Solver<'a, 'p> {
         let fail = policies.add(PolicyNode::Fail);
         Solver {
             sem,
+            reward: cfg.reward.as_ref().map(crate::code::code),
             cfg,
             policies,
             memo: HashMap::default(),
@@ -204,6 +232,8 @@ impl<'a, 'p> Solver<'a, 'p> {
             depth: 0,
             stop,
             fail,
+            frame: Vec::new(),
+            trs: Vec::new(),
         }
     }
 
@@ -234,7 +264,7 @@ impl<'a, 'p> Solver<'a, 'p> {
 
     /// R(s).
     fn reward(&mut self, s: &State) -> Result<f64, RunError> {
-        let Some(r) = &self.cfg.reward else {
+        let Some(r) = &self.reward else {
             return Ok(0.0);
         };
         if self.cfg.memo {
@@ -243,8 +273,9 @@ impl<'a, 'p> Solver<'a, 'p> {
             }
         }
         self.stats.rewards += 1;
+        self.frame.clear();
         let v = Ctx::new(self.sem.prog, s)
-            .eval(r, &mut Vec::new())?
+            .run(r, &mut self.frame)?
             .as_f64()
             .ok_or_else(|| RunError::new("the reward is not a number"))?;
         if self.cfg.memo {
@@ -283,13 +314,13 @@ impl<'a, 'p> Solver<'a, 'p> {
     /// The expansion of `(n, s)`, from the table when memoising.
     fn expansion(&mut self, n: NodeId, s: &State) -> Result<Rc<Expansion>, RunError> {
         if !self.cfg.memo {
-            return Ok(Rc::new(expansion::expand(self.sem, n, s)?));
+            return Ok(Rc::new(expansion::expand(self.sem, n, s, &mut self.trs)?));
         }
         let key = (n, s.clone());
         if let Some(e) = self.expansions.get(&key) {
             return Ok(e.clone());
         }
-        let e = Rc::new(expansion::expand(self.sem, n, s)?);
+        let e = Rc::new(expansion::expand(self.sem, n, s, &mut self.trs)?);
         self.expansions.insert(key, e.clone());
         Ok(e)
     }
@@ -318,7 +349,7 @@ impl<'a, 'p> Solver<'a, 'p> {
             ));
         };
         let opened = ex.alts.iter().any(Alt::is_silent) && self.open.insert(key.clone());
-        let r = self.best(&ex, &key.1, h);
+        let r = self.best(n, &ex, &key.1, h);
         if opened {
             self.open.remove(&key);
         }
@@ -345,7 +376,13 @@ impl<'a, 'p> Solver<'a, 'p> {
 
     /// The best alternative of an expansion, with its policy node; `None` when there is no
     /// alternative.
-    fn best(&mut self, ex: &Expansion, s: &State, h: u32) -> Result<Option<Res>, RunError> {
+    fn best(
+        &mut self,
+        n: NodeId,
+        ex: &Expansion,
+        s: &State,
+        h: u32,
+    ) -> Result<Option<Res>, RunError> {
         let kids0 = self.kids.len();
         let mut best: Option<Best> = None;
         for (i, alt) in ex.alts.iter().enumerate() {
@@ -363,7 +400,7 @@ impl<'a, 'p> Solver<'a, 'p> {
                     // A loser: its children's policies go (nothing shares them without memo).
                     self.kids.truncate(kids);
                     if !self.cfg.memo {
-                        self.policies.nodes.truncate(pol);
+                        self.policies.truncate(pol);
                     }
                 }
                 _ => {
@@ -388,7 +425,7 @@ impl<'a, 'p> Solver<'a, 'p> {
         let Some(b) = best else {
             return Ok(None);
         };
-        let policy = self.policy_node(&ex.alts[b.alt], kids0);
+        let policy = self.policy_node(n, &ex.alts[b.alt], kids0);
         self.kids.truncate(kids0);
         Ok(Some(Res { policy, ..b.res }))
     }
@@ -406,6 +443,11 @@ impl<'a, 'p> Solver<'a, 'p> {
             }
         };
         self.policies.nodes.drain(to..from);
+        if self.policies.marks.len() > to {
+            self.policies
+                .marks
+                .drain(to..from.min(self.policies.marks.len()));
+        }
         for p in &mut self.policies.nodes[to..] {
             match p {
                 PolicyNode::Act { branches, .. } => {
@@ -461,9 +503,9 @@ impl<'a, 'p> Solver<'a, 'p> {
         }
     }
 
-    /// The policy node of the winning alternative, whose children's policies are on `kids`
-    /// from `k`.
-    fn policy_node(&mut self, alt: &Alt, k: usize) -> PolicyId {
+    /// The policy node of the winning alternative of `(n, _)`, whose children's policies
+    /// are on `kids` from `k`.
+    fn policy_node(&mut self, n: NodeId, alt: &Alt, k: usize) -> PolicyId {
         let kids = &self.kids[k..];
         let node = match alt {
             Alt::Act {
@@ -499,7 +541,11 @@ impl<'a, 'p> Solver<'a, 'p> {
                 tails: kids[1],
             },
         };
-        self.policies.add(node)
+        let mark = match alt {
+            Alt::Silent(next) => Some((n, *next)),
+            _ => None,
+        };
+        self.policies.add_marked(node, mark)
     }
 }
 

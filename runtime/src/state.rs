@@ -15,7 +15,7 @@ type SparseEntry = (FluentId, Arc<[Value]>, Value);
 /// copied only when an action writes them.
 #[derive(Clone, Debug)]
 pub struct State {
-    dense: Arc<Vec<Value>>,
+    dense: Arc<[Value]>,
     sparse: Arc<Vec<SparseEntry>>,
     /// The simulated time in seconds.
     pub time: f64,
@@ -44,7 +44,7 @@ impl State {
     #[must_use]
     pub fn empty(prog: &Program) -> Self {
         State {
-            dense: Arc::new(vec![Value::None; prog.slots]),
+            dense: Arc::from(vec![Value::None; prog.slots]),
             sparse: Arc::new(Vec::new()),
             time: 0.0,
         }
@@ -62,6 +62,12 @@ impl State {
             idx = idx * dom.members.len() + dom.position(a)?;
         }
         Some(fl.base + idx)
+    }
+
+    /// The value in dense slot `i`.
+    #[inline]
+    pub(crate) fn dense_slot(&self, i: usize) -> &Value {
+        &self.dense[i]
     }
 
     /// The stored value of a fluent instance, if one was stored (`None` means: use the

@@ -105,6 +105,10 @@ pub struct Semantics<'p> {
     /// an executing policy's expectations).
     pub exog_seen: bool,
     depth: u32,
+    /// A buffer for the arguments of actions.
+    args: Vec<Value>,
+    /// The arguments of actions without any, shared.
+    no_args: Arc<[Value]>,
 }
 
 const MAX_DEPTH: u32 = 2_000;
@@ -126,6 +130,8 @@ impl<'p> Semantics<'p> {
             last_outcome: None,
             exog_seen: false,
             depth: 0,
+            args: Vec::new(),
+            no_args: Arc::from(Vec::new()),
         }
     }
 
@@ -147,11 +153,28 @@ impl<'p> Semantics<'p> {
     }
 
     pub(crate) fn frame(&self, env: EnvId) -> Vec<Value> {
-        self.nodes.env_values(env).to_vec()
+        crate::eval::frame_of(self.nodes.env_values(env))
     }
 
-    pub(crate) fn cond(&self, e: &Ex, env: EnvId, s: &State) -> Result<bool, RunError> {
-        Ctx::new(self.prog, s).truth(e, &mut self.frame(env))
+    /// Runs `k` on a frame holding the values of `env` (from the pool of frames).
+    pub(crate) fn with_env<T>(&self, env: EnvId, k: impl FnOnce(&mut Vec<Value>) -> T) -> T {
+        crate::eval::with_frame(self.nodes.env_values(env), 0, k)
+    }
+
+    /// The condition `e` of statement `sid` in frame `env` and state `s` (by its compiled
+    /// form when the statement has one).
+    pub(crate) fn cond(
+        &self,
+        sid: StmtId,
+        e: &Ex,
+        env: EnvId,
+        s: &State,
+    ) -> Result<bool, RunError> {
+        let ctx = Ctx::new(self.prog, s);
+        match self.prog.code().conds.get(sid as usize) {
+            Some(Some(c)) => self.with_env(env, |f| ctx.run_cond(c, f)),
+            _ => self.with_env(env, |f| ctx.truth(e, f)),
+        }
     }
 
     fn loc(&self, stmt: StmtId) -> Loc {
@@ -218,7 +241,10 @@ impl<'p> Semantics<'p> {
                 let Stmt::WithCtrl(c, _) = &self.prog.stmts[stmt as usize].0 else {
                     return Ok(());
                 };
-                if self.cond(c, env, s).map_err(|e| e.at(self.loc(stmt)))? {
+                if self
+                    .cond(stmt, c, env, s)
+                    .map_err(|e| e.at(self.loc(stmt)))?
+                {
                     let start = out.len();
                     self.trans(body, s, out)?;
                     self.wrap(&mut out[start..], |ns, x| {
@@ -291,26 +317,36 @@ impl<'p> Semantics<'p> {
         let at = |e: RunError| e.at(*loc);
         match stmt {
             Stmt::Action(a, args) => {
-                let args = Ctx::new(prog, s)
-                    .args(args, &mut self.frame(env))
-                    .map_err(at)?;
-                if self.possible(*a, &args, s).map_err(at)? {
+                let mut vals = std::mem::take(&mut self.args);
+                vals.clear();
+                let r = self
+                    .with_env(env, |f| Ctx::new(prog, s).args_into(args, f, &mut vals))
+                    .and_then(|()| self.possible(*a, &vals, s))
+                    .map_err(at);
+                if let Ok(true) = r {
+                    let args = if vals.is_empty() {
+                        self.no_args.clone()
+                    } else {
+                        Arc::from(&vals[..])
+                    };
                     out.push(Tr {
-                        step: Step::Action(*a, Arc::from(args)),
+                        step: Step::Action(*a, args),
                         next: 0,
                     });
                 }
-                Ok(())
+                vals.clear();
+                self.args = vals;
+                r.map(|_| ())
             }
             Stmt::Call(p, args) => {
-                let args = Ctx::new(prog, s)
-                    .args(args, &mut self.frame(env))
+                let args = self
+                    .with_env(env, |f| Ctx::new(prog, s).args(args, f))
                     .map_err(at)?;
                 let body = self.call_node(*p, args);
                 self.trans(body, s, out).map_err(|e| backtrace(e, prog, *p))
             }
             Stmt::Test(c) => {
-                if self.cond(c, env, s).map_err(at)? {
+                if self.cond(sid, c, env, s).map_err(at)? {
                     out.push(Tr {
                         step: Step::Tau,
                         next: 0,
@@ -319,7 +355,7 @@ impl<'p> Semantics<'p> {
                 Ok(())
             }
             Stmt::If(c, t, e) => {
-                let branch = if self.cond(c, env, s).map_err(at)? {
+                let branch = if self.cond(sid, c, env, s).map_err(at)? {
                     Some(*t)
                 } else {
                     *e
@@ -333,14 +369,14 @@ impl<'p> Semantics<'p> {
                 }
             }
             Stmt::While(c, body) => {
-                if self.cond(c, env, s).map_err(at)? {
+                if self.cond(sid, c, env, s).map_err(at)? {
                     self.repeat(sid, *body, env, s, out)?;
                 }
                 Ok(())
             }
             Stmt::Loop(body) | Stmt::Star(body) => self.repeat(sid, *body, env, s, out),
             Stmt::Whenever(c, body) => {
-                if self.cond(c, env, s).map_err(at)? {
+                if self.cond(sid, c, env, s).map_err(at)? {
                     self.repeat(sid, *body, env, s, out)?;
                 }
                 Ok(())
@@ -359,21 +395,14 @@ impl<'p> Semantics<'p> {
                 let n = self.lift(sid, env);
                 self.trans(n, s, out)
             }
-            Stmt::WaitFor(c) => {
-                if self.cond(c, env, s).map_err(at)? {
-                    out.push(Tr {
-                        step: Step::Tau,
-                        next: 0,
-                    });
-                } else {
-                    let me = self.nodes.intern(Node::Stmt { stmt: sid, env });
-                    out.push(Tr {
-                        step: Step::Wait(sid, env),
-                        next: me,
-                    });
-                }
-                Ok(())
-            }
+            Stmt::WaitFor(_) => self.wait_step(
+                sid,
+                env,
+                s,
+                0,
+                |sem| sem.nodes.intern(Node::Stmt { stmt: sid, env }),
+                out,
+            ),
             Stmt::Prob(p, t, e) => {
                 let p = Ctx::new(prog, s)
                     .eval(p, &mut self.frame(env))
@@ -415,6 +444,36 @@ impl<'p> Semantics<'p> {
         }
     }
 
+    /// The transition of `wait_for` statement `sid` in frame `env`, for the statement and
+    /// for a policy's wait node alike: a silent step to `done` when its condition holds in
+    /// `s`, else a wait whose remainder is `waiting` (made only then).
+    pub(crate) fn wait_step(
+        &mut self,
+        sid: StmtId,
+        env: EnvId,
+        s: &State,
+        done: NodeId,
+        waiting: impl FnOnce(&mut Self) -> NodeId,
+        out: &mut Vec<Tr>,
+    ) -> Result<(), RunError> {
+        let (Stmt::WaitFor(c), loc) = &self.prog.stmts[sid as usize] else {
+            return Ok(());
+        };
+        if self.cond(sid, c, env, s).map_err(|e| e.at(*loc))? {
+            out.push(Tr {
+                step: Step::Tau,
+                next: done,
+            });
+        } else {
+            let me = waiting(self);
+            out.push(Tr {
+                step: Step::Wait(sid, env),
+                next: me,
+            });
+        }
+        Ok(())
+    }
+
     /// Whether action `a` can be done: `requires` holds and, for a stochastic action, some
     /// outcome is possible.
     pub fn possible(&self, a: ActionId, args: &[Value], s: &State) -> Result<bool, RunError> {
@@ -424,7 +483,7 @@ impl<'p> Semantics<'p> {
         if self.prog.actions[a as usize].outcomes.is_empty() {
             return Ok(true);
         }
-        Ok(!crate::act::outcomes(self.prog, s, a, args)?.is_empty())
+        crate::act::some_outcome(self.prog, s, a, args)
     }
 
     /// The body once more, then the statement again (`while`, `loop`, `star`, `whenever`).
