@@ -1,9 +1,17 @@
-//! Free cells as bitsets along rows and along columns, so jump point search can scan 64
+//! Free cells as bitsets along rows and along columns, so jump point search can scan 63
 //! cells at a time (the block-based jumping of Harabor and Grastien, "Improving Jump Point
 //! Search", ICAPS 2014).
+//!
+//! A scan reads one 64-bit window of each of three lines (the line it moves along and its
+//! two neighbours) per step: the window holds the cells it looks at and, one bit further,
+//! the cells beside the previous ones, so the forced-neighbour test is `w & !(w shifted)`.
 
 /// Leading zero bits before position 0 of every line, so downward scans never index below.
 const PAD: usize = 64;
+
+/// Positions a scan step decides (one less than a word: the window's last bit is the
+/// previous cell of its first one).
+const STEP: u32 = 63;
 
 /// Bitsets of `lines` lines of `len` positions; bit set = free.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -40,39 +48,40 @@ impl LineBits {
         }
     }
 
-    /// Bits `bit .. bit + 64` of a line (bit 0 of the result is `bit`).
+    /// Positions `pos .. pos + 64` of a line (bit 0 of the result is `pos`); `pos` may be
+    /// as low as `-PAD`.
     #[inline(always)]
-    fn word(&self, line: usize, bit: usize) -> u64 {
+    fn word(&self, line: usize, pos: i64) -> u64 {
+        let bit = (PAD as i64 + pos) as usize;
         let base = line * self.words_per_line + bit / 64;
-        let o = bit % 64;
-        let lo = self.bits[base] >> o;
-        if o == 0 {
-            lo
-        } else {
-            lo | (self.bits[base + 1] << (64 - o))
-        }
+        let pair = u128::from(self.bits[base]) | (u128::from(self.bits[base + 1]) << 64);
+        (pair >> (bit % 64)) as u64
     }
 
     /// Scans from `pos` towards higher positions (exclusive) to the first cell that is
     /// blocked or has a forced neighbour on line `line - 1` or `line + 1` (free there while
-    /// the cell before it is blocked there).
+    /// the cell before it is blocked there). The line's end must be blocked (the grid's
+    /// border), which ends every scan.
     #[inline]
     pub fn scan_up(&self, line: usize, pos: u32) -> Stop {
-        let mut p = pos as usize;
+        let mut p = i64::from(pos);
         loop {
-            let b = PAD + p;
-            let cur = self.word(line, b + 1);
-            let (uc, up) = (self.word(line - 1, b + 1), self.word(line - 1, b));
-            let (dc, dp) = (self.word(line + 1, b + 1), self.word(line + 1, b));
-            let stop = !cur | (uc & !up) | (dc & !dp);
+            // Bit i is position p + i; the result's bit i is position p + 1 + i.
+            let (cur, a, b) = (
+                self.word(line, p + 1),
+                self.word(line - 1, p),
+                self.word(line + 1, p),
+            );
+            let forced = ((a >> 1) & !a) | ((b >> 1) & !b);
+            let stop = (!cur | forced) & (u64::MAX >> 1);
             if stop != 0 {
-                let i = stop.trailing_zeros() as usize;
+                let i = stop.trailing_zeros();
                 return Stop {
-                    pos: (p + 1 + i) as u32,
+                    pos: (p + 1) as u32 + i,
                     blocked: (cur >> i) & 1 == 0,
                 };
             }
-            p += 64;
+            p += i64::from(STEP);
         }
     }
 
@@ -80,27 +89,26 @@ impl LineBits {
     /// grid's border), which ends every scan.
     #[inline]
     pub fn scan_down(&self, line: usize, pos: u32) -> Stop {
-        let mut p = pos as usize;
+        let mut p = i64::from(pos);
         loop {
-            let b = PAD + p;
-            let cur = self.word(line, b - 64).reverse_bits();
-            let (uc, up) = (
-                self.word(line - 1, b - 64).reverse_bits(),
-                self.word(line - 1, b - 63).reverse_bits(),
+            // Bit j is position p - 63 + j, for the cells (j < 63) and their previous cells
+            // (j + 1).
+            let base = p - i64::from(STEP);
+            let (cur, a, b) = (
+                self.word(line, base),
+                self.word(line - 1, base),
+                self.word(line + 1, base),
             );
-            let (dc, dp) = (
-                self.word(line + 1, b - 64).reverse_bits(),
-                self.word(line + 1, b - 63).reverse_bits(),
-            );
-            let stop = !cur | (uc & !up) | (dc & !dp);
+            let forced = (a & !(a >> 1)) | (b & !(b >> 1));
+            let stop = (!cur | forced) & (u64::MAX >> 1);
             if stop != 0 {
-                let i = stop.trailing_zeros() as usize;
+                let j = 63 - stop.leading_zeros();
                 return Stop {
-                    pos: (p - 1 - i) as u32,
-                    blocked: (cur >> i) & 1 == 0,
+                    pos: (base + i64::from(j)) as u32,
+                    blocked: (cur >> j) & 1 == 0,
                 };
             }
-            p -= 64;
+            p = base;
         }
     }
 }

@@ -1,188 +1,159 @@
 //! Jump point search (Harabor and Grastien, "Online Graph Pruning for Pathfinding on Grid
-//! Maps", AAAI 2011) in its no-corner-cutting variant: optimal, 8-connected.
-//!
-//! Without corner cutting a diagonal move has no forced neighbours; a straight move along
-//! `d` has a forced neighbour on side `s` when the cell at `s` is free but the cell at
-//! `s - d` (beside the previous cell) is blocked. Diagonal jumps stop wherever a straight
-//! jump along either component finds a jump point.
+//! Maps", AAAI 2011) in its no-corner-cutting variant: optimal, 8-connected. The jumps
+//! are in [`super::jump`].
 
-use super::bits::LineBits;
 use super::cost::{Cost, octile};
+use super::jump::{At, EAST, Jumper, NORTH, SOUTH, WEST, horizontal};
 use super::map::{Cell, Grid};
 use super::path::path_length;
 use super::radix::RadixHeap;
 use super::search::{GridPath, Node, SearchSpace, budget_error, check_endpoints};
 use crate::error::PlanError;
 
-/// Cells a straight jump looks at one by one before it scans 64 at a time.
-const SHORT_SCAN: usize = 3;
+/// How a jump point was reached: by a straight jump along [`EAST`], [`WEST`], [`SOUTH`]
+/// or [`NORTH`], by a diagonal one (`DIAGONAL + 2 * (h == WEST) + (v == NORTH)`), or
+/// [`START`].
+type Arrival = u8;
 
-struct Jumper<'a> {
-    grid: &'a Grid,
-    free: &'a [u8],
-    rows: &'a LineBits,
-    cols: &'a LineBits,
-    goal: u32,
-    /// The goal's padded column and row.
-    goal_at: (u32, u32),
+/// The first diagonal arrival (east and south).
+const DIAGONAL: Arrival = 4;
+
+/// The arrival of the start: every direction is open.
+const START: Arrival = 8;
+
+/// The arrival code of a diagonal along `H + V`.
+const fn diagonal_code(h: u8, v: u8) -> Arrival {
+    DIAGONAL + 2 * (h == WEST) as u8 + (v == NORTH) as u8
 }
 
-impl Jumper<'_> {
-    #[inline(always)]
-    fn ok(&self, i: i64) -> bool {
-        self.free[i as usize] != 0
-    }
-
-    /// Jumps straight along `d` (±1 or ±stride) from `from`: the first cell that is the
-    /// goal or has a forced neighbour, `None` at a dead end. The first few cells are looked
-    /// at one by one (corridors are often short), the rest 64 at a time.
-    #[inline]
-    fn straight(&self, from: u32, d: i64) -> Option<u32> {
-        let p = if d == 1 || d == -1 {
-            i64::from(self.grid.stride())
-        } else {
-            1
-        };
-        let mut x = i64::from(from);
-        // The side cells of the previous step, carried over rather than loaded again.
-        let (mut left, mut right) = (self.ok(x + p), self.ok(x - p));
-        for _ in 0..SHORT_SCAN {
-            let n = x + d;
-            if !self.ok(n) {
-                return None;
-            }
-            let (l, r) = (self.ok(n + p), self.ok(n - p));
-            if n as u32 == self.goal || (l && !left) || (r && !right) {
-                return Some(n as u32);
-            }
-            (left, right, x) = (l, r, n);
-        }
-        self.straight_by_bits(x as u32, d)
-    }
-
-    /// [`Self::straight`] 64 cells at a time.
-    #[inline]
-    fn straight_by_bits(&self, from: u32, d: i64) -> Option<u32> {
-        let (x, y) = self.grid.cell(from);
-        let (col, row) = (x + 1, y + 1);
-        let stride = self.grid.stride();
-        let horizontal = d == 1 || d == -1;
-        let (bits, line, pos, goal_line, goal_pos) = if horizontal {
-            (self.rows, row, col, self.goal_at.1, self.goal_at.0)
-        } else {
-            (self.cols, col, row, self.goal_at.0, self.goal_at.1)
-        };
-        let up = d > 0;
-        let stop = if up {
-            bits.scan_up(line as usize, pos)
-        } else {
-            bits.scan_down(line as usize, pos)
-        };
-        let goal_ahead = goal_line == line
-            && if up {
-                goal_pos > pos && goal_pos <= stop.pos
-            } else {
-                goal_pos < pos && goal_pos >= stop.pos
-            };
-        if goal_ahead {
-            return Some(self.goal);
-        }
-        if stop.blocked {
-            return None;
-        }
-        Some(if horizontal {
-            row * stride + stop.pos
-        } else {
-            stop.pos * stride + col
-        })
-    }
-
-    /// The cell-by-cell form of [`Self::straight`] (`p` the perpendicular offset), the
-    /// reference the bit-parallel one is tested against.
-    #[cfg(test)]
-    fn straight_by_cells(&self, from: u32, d: i64, p: i64) -> Option<u32> {
-        let mut x = i64::from(from);
-        loop {
-            let n = x + d;
-            if !self.ok(n) {
-                return None;
-            }
-            if n as u32 == self.goal
-                || (self.ok(n + p) && !self.ok(x + p))
-                || (self.ok(n - p) && !self.ok(x - p))
-            {
-                return Some(n as u32);
-            }
-            x = n;
-        }
-    }
-
-    /// Jumps diagonally along `dx + dy` (offsets of the two straight components).
-    #[inline]
-    fn diagonal(&self, from: u32, dx: i64, dy: i64) -> Option<u32> {
-        let mut x = i64::from(from);
-        loop {
-            if !(self.ok(x + dx) && self.ok(x + dy) && self.ok(x + dx + dy)) {
-                return None;
-            }
-            let n = x + dx + dy;
-            if n as u32 == self.goal
-                || self.straight(n as u32, dx).is_some()
-                || self.straight(n as u32, dy).is_some()
-            {
-                return Some(n as u32);
-            }
-            x = n;
-        }
-    }
-}
-
-/// The unit step (-1, 0 or 1) from `a` towards `b`.
-fn sign(a: u32, b: u32) -> i64 {
-    i64::from(b > a) - i64::from(b < a)
-}
-
-/// The successors (jump points) of `node` (at cell `nc`) reached from `parent`, pushed
-/// into `out`.
-fn successors(
-    grid: &Grid,
-    j: &Jumper<'_>,
-    (node, nc): (u32, Cell),
+/// An open-list entry: a jump point, the jump point it was reached from and how.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Entry {
+    node: u32,
     parent: u32,
-    out: &mut Vec<u32>,
-) {
-    let s = i64::from(grid.stride());
-    let mut push = |found: Option<u32>| {
-        if let Some(v) = found {
-            out.push(v);
-        }
-    };
-    if parent == node {
-        for (dx, dy) in [(1, 0), (-1, 0), (0, s), (0, -s)] {
-            push(j.straight(node, dx + dy));
-        }
-        for (dx, dy) in [(1, s), (1, -s), (-1, s), (-1, -s)] {
-            push(j.diagonal(node, dx, dy));
-        }
-        return;
+    arrival: Arrival,
+}
+
+/// The state of one search: the jumps, the open list and the closed bitset.
+struct Search<'a> {
+    jumper: Jumper<'a>,
+    open: &'a mut RadixHeap<Entry>,
+    shut: &'a mut [u64],
+    goal: At,
+}
+
+impl Search<'_> {
+    #[inline(always)]
+    fn is_shut(&self, i: u32) -> bool {
+        self.shut[i as usize / 64] & (1 << (i % 64)) != 0
     }
-    let pc = grid.cell(parent);
-    let (dx, dy) = (sign(pc.0, nc.0), sign(pc.1, nc.1) * s);
-    let n = i64::from(node);
-    if dx != 0 && dy != 0 {
-        push(j.straight(node, dx));
-        push(j.straight(node, dy));
-        push(j.diagonal(node, dx, dy));
-        return;
+
+    /// The octile distance to the goal.
+    #[inline(always)]
+    fn h(&self, a: At) -> Cost {
+        octile(a.col.abs_diff(self.goal.col), a.row.abs_diff(self.goal.row))
     }
-    let d = dx + dy;
-    let p = if dx == 0 { 1 } else { s };
-    push(j.straight(node, d));
-    for side in [p, -p] {
-        if j.ok(n + side) && !j.ok(n - d + side) {
-            push(j.straight(node, side));
-            push(j.diagonal(node, d, side));
+
+    /// Opens `found` (a jump point reached from `from` at cost `g`) unless it is closed.
+    #[inline(always)]
+    fn open(&mut self, from: At, g: Cost, found: Option<At>, arrival: Arrival) {
+        let Some(v) = found else { return };
+        if self.is_shut(v.index) {
+            return;
         }
+        let ng = g + octile(from.col.abs_diff(v.col), from.row.abs_diff(v.row));
+        let entry = Entry {
+            node: v.index,
+            parent: from.index,
+            arrival,
+        };
+        self.open.push(ng + self.h(v), entry);
+    }
+
+    /// Opens the successors (jump points) of `u`, reached at cost `g` as `arrival` says.
+    fn successors(&mut self, u: At, g: Cost, arrival: Arrival) {
+        match arrival {
+            EAST => self.after_straight::<EAST, SOUTH, NORTH>(u, g),
+            WEST => self.after_straight::<WEST, SOUTH, NORTH>(u, g),
+            SOUTH => self.after_straight::<SOUTH, EAST, WEST>(u, g),
+            NORTH => self.after_straight::<NORTH, EAST, WEST>(u, g),
+            4 => self.after_diagonal::<EAST, SOUTH>(u, g),
+            5 => self.after_diagonal::<EAST, NORTH>(u, g),
+            6 => self.after_diagonal::<WEST, SOUTH>(u, g),
+            7 => self.after_diagonal::<WEST, NORTH>(u, g),
+            _ => {
+                self.jump_straight::<EAST>(u, g);
+                self.jump_straight::<WEST>(u, g);
+                self.jump_straight::<SOUTH>(u, g);
+                self.jump_straight::<NORTH>(u, g);
+                self.jump_diagonal::<EAST, SOUTH>(u, g);
+                self.jump_diagonal::<EAST, NORTH>(u, g);
+                self.jump_diagonal::<WEST, SOUTH>(u, g);
+                self.jump_diagonal::<WEST, NORTH>(u, g);
+            }
+        }
+    }
+
+    /// After a diagonal jump along `H + V`: on along both components and the diagonal.
+    #[inline(always)]
+    fn after_diagonal<const H: u8, const V: u8>(&mut self, u: At, g: Cost) {
+        self.jump_straight::<H>(u, g);
+        self.jump_straight::<V>(u, g);
+        self.jump_diagonal::<H, V>(u, g);
+    }
+
+    /// After a straight jump along `A` (with sides `P` and `Q`): on along `A`, and for a
+    /// forced neighbour on a side (free beside `u`, blocked beside the cell before) along
+    /// that side and the diagonal between.
+    #[inline(always)]
+    fn after_straight<const A: u8, const P: u8, const Q: u8>(&mut self, u: At, g: Cost) {
+        let j = &self.jumper;
+        let ahead = j.ok(j.next::<A>(u.index));
+        let back = (i64::from(u.index) - j.offset::<A>()) as u32;
+        let forced_p = j.ok(j.next::<P>(u.index)) && !j.ok(j.next::<P>(back));
+        let forced_q = j.ok(j.next::<Q>(u.index)) && !j.ok(j.next::<Q>(back));
+        if ahead {
+            let found = self.jumper.scan::<A>(u);
+            self.open(u, g, found, A);
+        }
+        if forced_p {
+            let found = self.jumper.scan::<P>(u);
+            self.open(u, g, found, P);
+            if ahead {
+                self.jump_diagonal_between::<A, P>(u, g);
+            }
+        }
+        if forced_q {
+            let found = self.jumper.scan::<Q>(u);
+            self.open(u, g, found, Q);
+            if ahead {
+                self.jump_diagonal_between::<A, Q>(u, g);
+            }
+        }
+    }
+
+    #[inline(always)]
+    fn jump_straight<const A: u8>(&mut self, u: At, g: Cost) {
+        let found = self.jumper.straight::<A>(u);
+        self.open(u, g, found, A);
+    }
+
+    /// The diagonal jump along `A + P`, one horizontal and one vertical, in either order.
+    #[inline(always)]
+    fn jump_diagonal_between<const A: u8, const P: u8>(&mut self, u: At, g: Cost) {
+        let (h, v) = if horizontal(A) { (A, P) } else { (P, A) };
+        match (h, v) {
+            (EAST, SOUTH) => self.jump_diagonal::<EAST, SOUTH>(u, g),
+            (EAST, NORTH) => self.jump_diagonal::<EAST, NORTH>(u, g),
+            (WEST, SOUTH) => self.jump_diagonal::<WEST, SOUTH>(u, g),
+            _ => self.jump_diagonal::<WEST, NORTH>(u, g),
+        }
+    }
+
+    #[inline(always)]
+    fn jump_diagonal<const H: u8, const V: u8>(&mut self, u: At, g: Cost) {
+        let found = self.jumper.diagonal::<H, V>(u);
+        self.open(u, g, found, diagonal_code(H, V));
     }
 }
 
@@ -200,17 +171,7 @@ pub fn jps(
 ) -> Result<GridPath, PlanError> {
     check_endpoints(grid, start, goal)?;
     let (s, t) = (grid.index(start), grid.index(goal));
-    let (rows, cols) = grid.line_bits();
-    let jumper = Jumper {
-        grid,
-        free: grid.raw(),
-        rows,
-        cols,
-        goal: t,
-        goal_at: (goal.0 + 1, goal.1 + 1),
-    };
     space.begin(grid.padded_len());
-    let h = |(x, y): Cell| octile(x.abs_diff(goal.0), y.abs_diff(goal.1));
     // Closed flags as a bitset that stays in cache. The open list carries each entry's
     // parent, and g is its key minus h, so a jump point far away is touched in the node
     // array only once, when it is expanded; an entry whose node is already closed is stale.
@@ -219,44 +180,58 @@ pub fn jps(
     shut.resize(grid.padded_len() / 64 + 1, 0);
     let mut open = std::mem::take(&mut space.jump_open);
     open.clear();
-    open.push(h(start), (s, s));
-    let result = search(grid, space, &jumper, t, budget, &h, &mut open, &mut shut);
+    let mut search = Search {
+        jumper: Jumper::new(grid, t),
+        open: &mut open,
+        shut: &mut shut,
+        goal: at(grid, t),
+    };
+    let first = Entry {
+        node: s,
+        parent: s,
+        arrival: START,
+    };
+    let h0 = search.h(at(grid, s));
+    search.open.push(h0, first);
+    let result = run(grid, space, &mut search, budget);
     space.shut = shut;
     space.jump_open = open;
     result
 }
 
+/// A padded index with its padded column and row.
+fn at(grid: &Grid, index: u32) -> At {
+    let (x, y) = grid.cell(index);
+    At {
+        index,
+        col: x + 1,
+        row: y + 1,
+    }
+}
+
 /// The main loop of [`jps`].
-#[expect(
-    clippy::too_many_arguments,
-    reason = "the loop's state, split out only so the caller can keep the buffers"
-)]
-fn search(
+fn run(
     grid: &Grid,
     space: &mut SearchSpace,
-    jumper: &Jumper<'_>,
-    t: u32,
+    search: &mut Search<'_>,
     budget: Option<u64>,
-    h: &impl Fn(Cell) -> Cost,
-    open: &mut RadixHeap<(u32, u32)>,
-    shut: &mut [u64],
 ) -> Result<GridPath, PlanError> {
     let closed = space.generation + 1;
-    let bit = |i: u32| (i as usize / 64, 1u64 << (i % 64));
     let mut expansions = 0u64;
     let limit = budget.unwrap_or(u64::MAX);
-    let mut found = Vec::with_capacity(8);
-    while let Some((key, (u, parent))) = open.pop() {
-        let (w, b) = bit(u);
-        if shut[w] & b != 0 {
+    let t = search.goal.index;
+    while let Some((key, e)) = search.open.pop() {
+        let u = e.node;
+        let (w, b) = (u as usize / 64, 1u64 << (u % 64));
+        if search.shut[w] & b != 0 {
             continue;
         }
-        shut[w] |= b;
-        let uc = grid.cell(u);
-        let g = key - h(uc);
+        search.shut[w] |= b;
+        let ua = at(grid, u);
+        let g = key - search.h(ua);
         space.nodes[u as usize] = Node {
             g,
-            parent,
+            parent: e.parent,
             mark: closed,
         };
         expansions += 1;
@@ -271,17 +246,7 @@ fn search(
         if expansions >= limit {
             return Err(budget_error(limit));
         }
-        found.clear();
-        successors(grid, jumper, (u, uc), parent, &mut found);
-        for &v in &found {
-            let (w, b) = bit(v);
-            if shut[w] & b != 0 {
-                continue;
-            }
-            let vc = grid.cell(v);
-            let ng = g + octile(uc.0.abs_diff(vc.0), uc.1.abs_diff(vc.1));
-            open.push(ng + h(vc), (v, u));
-        }
+        search.successors(ua, g, e.arrival);
     }
     Err(PlanError::NoPath)
 }
@@ -300,42 +265,4 @@ fn expand_segments(points: &[Cell]) -> Vec<Cell> {
         }
     }
     cells
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn bit_parallel_jumps_match_cell_by_cell_jumps() {
-        // A 150-wide grid so scans cross several 64-bit words.
-        let g = Grid::from_fn(150, 40, |x, y| (x * 31 + y * 17) % 13 != 0 || y == 20);
-        let (rows, cols) = g.line_bits();
-        let s = i64::from(g.stride());
-        for goal in [(149, 20), (70, 20), (3, 5)] {
-            let j = Jumper {
-                grid: &g,
-                free: g.raw(),
-                rows,
-                cols,
-                goal: g.index(goal),
-                goal_at: (goal.0 + 1, goal.1 + 1),
-            };
-            for y in 0..40 {
-                for x in 0..150 {
-                    if !g.is_free((x, y)) {
-                        continue;
-                    }
-                    let i = g.index((x, y));
-                    for (d, p) in [(1, s), (-1, s), (s, 1), (-s, 1)] {
-                        assert_eq!(
-                            j.straight(i, d),
-                            j.straight_by_cells(i, d, p),
-                            "{x},{y} {d}"
-                        );
-                    }
-                }
-            }
-        }
-    }
 }

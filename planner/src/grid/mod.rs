@@ -30,6 +30,7 @@ pub mod dstar_lite;
 pub mod fmm;
 pub mod generic;
 pub mod jps;
+mod jump;
 pub mod map;
 pub mod movingai;
 pub mod occupancy;
