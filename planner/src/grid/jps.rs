@@ -2,11 +2,11 @@
 //! Maps", AAAI 2011) in its no-corner-cutting variant: optimal, 8-connected. The jumps
 //! are in [`super::jump`].
 
+use super::bucket::BucketQueue;
 use super::cost::{Cost, octile};
 use super::jump::{At, EAST, Jumper, NORTH, SOUTH, WEST, horizontal};
 use super::map::{Cell, Grid};
 use super::path::path_length;
-use super::radix::RadixHeap;
 use super::search::{GridPath, Node, SearchSpace, budget_error, check_endpoints};
 use crate::error::PlanError;
 
@@ -37,7 +37,7 @@ pub(crate) struct Entry {
 /// The state of one search: the jumps, the open list and the closed bitset.
 struct Search<'a> {
     jumper: Jumper<'a>,
-    open: &'a mut RadixHeap<Entry>,
+    open: &'a mut BucketQueue<Entry>,
     shut: &'a mut [u64],
     goal: At,
 }
@@ -62,6 +62,10 @@ impl Search<'_> {
             return;
         }
         let ng = g + octile(from.col.abs_diff(v.col), from.row.abs_diff(v.row));
+        debug_assert!(
+            ng + self.h(v) >= g + self.h(from),
+            "{from:?} {v:?} {arrival} {g} {ng}"
+        );
         let entry = Entry {
             node: v.index,
             parent: from.index,
@@ -178,8 +182,9 @@ pub fn jps(
     let mut shut = std::mem::take(&mut space.shut);
     shut.clear();
     shut.resize(grid.padded_len() / 64 + 1, 0);
+    let h0 = octile(start.0.abs_diff(goal.0), start.1.abs_diff(goal.1));
     let mut open = std::mem::take(&mut space.jump_open);
-    open.clear();
+    open.clear(h0);
     let mut search = Search {
         jumper: Jumper::new(grid, t),
         open: &mut open,
@@ -191,7 +196,6 @@ pub fn jps(
         parent: s,
         arrival: START,
     };
-    let h0 = search.h(at(grid, s));
     search.open.push(h0, first);
     let result = run(grid, space, &mut search, budget);
     space.shut = shut;

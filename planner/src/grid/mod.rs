@@ -24,6 +24,7 @@ pub mod aco;
 pub mod astar;
 pub mod baseline;
 mod bits;
+pub mod bucket;
 pub mod cost;
 pub mod dijkstra;
 pub mod dstar_lite;

@@ -35,7 +35,7 @@ pub struct SearchSpace {
     /// Closed flags as a bitset, for planners that visit far-apart nodes (JPS).
     pub(crate) shut: Vec<u64>,
     /// JPS's open list: entries carry their parent.
-    pub(crate) jump_open: super::radix::RadixHeap<super::jps::Entry>,
+    pub(crate) jump_open: super::bucket::BucketQueue<super::jps::Entry>,
     pub(crate) generation: u32,
 }
 
