@@ -62,7 +62,7 @@ impl LineBits {
     /// blocked or has a forced neighbour on line `line - 1` or `line + 1` (free there while
     /// the cell before it is blocked there). The line's end must be blocked (the grid's
     /// border), which ends every scan.
-    #[inline]
+    #[inline(always)]
     pub fn scan_up(&self, line: usize, pos: u32) -> Stop {
         let mut p = i64::from(pos);
         loop {
@@ -87,7 +87,7 @@ impl LineBits {
 
     /// As [`Self::scan_up`], towards lower positions. Position 0 must be blocked (the
     /// grid's border), which ends every scan.
-    #[inline]
+    #[inline(always)]
     pub fn scan_down(&self, line: usize, pos: u32) -> Stop {
         let mut p = i64::from(pos);
         loop {

@@ -68,7 +68,7 @@ impl<T: Copy> BucketQueue<T> {
 
     /// Adds an entry; `key` must be at least the floor (debug-checked; in release a smaller
     /// key is treated as equal to it).
-    #[inline]
+    #[inline(always)]
     pub fn push(&mut self, key: Cost, item: T) {
         debug_assert!(key >= self.last, "bucket queue keys must not decrease");
         let key = key.max(self.last);
@@ -79,16 +79,11 @@ impl<T: Copy> BucketQueue<T> {
         self.len += 1;
         let slot = self.slot(bucket);
         let b = &mut self.buckets[slot];
-        if bucket != self.current {
+        if bucket != self.current || b.last().is_none_or(|e| e.0 >= key) {
             b.push((key, item));
-            return;
+        } else {
+            insert_sorted(b, (key, item));
         }
-        // Sorted, largest key first: after every key at least as large.
-        let mut i = b.len();
-        while i > 0 && b[i - 1].0 < key {
-            i -= 1;
-        }
-        b.insert(i, (key, item));
     }
 
     /// Widens the ring so that `bucket` fits.
@@ -126,6 +121,13 @@ impl<T: Copy> BucketQueue<T> {
             sort_bucket(&mut self.buckets[next]);
         }
     }
+}
+
+/// Inserts into a bucket sorted largest key first, after every key at least as large.
+#[inline(never)]
+fn insert_sorted<T>(b: &mut Vec<(Cost, T)>, entry: (Cost, T)) {
+    let i = b.partition_point(|e| e.0 >= entry.0);
+    b.insert(i, entry);
 }
 
 /// Sorts a bucket largest key first, keeping the push order of equal keys (so the last

@@ -156,8 +156,10 @@ impl Search<'_> {
 
     #[inline(always)]
     fn jump_diagonal<const H: u8, const V: u8>(&mut self, u: At, g: Cost) {
-        let found = self.jumper.diagonal::<H, V>(u);
-        self.open(u, g, found, diagonal_code(H, V));
+        if self.jumper.diagonal_step_free::<H, V>(u.index) {
+            let found = self.jumper.diagonal::<H, V>(u);
+            self.open(u, g, found, diagonal_code(H, V));
+        }
     }
 }
 

@@ -158,16 +158,22 @@ impl<'a> Jumper<'a> {
         }
     }
 
+    /// True when the diagonal step along `H + V` from `i` is a move (no corner cut).
+    #[inline(always)]
+    pub fn diagonal_step_free<const H: u8, const V: u8>(&self, i: u32) -> bool {
+        let h = self.next::<H>(i);
+        self.ok(h) && self.ok(self.next::<V>(i)) && self.ok(self.next::<V>(h))
+    }
+
     /// Jumps diagonally along `H + V` (a horizontal and a vertical direction) from `from`.
-    #[inline]
+    #[inline(never)]
     pub fn diagonal<const H: u8, const V: u8>(&self, from: At) -> Option<At> {
         let mut x = from;
         loop {
-            let (h, v) = (self.next::<H>(x.index), self.next::<V>(x.index));
-            let n = self.next::<V>(h);
-            if !(self.ok(h) && self.ok(v) && self.ok(n)) {
+            if !self.diagonal_step_free::<H, V>(x.index) {
                 return None;
             }
+            let n = self.next::<V>(self.next::<H>(x.index));
             x = x.step::<H>(self.stride, 1).step::<V>(self.stride, 1);
             if n == self.goal.index
                 || self.straight::<H>(x).is_some()
