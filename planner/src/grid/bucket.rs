@@ -164,6 +164,21 @@ mod tests {
     }
 
     #[test]
+    fn an_emptied_queue_keeps_its_floor_at_the_last_pop() {
+        // A search whose open list runs empty between a pop and its successors' pushes:
+        // the first successor pushed must not raise the floor above the second.
+        let mut q = BucketQueue::default();
+        q.clear(10 * SCALE);
+        q.push(10 * SCALE, 1);
+        assert_eq!(q.pop(), Some((10 * SCALE, 1)));
+        q.push(14 * SCALE, 2);
+        q.push(11 * SCALE, 3);
+        assert_eq!(q.pop(), Some((11 * SCALE, 3)));
+        assert_eq!(q.pop(), Some((14 * SCALE, 2)));
+        assert_eq!(q.pop(), None);
+    }
+
+    #[test]
     fn matches_a_sorted_list_on_random_monotone_pushes() {
         use rand::{Rng, SeedableRng};
         let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(7);
