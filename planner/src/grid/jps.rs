@@ -1,6 +1,6 @@
 //! Jump point search (Harabor and Grastien, "Online Graph Pruning for Pathfinding on Grid
 //! Maps", AAAI 2011) in its no-corner-cutting variant: optimal, 8-connected. The jumps
-//! are in [`super::jump`].
+//! are in the private module `jump`.
 
 use super::bucket::BucketQueue;
 use super::cost::{Cost, octile};
