@@ -27,6 +27,16 @@ pub(crate) struct Stop {
     pub blocked: bool,
 }
 
+/// What a straight arrival at a cell sees along its line: whether the next cell is free,
+/// forced neighbours at the cell on lines `line - 1` and `line + 1`, and where a scan on
+/// stops (meaningful only when `ahead`).
+pub(crate) struct Probe {
+    pub ahead: bool,
+    pub forced_lo: bool,
+    pub forced_hi: bool,
+    pub stop: Stop,
+}
+
 impl LineBits {
     /// All positions blocked.
     pub fn new(lines: usize, len: usize) -> Self {
@@ -82,6 +92,82 @@ impl LineBits {
                 };
             }
             p += i64::from(STEP);
+        }
+    }
+
+    /// The [`Probe`] of an arrival at `pos` moving towards higher positions: one window per
+    /// line serves the forced-neighbour tests at `pos` and the scan's first 62 cells.
+    #[inline(always)]
+    pub fn probe_up(&self, line: usize, pos: u32) -> Probe {
+        // Bit j is position pos - 1 + j.
+        let p = i64::from(pos) - 1;
+        let (cur, a, b) = (
+            self.word(line, p),
+            self.word(line - 1, p),
+            self.word(line + 1, p),
+        );
+        let ahead = (cur >> 2) & 1 != 0;
+        let forced_lo = a & 0b11 == 0b10;
+        let forced_hi = b & 0b11 == 0b10;
+        let stop = if !ahead {
+            Stop { pos, blocked: true }
+        } else {
+            // Bit i is position pos + 1 + i.
+            let forced = ((a >> 2) & !(a >> 1)) | ((b >> 2) & !(b >> 1));
+            let stop = (!(cur >> 2) | forced) & (u64::MAX >> 2);
+            if stop == 0 {
+                self.scan_up(line, pos + 62)
+            } else {
+                let i = stop.trailing_zeros();
+                Stop {
+                    pos: pos + 1 + i,
+                    blocked: (cur >> (i + 2)) & 1 == 0,
+                }
+            }
+        };
+        Probe {
+            ahead,
+            forced_lo,
+            forced_hi,
+            stop,
+        }
+    }
+
+    /// As [`Self::probe_up`], towards lower positions.
+    #[inline(always)]
+    pub fn probe_down(&self, line: usize, pos: u32) -> Probe {
+        // Bit j is position pos - 62 + j: bit 62 is `pos`, bit 63 the cell before it.
+        let base = i64::from(pos) - 62;
+        let (cur, a, b) = (
+            self.word(line, base),
+            self.word(line - 1, base),
+            self.word(line + 1, base),
+        );
+        let ahead = (cur >> 61) & 1 != 0;
+        let forced_lo = a >> 62 == 0b01;
+        let forced_hi = b >> 62 == 0b01;
+        let stop = if !ahead {
+            Stop { pos, blocked: true }
+        } else {
+            // Positions base ..= pos - 1 (bits 0 to 61); position 0 is blocked, so a base
+            // at or below it always stops here.
+            let forced = (a & !(a >> 1)) | (b & !(b >> 1));
+            let stop = (!cur | forced) & (u64::MAX >> 2);
+            if stop == 0 {
+                self.scan_down(line, base as u32)
+            } else {
+                let j = 63 - stop.leading_zeros();
+                Stop {
+                    pos: (base + i64::from(j)) as u32,
+                    blocked: (cur >> j) & 1 == 0,
+                }
+            }
+        };
+        Probe {
+            ahead,
+            forced_lo,
+            forced_hi,
+            stop,
         }
     }
 

@@ -7,7 +7,7 @@ use super::cost::{Cost, octile};
 use super::jump::{At, EAST, Jumper, NORTH, SOUTH, WEST, horizontal};
 use super::map::{Cell, Grid};
 use super::path::path_length;
-use super::search::{GridPath, Node, SearchSpace, budget_error, check_endpoints};
+use super::search::{GridPath, SearchSpace, budget_error, check_endpoints};
 use crate::error::PlanError;
 
 /// How a jump point was reached: by a straight jump along [`EAST`], [`WEST`], [`SOUTH`]
@@ -26,7 +26,8 @@ const fn diagonal_code(h: u8, v: u8) -> Arrival {
     DIAGONAL + 2 * (h == WEST) as u8 + (v == NORTH) as u8
 }
 
-/// An open-list entry: a jump point, the jump point it was reached from and how.
+/// An open-list entry: a jump point, the position in the expansion log of the jump point
+/// it was reached from, and how.
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct Entry {
     node: u32,
@@ -40,6 +41,8 @@ struct Search<'a> {
     open: &'a mut BucketQueue<Entry>,
     shut: &'a mut [u64],
     goal: At,
+    /// The log position of the jump point being expanded.
+    here: u32,
 }
 
 impl Search<'_> {
@@ -68,7 +71,7 @@ impl Search<'_> {
         );
         let entry = Entry {
             node: v.index,
-            parent: from.index,
+            parent: self.here,
             arrival,
         };
         self.open.push(ng + self.h(v), entry);
@@ -111,15 +114,9 @@ impl Search<'_> {
     /// that side and the diagonal between.
     #[inline(always)]
     fn after_straight<const A: u8, const P: u8, const Q: u8>(&mut self, u: At, g: Cost) {
-        let j = &self.jumper;
-        let ahead = j.ok(j.next::<A>(u.index));
-        let back = (i64::from(u.index) - j.offset::<A>()) as u32;
-        let forced_p = j.ok(j.next::<P>(u.index)) && !j.ok(j.next::<P>(back));
-        let forced_q = j.ok(j.next::<Q>(u.index)) && !j.ok(j.next::<Q>(back));
-        if ahead {
-            let found = self.jumper.scan::<A>(u);
-            self.open(u, g, found, A);
-        }
+        // P is the higher side (east or south), Q the lower.
+        let (ahead, forced_p, forced_q, found) = self.jumper.probe::<A>(u);
+        self.open(u, g, found, A);
         if forced_p {
             let found = self.jumper.scan::<P>(u);
             self.open(u, g, found, P);
@@ -177,10 +174,12 @@ pub fn jps(
 ) -> Result<GridPath, PlanError> {
     check_endpoints(grid, start, goal)?;
     let (s, t) = (grid.index(start), grid.index(goal));
-    space.begin(grid.padded_len());
-    // Closed flags as a bitset that stays in cache. The open list carries each entry's
-    // parent, and g is its key minus h, so a jump point far away is touched in the node
-    // array only once, when it is expanded; an entry whose node is already closed is stale.
+    // Closed flags as a bitset that stays in cache, and g is an entry's key minus h. The
+    // open list carries each entry's parent as a position in the log of expanded jump
+    // points, so the search touches no per-cell array but the bitset; an entry whose node
+    // is already closed is stale.
+    space.jumped = true;
+    space.jump_log.clear();
     let mut shut = std::mem::take(&mut space.shut);
     shut.clear();
     shut.resize(grid.padded_len() / 64 + 1, 0);
@@ -192,10 +191,11 @@ pub fn jps(
         open: &mut open,
         shut: &mut shut,
         goal: at(grid, t),
+        here: 0,
     };
     let first = Entry {
         node: s,
-        parent: s,
+        parent: 0,
         arrival: START,
     };
     search.open.push(h0, first);
@@ -222,7 +222,7 @@ fn run(
     search: &mut Search<'_>,
     budget: Option<u64>,
 ) -> Result<GridPath, PlanError> {
-    let closed = space.generation + 1;
+    let log = &mut space.jump_log;
     let mut expansions = 0u64;
     let limit = budget.unwrap_or(u64::MAX);
     let t = search.goal.index;
@@ -235,14 +235,11 @@ fn run(
         search.shut[w] |= b;
         let ua = at(grid, u);
         let g = key - search.h(ua);
-        space.nodes[u as usize] = Node {
-            g,
-            parent: e.parent,
-            mark: closed,
-        };
+        search.here = log.len() as u32;
+        log.push((u, e.parent));
         expansions += 1;
         if u == t {
-            let cells = expand_segments(&space.trace(grid, t));
+            let cells = expand_segments(&trace(grid, log));
             return Ok(GridPath {
                 length: path_length(&cells),
                 cells,
@@ -255,6 +252,19 @@ fn run(
         search.successors(ua, g, e.arrival);
     }
     Err(PlanError::NoPath)
+}
+
+/// The jump points from the start to the last one logged, following parents' positions
+/// (the start's parent is itself).
+fn trace(grid: &Grid, log: &[(u32, u32)]) -> Vec<Cell> {
+    let mut at = log.len() - 1;
+    let mut cells = vec![grid.cell(log[at].0)];
+    while log[at].1 as usize != at {
+        at = log[at].1 as usize;
+        cells.push(grid.cell(log[at].0));
+    }
+    cells.reverse();
+    cells
 }
 
 /// Fills in the cells between jump points (each pair lies on a straight or diagonal line).
@@ -271,4 +281,26 @@ fn expand_segments(points: &[Cell]) -> Vec<Cell> {
         }
     }
     cells
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn expanded_cells_are_the_jump_points_of_the_last_search() {
+        // A wall with a gap: the jump points include the start, the goal and the gap's
+        // corner, far fewer than A* expands.
+        let g = Grid::from_fn(20, 9, |x, y| x != 10 || y == 7);
+        let mut space = SearchSpace::new();
+        let (s, t) = ((2, 1), (17, 1));
+        let j = jps(&g, &mut space, s, t, None).unwrap();
+        let cells = space.expanded_cells(&g);
+        assert_eq!(cells.len() as u64, j.expansions);
+        assert!(cells.contains(&s) && cells.contains(&t), "{cells:?}");
+        let a = super::super::astar(&g, &mut space, s, t, None).unwrap();
+        assert_eq!(a.length, j.length);
+        assert_eq!(space.expanded_cells(&g).len() as u64, a.expansions);
+        assert!(a.expansions > j.expansions);
+    }
 }

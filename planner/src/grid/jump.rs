@@ -8,7 +8,7 @@
 //! component finds a jump point. Directions are const parameters ([`EAST`], [`WEST`],
 //! [`SOUTH`], [`NORTH`]), so every jump is compiled for its direction.
 
-use super::bits::LineBits;
+use super::bits::{LineBits, Stop};
 use super::map::Grid;
 
 /// Towards higher x.
@@ -133,15 +133,50 @@ impl<'a> Jumper<'a> {
     /// [`Self::straight`] once the first step is known to be free.
     #[inline(always)]
     pub fn scan<const A: u8>(&self, from: At) -> Option<At> {
-        let (bits, line, pos, goal_line, goal_pos) = if horizontal(A) {
-            (self.rows, from.row, from.col, self.goal.row, self.goal.col)
+        let (bits, line, pos) = if horizontal(A) {
+            (self.rows, from.row, from.col)
         } else {
-            (self.cols, from.col, from.row, self.goal.col, self.goal.row)
+            (self.cols, from.col, from.row)
         };
         let stop = if ascending(A) {
             bits.scan_up(line as usize, pos)
         } else {
             bits.scan_down(line as usize, pos)
+        };
+        self.stopped_at::<A>(from, stop)
+    }
+
+    /// What a straight arrival along `A` at `from` sees: whether the next cell is free,
+    /// forced neighbours at `from` on the higher and the lower side (east or south, west
+    /// or north), and the jump on along `A`.
+    #[inline(always)]
+    pub fn probe<const A: u8>(&self, from: At) -> (bool, bool, bool, Option<At>) {
+        let (bits, line, pos) = if horizontal(A) {
+            (self.rows, from.row, from.col)
+        } else {
+            (self.cols, from.col, from.row)
+        };
+        let probe = if ascending(A) {
+            bits.probe_up(line as usize, pos)
+        } else {
+            bits.probe_down(line as usize, pos)
+        };
+        let on = if probe.ahead {
+            self.stopped_at::<A>(from, probe.stop)
+        } else {
+            None
+        };
+        (probe.ahead, probe.forced_hi, probe.forced_lo, on)
+    }
+
+    /// The jump point of a scan along `A` from `from` that stopped at `stop`: the goal if
+    /// the scan passed it, `None` at a dead end.
+    #[inline(always)]
+    fn stopped_at<const A: u8>(&self, from: At, stop: Stop) -> Option<At> {
+        let (line, pos, goal_line, goal_pos) = if horizontal(A) {
+            (from.row, from.col, self.goal.row, self.goal.col)
+        } else {
+            (from.col, from.row, self.goal.col, self.goal.row)
         };
         let goal_ahead = goal_line == line
             && if ascending(A) {
@@ -224,6 +259,22 @@ mod tests {
         if let Some(a) = bits {
             let (cx, cy) = g.cell(a.index);
             assert_eq!((a.col, a.row), (cx + 1, cy + 1));
+        }
+        // The probe against cell-by-cell tests; the higher side is east or south.
+        let (ahead, hi, lo, on) = j.probe::<A>(at);
+        let d = j.offset::<A>();
+        let s = if horizontal(A) {
+            i64::from(g.stride())
+        } else {
+            1
+        };
+        let ok = |i: i64| j.ok(i as u32);
+        let i = i64::from(at.index);
+        assert_eq!(ahead, ok(i + d), "{at:?} {A}");
+        assert_eq!(hi, ok(i + s) && !ok(i - d + s), "{at:?} {A}");
+        assert_eq!(lo, ok(i - s) && !ok(i - d - s), "{at:?} {A}");
+        if ahead {
+            assert_eq!(on, bits, "{at:?} {A}");
         }
     }
 

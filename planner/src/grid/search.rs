@@ -36,6 +36,11 @@ pub struct SearchSpace {
     pub(crate) shut: Vec<u64>,
     /// JPS's open list: entries carry their parent.
     pub(crate) jump_open: super::bucket::BucketQueue<super::jps::Entry>,
+    /// JPS's expanded jump points in order, each with its parent's position here.
+    pub(crate) jump_log: Vec<(u32, u32)>,
+    /// True when the last search was JPS, whose closed set is `shut` (it leaves `nodes`
+    /// alone).
+    pub(crate) jumped: bool,
     pub(crate) generation: u32,
 }
 
@@ -60,6 +65,7 @@ impl SearchSpace {
         }
         self.generation += 2;
         self.heap.clear();
+        self.jumped = false;
     }
 
     /// The g-value of `node` in the current search, [`INFINITE`] if unseen.
@@ -76,6 +82,10 @@ impl SearchSpace {
     /// True when `node` was expanded in the last search.
     #[must_use]
     pub fn is_expanded(&self, node: u32) -> bool {
+        if self.jumped {
+            let word = self.shut.get(node as usize / 64).copied().unwrap_or(0);
+            return word & (1 << (node % 64)) != 0;
+        }
         self.nodes
             .get(node as usize)
             .is_some_and(|n| n.mark == self.generation + 1)
@@ -84,7 +94,7 @@ impl SearchSpace {
     /// The cells the last search expanded (closed), in index order.
     #[must_use]
     pub fn expanded_cells(&self, grid: &Grid) -> Vec<Cell> {
-        (0..self.nodes.len() as u32)
+        (0..grid.padded_len() as u32)
             .filter(|&i| self.is_expanded(i) && grid.free_at(i))
             .map(|i| grid.cell(i))
             .collect()
