@@ -44,9 +44,10 @@ const SENSED: [(&str, &[&str], &str); 11] = [
 ];
 
 /// Every function: name, parameter types, type.
-const FUNCTIONS: [(&str, &[&str], &str); 12] = [
+const FUNCTIONS: [(&str, &[&str], &str); 13] = [
     ("pass_prob", &["Player"], "real"),
     ("shoot_prob", &[], "real"),
+    ("shoot_prob_from", &["vec2"], "real"),
     ("dribble_prob", &["vec2"], "real"),
     ("intercept_time", &["Player"], "real"),
     ("dist_ball", &["Player"], "real"),
@@ -217,6 +218,7 @@ impl SoccerWorld {
         Ok(match name {
             "pass_prob" => WVal::Real(self.pass_prob(i, self.player_arg(name, &args[0])?)),
             "shoot_prob" => WVal::Real(self.best_shot(i).1),
+            "shoot_prob_from" => WVal::Real(self.shoot_prob_from(i, vec2(name, &args[0])?)),
             "dribble_prob" => WVal::Real(self.dribble_prob(i, vec2(name, &args[0])?)),
             "intercept_time" => WVal::Real(self.intercept(self.player_arg(name, &args[0])?).0),
             "dist_ball" => {
@@ -335,7 +337,8 @@ impl WorldModel for SoccerWorld {
     fn step(&mut self, dt: f64) {
         self.think_all();
         self.control_all();
-        self.time += dt;
+        // Time from the integer step count, not a running sum: no rounding drift.
+        self.time = (self.steps + 1) as f64 * dt;
         self.physics_step(dt);
         self.referee_step();
         self.steps += 1;

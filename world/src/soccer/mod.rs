@@ -15,6 +15,7 @@ mod predict;
 pub mod referee;
 mod script;
 mod sense;
+mod shot;
 pub mod skill;
 
 pub use config::SoccerConfig;

@@ -13,7 +13,7 @@
 
 use super::SoccerWorld;
 use super::ball::{BALL_RADIUS, speed_for, time_to_roll};
-use super::field::{self, GOAL_WIDTH};
+use super::field;
 use super::player::Side;
 use crate::math::{Point2, Vector2, distance_point_segment2};
 
@@ -92,8 +92,13 @@ impl SoccerWorld {
     /// The time player `i` needs to turn its heading towards `target` before a kick (s).
     pub(crate) fn aim_time(&self, i: usize, target: Vector2) -> f64 {
         let b = &self.players[i].body;
-        let d = target - b.pos;
-        let err = crate::math::wrap_angle(d.y.atan2(d.x) - b.theta).abs();
+        self.aim_time_from(b.pos, b.theta, target)
+    }
+
+    /// The time a robot at `pos` heading `theta` needs to turn towards `target` (s).
+    pub(crate) fn aim_time_from(&self, pos: Vector2, theta: f64, target: Vector2) -> f64 {
+        let d = target - pos;
+        let err = crate::math::wrap_angle(d.y.atan2(d.x) - theta).abs();
         let w = self.lim.max_turn_rate;
         // Accelerating and braking at the angular limit, capped at the top rate.
         let a = self.lim.max_turn_accel * 0.8;
@@ -211,36 +216,6 @@ impl SoccerWorld {
             * self.lane_clear(a, b, speed, side.other(), head)
     }
 
-    /// The point of the goal mouth player `i` would aim at and the chance a shot there
-    /// scores.
-    pub(crate) fn best_shot(&self, i: usize) -> (Vector2, f64) {
-        let side = self.players[i].side;
-        let g = side.attacked_goal();
-        let a = self.kick_origin();
-        let half = GOAL_WIDTH / 2.0 - BALL_RADIUS;
-        let mut best = (g, 0.0);
-        for k in -4..=4 {
-            let y = g.y + f64::from(k) * 0.2;
-            let aim = Vector2::new(g.x + side.dir() * 0.3, y);
-            let d = (aim - a).norm();
-            let sigma = (d * self.cfg.kick_dir_sigma).max(1e-6);
-            // The lateral error at the goal line, measured along y.
-            let cos = ((aim - a).x.abs() / d).max(0.2);
-            let lo = (g.y - half - y) * cos / sigma;
-            let hi = (g.y + half - y) * cos / sigma;
-            let on = phi(hi) - phi(lo);
-            let t_aim = self.aim_time(i, aim);
-            let hold = self.hold_prob(i, t_aim);
-            let p = hold
-                * on
-                * self.lane_clear(a, aim, self.cfg.kick_speed, side.other(), (t_aim, 0.0));
-            if p > best.1 + 1e-12 {
-                best = (aim, p);
-            }
-        }
-        best
-    }
-
     /// The chance that player `i` dribbles the ball to `to` without losing it.
     pub(crate) fn dribble_prob(&self, i: usize, to: Vector2) -> f64 {
         let p = &self.players[i];
@@ -277,18 +252,7 @@ impl SoccerWorld {
         if self.ball.owner != Some(i) {
             return 1.0;
         }
-        let reach = self.cfg.robot_radius + BALL_RADIUS + self.cfg.tackle_range;
-        let mut press: Vec<f64> = self
-            .team(self.players[i].side.other())
-            .map(|j| (t - self.react_time(j, self.ball.pos, reach)).max(0.0))
-            .collect();
-        press.sort_by(|a, b| b.total_cmp(a));
-        let p: f64 = press
-            .iter()
-            .enumerate()
-            .map(|(k, e)| if k == 0 { *e } else { 0.25 * e })
-            .sum();
-        (-(self.cfg.dribble_loss_rate * t + self.cfg.tackle_rate * p)).exp()
+        self.hold_at(self.players[i].side, self.ball.pos, t, 0.0)
     }
 
     /// A spot near `near` for player `i` to stand in: inside the field, far from opponents,
