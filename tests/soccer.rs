@@ -2,12 +2,11 @@
 //! against its scenario and is formatted; the ablation's roles (`programs/soccer/rules/`)
 //! are the planned roles with only the decision file swapped; and over seeds 1..3 of the
 //! 10-minute match (`readylog eval ... --runs 3`) the readylog team beats the scripted team
-//! by at least 2 goals on average.
+//! by at least 2 goals on average, and beats its ablation (the same roles deciding by fixed
+//! rules) on goal difference.
 //!
 //! The matches are the full 10 minutes: a debug build plays one in about 18 s, so each
-//! `eval` here takes under half a minute on two jobs. The comparison with the ablation is
-//! ignored for now: over 50 seeds the planned team and the rules are level (see
-//! `the_planned_team_does_better_than_the_ablation`).
+//! `eval` here takes under half a minute on two jobs.
 
 use std::path::Path;
 use std::process::{Command, Output};
@@ -119,16 +118,16 @@ fn the_readylog_team_beats_the_scripted_team_by_two_goals_a_match() {
     assert!(d >= 2.0, "mean goal difference {d:.2} over seeds 1..3");
 }
 
-/// Issue 8 asks the planned team to beat its ablation. It does not yet: over 50 seeds of
-/// the 10-minute match the goal differences are level (+6.5 planned, +6.3 rules, each
-/// with a 95% interval of about 1.1), and over seeds 1..3 the rules lead (+5.7 to +4.3).
+/// Issue 8 asks the planned team to beat its ablation. Over 50 seeds of the 10-minute match
+/// the goal differences are +8.9 ± 1.2 planned and +5.5 ± 1.0 rules (95% intervals, see
+/// docs/worlds.md); over seeds 1..3 they are +9.0 and +3.3, so the margin asked here (one
+/// goal a match) leaves 4.7 goals of room.
 #[test]
-#[ignore = "the planned team and the rule ablation are level over 50 seeds (issue 8)"]
 fn the_planned_team_does_better_than_the_ablation() {
     let planned = mean_goal_difference(MATCH, 3);
     let rules = mean_goal_difference(RULES, 3);
     assert!(
-        planned > rules,
+        planned >= rules + 1.0,
         "planned {planned:.2} against rules {rules:.2} over seeds 1..3"
     );
 }
