@@ -1,6 +1,7 @@
-//! The world functions `pass_prob`, `shoot_prob` and `dribble_prob` against what the ball
-//! actually does: over random situations with the scripted opponents playing, the mean
-//! predicted probability matches the observed success frequency, overall and per bin.
+//! The world functions `pass_prob`, `shoot_prob`, `dribble_prob` and `shoot_prob_from`
+//! against what the ball actually does: over random situations with the scripted opponents
+//! playing, the mean predicted probability matches the observed success frequency, overall
+//! and per bin.
 //! `cargo test --release -p readylog-world --test soccer_calibration -- --nocapture`
 //! prints the table; `SOCCER_TRIALS=N` sets the trials per skill (default 200).
 
@@ -113,6 +114,28 @@ fn dribble_trial(mut w: SoccerWorld, i: usize, rng: &mut ChaCha8Rng) -> (f64, bo
     (p, run_skill(&mut w, i, "dribble_to", &arg) == "arrived")
 }
 
+/// Dribbles 1 to 3 m towards their goal (a little to either side) and, when the dribble
+/// arrives, shoots from there: `shoot_prob_from(to)`, asked before the dribble, against
+/// whether that shot scores (dribbles that lose the ball are not counted: the prediction is
+/// the chance of a goal once there).
+fn dribble_shoot_trial(mut w: SoccerWorld, i: usize, rng: &mut ChaCha8Rng) -> Option<(f64, bool)> {
+    let (k, _) = w.ball_state();
+    let goal = Vector2::new(19.0, 7.0);
+    let a = (goal - k).y.atan2((goal - k).x) + rng.random_range(-0.6..0.6);
+    let to = k + Vector2::new(a.cos(), a.sin()) * rng.random_range(1.0..3.0);
+    let to = Vector2::new(to.x.clamp(1.5, 18.5), to.y.clamp(1.5, 12.5));
+    let arg = [WVal::Vec2(to.x, to.y)];
+    let p = w
+        .call(i, "shoot_prob_from", &arg)
+        .unwrap()
+        .as_f64()
+        .unwrap();
+    if run_skill(&mut w, i, "dribble_to", &arg) != "arrived" {
+        return None;
+    }
+    Some((p, run_skill(&mut w, i, "shoot", &[]) == "goal"))
+}
+
 /// Prints the calibration table and checks it: overall mean prediction within 0.12 of the
 /// frequency, and every bin with 20 or more trials within 3 standard errors plus 0.2 (the
 /// models are meant to be roughly right, not exact).
@@ -176,4 +199,16 @@ fn shoot_prob_is_calibrated() {
 fn dribble_prob_is_calibrated() {
     let r: Vec<_> = situations(trials() as usize, 0.0, dribble_trial);
     check("dribble_to / dribble_prob", &r);
+}
+
+#[test]
+fn shoot_prob_from_is_calibrated() {
+    // A trial whose dribble is lost gives no result (NaN, dropped).
+    let r: Vec<(f64, bool)> = situations(trials() as usize, 10.0, |w, i, rng| {
+        dribble_shoot_trial(w, i, rng).unwrap_or((f64::NAN, false))
+    })
+    .into_iter()
+    .filter(|x| !x.0.is_nan())
+    .collect();
+    check("dribble, then shoot / shoot_prob_from", &r);
 }

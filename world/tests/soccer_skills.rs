@@ -10,10 +10,15 @@ use readylog_world::soccer::{SoccerConfig, SoccerWorld};
 /// Ours at their kick-off poses, the opponents frozen in the far corners (or at `opp`),
 /// open play.
 fn quiet(opponents: usize) -> SoccerWorld {
-    let cfg = SoccerConfig {
+    quiet_with(SoccerConfig {
         opponents,
         ..SoccerConfig::default()
-    };
+    })
+}
+
+/// [`quiet`] with a configuration of its own.
+fn quiet_with(cfg: SoccerConfig) -> SoccerWorld {
+    let opponents = cfg.opponents;
     let mut w = soccer_support::world(&cfg, 3, 1);
     for (k, j) in (3..3 + opponents).enumerate() {
         w.set_scripted(j, false);
@@ -79,7 +84,13 @@ fn goto_pose_and_turn_to_arrive() {
 
 #[test]
 fn intercept_then_dribble_then_pass_is_received() {
-    let mut w = quiet(3);
+    // No unchallenged loss of the ball: the pass is meant to be kicked (with 0.05 per
+    // second the aim loses it now and then, depending on the draws).
+    let mut w = quiet_with(SoccerConfig {
+        opponents: 3,
+        dribble_loss_rate: 0.0,
+        ..SoccerConfig::default()
+    });
     w.place_ball(Vector2::new(9.0, 4.0), Vector2::new(-1.0, 0.5));
     assert_eq!(
         finish(&mut w, 2, "intercept_ball", &[], 15.0).outcome,

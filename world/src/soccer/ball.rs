@@ -1,7 +1,9 @@
 //! The ball: radius 0.11 m, rolling friction as a constant deceleration `a` (the speed falls
 //! by `a` per second in a straight line until the ball stops: from speed `v` it rolls
-//! `v² / 2a` metres in `v / a` seconds, integrated exactly in every step), bounces off robots.
+//! `v² / 2a` metres in `v / a` seconds, integrated exactly in every step), bounces off robots
+//! (their contact found by parry, `contact.rs`).
 
+use super::contact::disc_contact;
 use crate::math::Vector2;
 
 /// The ball's radius (m).
@@ -74,18 +76,14 @@ impl Ball {
     /// back at contact distance and its relative normal velocity reversed and damped.
     /// Returns whether it bounced (it was moving into the disc).
     pub fn bounce_off_disc(&mut self, centre: Vector2, r: f64, vel: Vector2) -> bool {
-        let d = self.pos - centre;
-        let dist = d.norm();
-        let reach = r + BALL_RADIUS;
-        if dist >= reach {
+        let Some(c) = disc_contact(centre, r, self.pos, BALL_RADIUS, 0.0) else {
+            return false;
+        };
+        if c.dist >= 0.0 {
             return false;
         }
-        let n = if dist > 1e-9 {
-            d / dist
-        } else {
-            Vector2::new(1.0, 0.0)
-        };
-        self.pos = centre + n * reach;
+        let n = c.normal;
+        self.pos = centre + n * (r + BALL_RADIUS);
         let rel = self.vel - vel;
         let vn = rel.dot(&n);
         if vn < 0.0 {

@@ -6,6 +6,7 @@
 
 pub mod ball;
 pub mod config;
+mod contact;
 mod control;
 pub mod field;
 mod iface;

@@ -1,8 +1,9 @@
-//! One physics step: bodies under their commands, robot-robot contacts, the ball (held,
-//! lost, rolling, caught or bouncing off robots), kicks.
+//! One physics step: bodies under their commands, robot-robot contacts (parry's contact
+//! query, `contact.rs`), the ball (held, lost, rolling, caught or bouncing off robots), kicks.
 
 use super::SoccerWorld;
 use super::ball::BALL_RADIUS;
+use super::contact::disc_contact;
 use super::player::Side;
 use super::skill::BallEvent;
 use crate::body::omni::clamp_norm;
@@ -67,7 +68,7 @@ impl SoccerWorld {
         }
     }
 
-    /// Discs that overlap are pushed apart and lose the velocity that moves them into each
+    /// Discs that overlap (by parry's contact query) are pushed apart and lose the velocity that moves them into each
     /// other (a contact stops a robot); a contact that begins is counted (it ends when the
     /// discs are 5 cm apart).
     fn resolve_contacts(&mut self) {
@@ -76,16 +77,12 @@ impl SoccerWorld {
         let mut k = 0;
         for i in 0..n {
             for j in i + 1..n {
-                let d = self.players[j].body.pos - self.players[i].body.pos;
-                let dist = d.norm();
-                let touching = dist < 2.0 * r;
-                if touching {
-                    let nrm = if dist > 1e-9 {
-                        d / dist
-                    } else {
-                        Vector2::new(1.0, 0.0)
-                    };
-                    let push = nrm * (0.5 * (2.0 * r - dist));
+                let (ci, cj) = (self.players[i].body.pos, self.players[j].body.pos);
+                let c = disc_contact(ci, r, cj, r, CONTACT_GAP);
+                let touching = c.is_some_and(|c| c.dist < 0.0);
+                if let Some(c) = c.filter(|_| touching) {
+                    let nrm = c.normal;
+                    let push = nrm * (-0.5 * c.dist);
                     let bi = &mut self.players[i].body;
                     bi.pos -= push;
                     let vi = bi.vel.dot(&nrm);
@@ -104,9 +101,10 @@ impl SoccerWorld {
                         self.stats.collisions += 1;
                     }
                 }
-                // A contact lasts until the discs are CONTACT_GAP apart, so that one push
-                // is counted once even when the discs flicker in and out of touch.
-                self.contacts[k] = touching || (self.contacts[k] && dist < 2.0 * r + CONTACT_GAP);
+                // A contact lasts until the discs are CONTACT_GAP apart (parry reports
+                // contacts within that prediction), so that one push is counted once even
+                // when the discs flicker in and out of touch.
+                self.contacts[k] = touching || (self.contacts[k] && c.is_some());
                 k += 1;
             }
         }

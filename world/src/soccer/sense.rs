@@ -1,8 +1,9 @@
 //! What our robots sense, at their rates: a noisy pose (`pose_hz`), the ball through a camera
 //! with a range, a field of view and occlusion by robots (`camera_hz`, noise growing with
 //! distance; when the robot does not see the ball it takes a team mate's observation of this
-//! cycle, else keeps its last estimate), team mates' pose estimates shared exactly, every
-//! opponent estimated by the team with noise `opp_sigma` (`camera_hz`).
+//! cycle, else keeps its last estimate), team mates' pose estimates shared exactly, and each
+//! opponent that one of our cameras has in range and field of view estimated for the whole
+//! team with noise `opp_sigma` (`camera_hz`; one out of every view keeps its last estimate).
 
 use super::SoccerWorld;
 use super::ball::BALL_RADIUS;
@@ -94,30 +95,42 @@ impl SoccerWorld {
         let theirs: Vec<usize> = self.team(Side::Theirs).collect();
         for j in theirs {
             let truth = self.players[j].body.pos;
+            // The noise is drawn for every opponent, seen or not, so that what the cameras
+            // see does not shift the run's random stream.
             let est = truth
                 + Vector2::new(
                     self.gauss(self.cfg.opp_sigma),
                     self.gauss(self.cfg.opp_sigma),
                 );
+            // An opponent no camera of ours sees keeps the team's last estimate.
+            if !(0..self.n_ours).any(|i| self.in_view(i, truth)) {
+                continue;
+            }
             for i in 0..self.n_ours {
                 self.percepts[i].pos[j] = est;
             }
         }
     }
 
+    /// Whether `q` is within robot `i`'s camera range and field of view.
+    fn in_view(&self, i: usize, q: Vector2) -> bool {
+        let b = &self.players[i].body;
+        let to = q - b.pos;
+        if to.norm() > self.cfg.camera_range {
+            return false;
+        }
+        wrap_angle(to.y.atan2(to.x) - b.theta).abs() <= self.cfg.camera_fov / 2.0
+    }
+
     /// Whether robot `i`'s camera sees the ball: in range, in the field of view, and no
     /// other robot's disc across the line of sight.
     fn sees_ball(&self, i: usize) -> bool {
+        if !self.in_view(i, self.ball.pos) {
+            return false;
+        }
         let b = &self.players[i].body;
         let to = self.ball.pos - b.pos;
         let d = to.norm();
-        if d > self.cfg.camera_range {
-            return false;
-        }
-        let off = wrap_angle(to.y.atan2(to.x) - b.theta);
-        if off.abs() > self.cfg.camera_fov / 2.0 {
-            return false;
-        }
         if self.ball.owner == Some(i) {
             return true;
         }
