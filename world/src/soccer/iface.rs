@@ -301,8 +301,9 @@ impl WorldModel for SoccerWorld {
     }
 
     fn robot_names(&self) -> Vec<String> {
-        self.players[..self.n_ours]
+        self.players
             .iter()
+            .take(self.n_ours)
             .map(|p| p.name.clone())
             .collect()
     }

@@ -14,6 +14,7 @@ mod physics;
 pub mod player;
 mod predict;
 pub mod referee;
+mod roster;
 mod script;
 mod sense;
 mod shot;
@@ -30,6 +31,7 @@ use player::{Player, Side, formation};
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use referee::{Mode, Referee};
+use roster::Roster;
 use sense::Percept;
 use skill::BallEvent;
 
@@ -63,7 +65,7 @@ pub struct SoccerWorld {
     pub(crate) time: f64,
     pub(crate) steps: u64,
     /// Ours first (robot `i` is player `i`), then theirs.
-    pub(crate) players: Vec<Player>,
+    pub(crate) players: Roster,
     pub(crate) n_ours: usize,
     /// Our team's name (the robots' `team`).
     pub(crate) our_team: String,
@@ -119,7 +121,7 @@ impl SoccerWorld {
             percepts: Vec::new(),
             stats: Stats::default(),
             contacts: vec![false; n * (n.saturating_sub(1)) / 2],
-            players,
+            players: Roster::new(players),
         };
         w.percepts = (0..w.n_ours).map(|i| w.initial_percept(i)).collect();
         w.kickoff(Side::Ours);
