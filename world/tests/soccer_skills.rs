@@ -131,7 +131,9 @@ fn a_pass_into_an_opponent_is_intercepted() {
     let p = w
         .call(1, "pass_prob", &[WVal::Sym("attacker".into())])
         .unwrap();
-    assert!(p.as_f64().unwrap() < 0.2, "{p:?}");
+    // The model keeps a quarter for an interceptor who fails (`PASS_STOP`, fitted over
+    // many passes); here the opponent stands in the lane and does stop it.
+    assert!(p.as_f64().unwrap() < 0.3, "{p:?}");
     let d = finish(&mut w, 1, "pass_to", &[WVal::Sym("attacker".into())], 15.0);
     assert_eq!(d.outcome, "intercepted");
 }

@@ -32,6 +32,10 @@ const RECEIVER_REACH: f64 = 1.5;
 /// The chance that a robot standing in a kick's path stops it (it may step away while the
 /// kicker aims), fitted.
 const IN_PATH: f64 = 0.7;
+/// The chance that a pass the lane model gives to an opponent is really stopped (the
+/// interceptor may arrive a little late or let it bounce on), fitted: without it, passes
+/// rated below 0.2 were received 27% of the time.
+const PASS_STOP: f64 = 0.75;
 /// Samples along a lane.
 const LANE_SAMPLES: usize = 12;
 
@@ -210,10 +214,8 @@ impl SoccerWorld {
         };
         let aim = self.aim_time(i, b);
         let head = (HEAD_START * aim, MARGIN_SHIFT);
-        self.hold_prob(i, aim)
-            * on_target
-            * catchable
-            * self.lane_clear(a, b, speed, side.other(), head)
+        let stopped = PASS_STOP * (1.0 - self.lane_clear(a, b, speed, side.other(), head));
+        self.hold_prob(i, aim) * on_target * catchable * (1.0 - stopped)
     }
 
     /// The chance that player `i` dribbles the ball to `to` without losing it.

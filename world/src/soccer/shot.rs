@@ -6,8 +6,8 @@
 //! (keeping the ball against the opponents who reach it meanwhile), kicks at `kick_speed`
 //! with the Gaussian direction noise, and the opponents may stop the ball on its way
 //! ([`SoccerWorld::lane_clear`]); the best aim point is chosen. A shot from a later point
-//! gives the opponents the time the shooter needs to get there to press it, and a part of
-//! that time ([`LANE_LEAD`]) to close the lane.
+//! gives the opponents the time the shooter needs to get there, in part ([`HOLD_LEAD`]) to press
+//! it and in part ([`LANE_LEAD`]) to close the lane.
 
 use super::SoccerWorld;
 use super::ball::BALL_RADIUS;
@@ -19,6 +19,10 @@ use crate::math::Vector2;
 /// The part of a later shot's lead that the opponents use to close the lane (the goalie
 /// keeps to its line between ball and goal, the others follow the ball), fitted.
 const LANE_LEAD: f64 = 0.3;
+
+/// The part of a later shot's lead that the opponents use to reach the shooter (most of
+/// them follow the ball at a distance rather than run at it), fitted.
+const HOLD_LEAD: f64 = 0.3;
 
 /// Where a shot is taken from.
 #[derive(Clone, Copy, Debug)]
@@ -88,7 +92,7 @@ impl SoccerWorld {
             let on = phi(hi) - phi(lo);
             let t_aim = self.aim_time_from(s.at, s.theta, aim);
             let hold = if s.holds {
-                self.hold_at(side, a, t_aim, s.lead)
+                self.hold_at(side, a, t_aim, HOLD_LEAD * s.lead)
             } else {
                 1.0
             };
