@@ -1,7 +1,10 @@
-//! A floor for navigation: the static occupancy grid in metres (y up), an exact disc
-//! collision test against its blocked squares and movable blockers (closed doors), and a
-//! precomputed lower bound on the clearance for the local planner.
+//! A floor for navigation: the static occupancy grid in metres (y up), its walls as parry
+//! shapes ([`WallShapes`]) for the disc contacts of bodies against walls and movable
+//! blockers (closed doors), and a precomputed lower bound on the clearance for the local
+//! planner.
 
+use super::shapes::{WallShapes, contact_disc_rect, wall_rects};
+use crate::math::parry2d::query::Contact;
 use readylog_planner::grid::{Cell, DistanceMap, Grid};
 
 /// An axis-aligned rectangle (m).
@@ -50,6 +53,7 @@ pub struct FloorMap {
     /// The side of a cell (m).
     pub res: f64,
     field: DistanceMap,
+    walls: WallShapes,
 }
 
 impl FloorMap {
@@ -60,7 +64,35 @@ impl FloorMap {
             grid.is_free((x / SUB, y / SUB))
         });
         let field = DistanceMap::new(&fine);
-        FloorMap { grid, res, field }
+        let rects = wall_rects(&grid)
+            .into_iter()
+            .map(|[x0, y0, x1, y1]| {
+                let m = |v: u32| f64::from(v) * res;
+                Rect {
+                    x0: m(x0),
+                    y0: m(y0),
+                    x1: m(x1),
+                    y1: m(y1),
+                }
+            })
+            .collect();
+        let (w, h) = (
+            f64::from(grid.width()) * res,
+            f64::from(grid.height()) * res,
+        );
+        let walls = WallShapes::new(rects, w, h);
+        FloorMap {
+            grid,
+            res,
+            field,
+            walls,
+        }
+    }
+
+    /// The walls as parry shapes.
+    #[must_use]
+    pub fn walls(&self) -> &WallShapes {
+        &self.walls
     }
 
     /// Extent in x (m).
@@ -125,36 +157,29 @@ impl FloorMap {
             .fold(self.wall_clearance(x, y), f64::min)
     }
 
-    /// Whether a disc of radius `r` at `(x, y)` overlaps a blocked cell, the outside of the
-    /// map or a blocker (exact).
+    /// The deepest contact of a disc of radius `r` at `(x, y)` with the walls, the outside
+    /// of the map or a blocker (parry queries; touching is no contact). The clearance field
+    /// answers first when it proves the disc clear of every wall.
+    #[must_use]
+    pub fn disc_contact(&self, x: f64, y: f64, r: f64, blockers: &[Rect]) -> Option<Contact> {
+        let mut deepest = blockers
+            .iter()
+            .filter_map(|b| contact_disc_rect([x, y], r, b))
+            .min_by(|a, b| a.dist.total_cmp(&b.dist));
+        if self.wall_clearance(x, y) <= r
+            && let Some(k) = self.walls.contact_disc([x, y], r)
+            && deepest.is_none_or(|d| k.dist < d.dist)
+        {
+            deepest = Some(k);
+        }
+        deepest
+    }
+
+    /// Whether a disc of radius `r` at `(x, y)` overlaps a wall, the outside of the map or a
+    /// blocker ([`Self::disc_contact`]).
     #[must_use]
     pub fn disc_hits(&self, x: f64, y: f64, r: f64, blockers: &[Rect]) -> bool {
-        if blockers.iter().any(|b| b.distance(x, y) < r) {
-            return true;
-        }
-        if self.wall_clearance(x, y) > r {
-            return false;
-        }
-        let lo = |v: f64| ((v - r) / self.res).floor() as i64;
-        let hi = |v: f64| ((v + r) / self.res).floor() as i64;
-        for cy in lo(y)..=hi(y) {
-            for cx in lo(x)..=hi(x) {
-                if self.grid.is_free_i(cx, cy) {
-                    continue;
-                }
-                let (x0, y0) = (cx as f64 * self.res, cy as f64 * self.res);
-                let sq = Rect {
-                    x0,
-                    y0,
-                    x1: x0 + self.res,
-                    y1: y0 + self.res,
-                };
-                if sq.distance(x, y) < r {
-                    return true;
-                }
-            }
-        }
-        false
+        self.disc_contact(x, y, r, blockers).is_some()
     }
 
     /// The free cells whose centres lie in `rect`.

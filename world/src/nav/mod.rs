@@ -1,11 +1,13 @@
-//! Navigation for wheeled robots on an occupancy floor: global planning on the inflated
-//! grid ([`global`]), look-ahead tracking ([`track`]), local avoidance by a dynamic window
-//! ([`local`]) and the `goto` skill that ties them together with replanning ([`goto`]).
+//! Navigation for wheeled robots on an occupancy floor: the floor and its walls as parry
+//! shapes ([`floor`], [`shapes`]), global planning on the inflated grid ([`global`]),
+//! look-ahead tracking ([`track`]), local avoidance by a dynamic window ([`local`]) and the
+//! `goto` skill that ties them together with replanning ([`goto`]).
 
 pub mod floor;
 pub mod global;
 pub mod goto;
 pub mod local;
+pub mod shapes;
 pub mod track;
 
 use serde::Deserialize;

@@ -7,6 +7,7 @@
 //! programs are written against.
 
 pub mod config;
+mod contact;
 mod events;
 pub mod layout;
 mod model;
@@ -18,7 +19,7 @@ pub mod skills;
 mod step;
 pub mod world;
 
+pub use crate::nav::shapes::wall_rects;
 pub use config::OfficeConfig;
 pub use model::NO_ROUTE;
-pub use scene::wall_rects;
 pub use world::{Counters, OfficeWorld};

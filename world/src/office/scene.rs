@@ -1,53 +1,15 @@
-//! What the office looks like: the walls as rectangles (blocked cells merged row by row,
-//! then equal runs merged down the rows), room labels, and frames of every body and door.
+//! What the office looks like: the walls as rectangles ([`wall_rects`]), room labels, and
+//! frames of every body and door.
 
 use super::skills::Skill;
 use super::world::OfficeWorld;
 use crate::model::{BodyFrame, BodyKind, DoorFrame, Frame, Label, Scene};
-use crate::nav::floor::FloorMap;
-
-/// The blocked cells of the floor as rectangles `[x0, y0, x1, y1]` in cells: maximal runs of
-/// each row, a run extended upwards while the next row has the same run.
-#[must_use]
-pub fn wall_rects(map: &FloorMap) -> Vec<[u32; 4]> {
-    let g = &map.grid;
-    let mut open: Vec<[u32; 4]> = Vec::new();
-    let mut done = Vec::new();
-    for y in 0..g.height() {
-        let mut runs = Vec::new();
-        let mut x = 0;
-        while x < g.width() {
-            if g.is_free((x, y)) {
-                x += 1;
-                continue;
-            }
-            let x0 = x;
-            while x < g.width() && !g.is_free((x, y)) {
-                x += 1;
-            }
-            runs.push((x0, x));
-        }
-        let mut next = Vec::new();
-        for r in open.drain(..) {
-            if let Some(i) = runs.iter().position(|&(a, b)| a == r[0] && b == r[2]) {
-                runs.remove(i);
-                next.push([r[0], r[1], r[2], y + 1]);
-            } else {
-                done.push(r);
-            }
-        }
-        next.extend(runs.into_iter().map(|(a, b)| [a, y, b, y + 1]));
-        open = next;
-    }
-    done.extend(open);
-    done.sort_unstable_by_key(|r| (r[1], r[0]));
-    done
-}
+use crate::nav::shapes::wall_rects;
 
 impl OfficeWorld {
     pub(crate) fn make_scene(&self) -> Scene {
         let s = self.map.res;
-        let walls = wall_rects(&self.map)
+        let walls = wall_rects(&self.map.grid)
             .into_iter()
             .map(|r| {
                 let [x0, y0, x1, y1] = r.map(|v| f64::from(v) * s);
@@ -149,32 +111,5 @@ impl OfficeWorld {
             doors,
             score: None,
         }
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-    use readylog_planner::grid::Grid;
-
-    #[test]
-    fn wall_rects_cover_exactly_the_blocked_cells() {
-        let g = Grid::from_fn(12, 9, |x, y| {
-            !(x == 0 || y == 0 || (x == 5 && y < 6) || (x > 7 && y == 4))
-        });
-        let map = FloorMap::new(g.clone(), 0.5);
-        let rects = wall_rects(&map);
-        let mut count = 0;
-        for y in 0..9 {
-            for x in 0..12 {
-                let n = rects
-                    .iter()
-                    .filter(|r| x >= r[0] && x < r[2] && y >= r[1] && y < r[3])
-                    .count();
-                assert_eq!(n, usize::from(!g.is_free((x, y))), "{x},{y}");
-                count += n;
-            }
-        }
-        assert!(rects.len() < count);
     }
 }

@@ -1,6 +1,8 @@
 //! One physics step of the office: requests and doors that are due, people, each robot's
-//! controller (at the control rate) and motion with contacts, then the sensors at theirs.
+//! controller (at the control rate) and motion, stopped by contacts ([`super::contact`]),
+//! then the sensors at theirs.
 
+use super::contact::Touch;
 use super::people::{Surroundings, random_spot};
 use super::skills::Skill;
 use super::world::{OfficeWorld, exp_wait};
@@ -300,44 +302,24 @@ impl OfficeWorld {
         self.plan_with(&mut pl, belief, false, [x, y], goal)
     }
 
-    fn move_robot(&mut self, i: usize, dt: f64) {
+    pub(super) fn move_robot(&mut self, i: usize, dt: f64) {
         let c = self.robot(i);
         let (body, (v, om)) = (c.body, c.cmd);
         let navigating = matches!(c.skill, Some(Skill::Goto(..)));
         let m = body.propose(v, om, dt, &mut self.rng);
-        let r = self.cfg.robot.radius;
         let [x, y, _] = m.pose;
-        let wall = self.map.disc_hits(x, y, r, &self.closed_rects());
-        let pr = self.cfg.people.radius;
-        let person = self
-            .people
-            .iter()
-            .any(|(_, p)| (p.p[0] - x).hypot(p.p[1] - y) < r + pr);
-        let robot = self.robot_ids.iter().enumerate().any(|(j, &h)| {
-            let o = self.robots.get(h).expect("live robot").body.pose;
-            j != i && (o[0] - x).hypot(o[1] - y) < 2.0 * r
-        });
         if navigating {
-            self.counters.nav_steps += 1;
-            let margin = self.cfg.nav.safety_margin;
-            let [cx, cy, _] = body.pose;
-            if self
-                .people
-                .iter()
-                .any(|(_, p)| (p.p[0] - cx).hypot(p.p[1] - cy) - r - pr < margin)
-            {
-                self.counters.margin_violations += 1;
-            }
+            self.count_margin(i);
         }
-        let hit = wall || person || robot;
+        let touch = self.touch_at(i, [x, y]);
         let c = self.robot_mut(i);
-        if hit {
+        if let Some(t) = touch {
             c.body.stop();
             let first = !c.in_contact;
             c.in_contact = true;
             if first {
                 self.counters.collisions += 1;
-                if wall {
+                if t == Touch::Wall {
                     self.counters.wall_collisions += 1;
                 }
             }
