@@ -113,3 +113,17 @@ fn the_reference_run_matches_its_digest() {
         "the reference run changed: if on purpose, UPDATE_GOLDEN=1"
     );
 }
+
+/// The world's time was a running sum of `dt` and read `2.0000000000000013` after 200
+/// steps; it is now the step count times `dt`.
+#[test]
+fn time_after_two_hundred_steps_is_exactly_two_seconds() {
+    let mut w = world(&config(""), &[robot("r1", [6.4, 10.0, 0.0])], 1);
+    for k in 1..=1000u32 {
+        w.step(0.01);
+        if k % 100 == 0 {
+            assert_eq!(w.time().to_string(), (k / 100).to_string());
+        }
+    }
+    assert_eq!(w.time(), 10.0);
+}

@@ -25,10 +25,11 @@ fn end(outcome: &str, reason: String) -> SkillDone {
 }
 
 impl OfficeWorld {
-    /// Advances everything by `dt`.
+    /// Advances everything by `dt` (the world's fixed step). The time is the step count
+    /// times `dt`, never a running sum, so it reads `2.0` after 200 steps of 10 ms.
     pub(crate) fn advance(&mut self, dt: f64) {
-        self.time += dt;
         self.steps += 1;
+        self.time = self.steps as f64 * dt;
         self.requests_due();
         self.doors_due();
         self.step_people(dt);
