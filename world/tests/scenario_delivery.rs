@@ -1,5 +1,5 @@
-//! The shipped delivery scenario end to end through the library: every request served once,
-//! no collisions, determinism.
+//! The shipped delivery scenarios end to end through the library: every request served once,
+//! no collisions; with two wheeled couriers, and with a drone and a wheeled courier.
 
 use readylog_runtime::event::Event;
 use readylog_world::bind::Observer;
@@ -38,7 +38,16 @@ fn metric(m: &[(String, f64)], name: &str) -> f64 {
 
 #[test]
 fn the_default_delivery_scenario_serves_every_request() {
-    let sc = scenario("delivery.toml");
+    serves_every_request("delivery.toml");
+}
+
+#[test]
+fn the_drone_scenario_serves_every_request() {
+    serves_every_request("drone.toml");
+}
+
+fn serves_every_request(file: &str) {
+    let sc = scenario(file);
     let mut log = Log::default();
     let out = match sc.run(None, None, &mut log) {
         Ok(r) => r.unwrap(),

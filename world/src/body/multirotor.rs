@@ -3,12 +3,15 @@
 //! vehicle never sinks below an altitude floor (the ground).
 
 use crate::math::Vector3;
+use serde::Deserialize;
 
 /// Gravity (m/s²).
 pub const GRAVITY: f64 = 9.81;
 
-/// The limits of a multirotor. Every default is a small quadrotor.
-#[derive(Clone, Copy, Debug, PartialEq)]
+/// The limits of a multirotor. Every default is a small quadrotor. A scenario's
+/// `[office.drone.limits]` table may set any field.
+#[derive(Clone, Copy, Debug, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields, default)]
 pub struct MultirotorLimits {
     /// Top speed (m/s, 3D norm). Default 5.0.
     pub max_speed: f64,
@@ -42,6 +45,31 @@ pub struct Multirotor {
     pub pos: Vector3,
     /// Velocity (m/s).
     pub vel: Vector3,
+}
+
+impl MultirotorLimits {
+    /// Checks the values; the error names the field.
+    pub fn validate(&self) -> Result<(), String> {
+        for (name, v) in [
+            ("max_speed", self.max_speed),
+            ("max_accel", self.max_accel),
+            ("gain", self.gain),
+        ] {
+            if !(v.is_finite() && v > 0.0) {
+                return Err(format!("`{name}` must be a positive number, not {v}"));
+            }
+        }
+        if !(self.max_thrust.is_finite() && self.max_thrust > GRAVITY) {
+            return Err(format!(
+                "`max_thrust` must exceed gravity ({GRAVITY}), not {}",
+                self.max_thrust
+            ));
+        }
+        if !self.floor.is_finite() {
+            return Err(format!("`floor` must be a number, not {}", self.floor));
+        }
+        Ok(())
+    }
 }
 
 impl Multirotor {

@@ -97,50 +97,76 @@ impl Goto {
         self.since = now;
     }
 
-    /// One control period at time `now` for a robot at `pose`.
+    /// One control period at time `now` for a wheeled robot at `pose`: [`Self::progress`],
+    /// then the heading alignment at the goal or the tracker's wish.
     pub fn control(&mut self, now: f64, pose: [f64; 3], cfg: &NavConfig, decel: f64) -> NavStep {
+        let max = (cfg.max_speed, cfg.max_omega);
+        match self.progress(now, [pose[0], pose[1]], cfg) {
+            Progress::Step(s) => s,
+            Progress::AtGoal => {
+                let Some(h) = self.heading else {
+                    return NavStep::End(NavEnd::Arrived, String::new());
+                };
+                let err = wrap_angle(h - pose[2]);
+                if err.abs() < cfg.heading_tolerance {
+                    return NavStep::End(NavEnd::Arrived, String::new());
+                }
+                NavStep::Want(0.0, (3.0 * err).clamp(-max.1, max.1))
+            }
+            Progress::Track(carrot, remaining) => {
+                let (v, om) = pursue(pose, carrot, remaining, max, decel);
+                NavStep::Want(v, om)
+            }
+        }
+    }
+
+    /// The part of a control period every body shares, for a robot at `p`: a plan when one
+    /// is needed, the deadline, the goal (once reached, the goto stays there: the body aligns
+    /// or lands), else the look-ahead point and the length left, watching progress.
+    pub fn progress(&mut self, now: f64, p: [f64; 2], cfg: &NavConfig) -> Progress {
         if self.replan.is_some() {
-            return NavStep::Plan;
+            return Progress::Step(NavStep::Plan);
         }
         if now > self.deadline {
             let took = now - self.started;
-            return NavStep::End(NavEnd::Timeout, format!("timeout after {took:.1} s"));
+            let why = format!("timeout after {took:.1} s");
+            return Progress::Step(NavStep::End(NavEnd::Timeout, why));
         }
-        let max = (cfg.max_speed, cfg.max_omega);
-        let d = (self.goal[0] - pose[0]).hypot(self.goal[1] - pose[1]);
+        let d = (self.goal[0] - p[0]).hypot(self.goal[1] - p[1]);
         if self.aligning || d < cfg.goal_tolerance {
-            let Some(h) = self.heading else {
-                return NavStep::End(NavEnd::Arrived, String::new());
-            };
             self.aligning = true;
-            let err = wrap_angle(h - pose[2]);
-            if err.abs() < cfg.heading_tolerance {
-                return NavStep::End(NavEnd::Arrived, String::new());
-            }
-            return NavStep::Want(0.0, (3.0 * err).clamp(-max.1, max.1));
+            return Progress::AtGoal;
         }
-        let (carrot, remaining) = self.tracker.carrot([pose[0], pose[1]], cfg.lookahead);
+        let (carrot, remaining) = self.tracker.carrot(p, cfg.lookahead);
         let remaining = remaining.max(d);
         if remaining < self.best - 0.2 {
             self.best = remaining;
             self.since = now;
         } else if now - self.since > cfg.stuck_time {
             if self.recoveries >= 2 {
-                return NavStep::End(
-                    NavEnd::Stuck,
-                    format!(
-                        "no progress for {:.0} s, {remaining:.1} m short",
-                        cfg.stuck_time
-                    ),
+                let why = format!(
+                    "no progress for {:.0} s, {remaining:.1} m short",
+                    cfg.stuck_time
                 );
+                return Progress::Step(NavStep::End(NavEnd::Stuck, why));
             }
             self.recoveries += 1;
             self.replan = Some("no progress".into());
-            return NavStep::Plan;
+            return Progress::Step(NavStep::Plan);
         }
-        let (v, om) = pursue(pose, carrot, remaining, max, decel);
-        NavStep::Want(v, om)
+        Progress::Track(carrot, remaining)
     }
+}
+
+/// What [`Goto::progress`] found.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Progress {
+    /// A plan is needed, or the goto ended.
+    Step(NavStep),
+    /// At the goal (within the tolerance, or was): align, land, or end.
+    AtGoal,
+    /// Track towards this look-ahead point, with this many metres left.
+    Track([f64; 2], f64),
 }
 
 #[cfg(test)]

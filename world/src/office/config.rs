@@ -1,6 +1,7 @@
 //! The `[office]` table of a scenario: the floor, its rooms and doors, people, requests,
 //! probabilities and the robots' parameters. Every field with a default documents it.
 
+use super::drone::DroneConfig;
 use crate::body::diff_drive::DiffDriveLimits;
 use crate::nav::NavConfig;
 use crate::sensor::LaserSpec;
@@ -42,6 +43,9 @@ pub struct OfficeConfig {
     /// Navigation.
     #[serde(default)]
     pub nav: NavConfig,
+    /// The drones (robots of `model = "multirotor"`).
+    #[serde(default)]
+    pub drone: DroneConfig,
     /// The laser scanner.
     #[serde(default)]
     pub laser: LaserSpec,
@@ -106,6 +110,8 @@ pub struct PeopleConfig {
     pub speed: f64,
     /// Body radius (m). Default 0.25.
     pub radius: f64,
+    /// How tall they are (m): a drone passes over a person only above this. Default 1.8.
+    pub height: f64,
     /// The rooms they walk between; default every room.
     pub rooms: Vec<String>,
     /// Mean time (s) spent in a room before walking on (exponential). Default 20.
@@ -121,6 +127,7 @@ impl Default for PeopleConfig {
             count: 0,
             speed: 0.9,
             radius: 0.25,
+            height: 1.8,
             rooms: Vec::new(),
             dwell: 20.0,
             request_rate: 0.0,
@@ -166,8 +173,11 @@ pub struct ScheduledRequest {
 #[derive(Clone, Debug, PartialEq, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct RobotConfig {
-    /// Body radius (m). Default 0.25.
+    /// Body radius (m), of wheeled robots and drones alike. Default 0.25.
     pub radius: f64,
+    /// How tall a wheeled robot is (m): a drone passes over one only above this, and the
+    /// laser scans at half this height. Default 0.5.
+    pub height: f64,
     /// The standard deviation of the sensed position (m). Default 0.02.
     pub pose_noise: f64,
     /// The standard deviation of the sensed heading (rad). Default 0.01.
@@ -180,6 +190,7 @@ impl Default for RobotConfig {
     fn default() -> Self {
         RobotConfig {
             radius: 0.25,
+            height: 0.5,
             pose_noise: 0.02,
             heading_noise: 0.01,
             wheels: DiffDriveLimits::default(),
@@ -243,6 +254,7 @@ impl OfficeConfig {
         let p = &self.people;
         check_range("people.speed", p.speed, 0.05, 3.0)?;
         check_range("people.radius", p.radius, 0.05, 1.0)?;
+        check_range("people.height", p.height, 0.1, 3.0)?;
         check_range("people.dwell", p.dwell, 0.0, 1e6)?;
         check_range("people.request_rate", p.request_rate, 0.0, 10.0)?;
         if p.count > 100 {
@@ -253,6 +265,7 @@ impl OfficeConfig {
         }
         let r = &self.robot;
         check_range("robot.radius", r.radius, 0.05, 2.0)?;
+        check_range("robot.height", r.height, 0.05, 3.0)?;
         check_range("robot.pose_noise", r.pose_noise, 0.0, 1.0)?;
         check_range("robot.heading_noise", r.heading_noise, 0.0, 1.0)?;
         r.wheels
@@ -261,6 +274,9 @@ impl OfficeConfig {
         self.nav
             .validate()
             .map_err(|e| format!("`office.nav`: {e}"))?;
+        self.drone
+            .validate()
+            .map_err(|e| format!("`office.drone`: {e}"))?;
         self.laser
             .validate()
             .map_err(|e| format!("`office.laser`: {e}"))?;

@@ -1,7 +1,9 @@
-//! Contacts of a courier's disc, by parry queries: with the walls and closed doors (the
-//! floor's [`crate::nav::shapes::WallShapes`]), with people and with other robots. A contact
-//! stops the robot where it is; the step counts it once in `collisions`.
+//! Contacts of a courier's footprint disc, by parry queries: with the walls and closed doors
+//! (the floor's [`crate::nav::shapes::WallShapes`], full height), and with people and other
+//! robots whose altitudes overlap its own (a drone passes over what is lower than it). A
+//! contact stops the robot where it is; the step counts it once in `collisions`.
 
+use super::body::overlap;
 use super::world::OfficeWorld;
 use crate::nav::shapes::contact_disc_disc;
 
@@ -17,35 +19,47 @@ pub(crate) enum Touch {
 }
 
 impl OfficeWorld {
-    /// What robot `i`'s disc would touch if it stood at `p`: walls first, then people, then
-    /// robots.
-    pub(crate) fn touch_at(&self, i: usize, p: [f64; 2]) -> Option<Touch> {
+    /// The altitudes robot `j` occupies.
+    pub(crate) fn extent(&self, j: usize) -> [f64; 2] {
+        self.robot(j).body.extent(self.cfg.robot.height)
+    }
+
+    /// What robot `i`'s footprint would touch if it stood at `p` occupying altitudes `ext`:
+    /// walls first (they are full height), then people, then robots at overlapping altitudes.
+    pub(crate) fn touch_at(&self, i: usize, p: [f64; 2], ext: [f64; 2]) -> Option<Touch> {
         let r = self.cfg.robot.radius;
         if self.map.disc_hits(p[0], p[1], r, &self.closed_rects()) {
             return Some(Touch::Wall);
         }
         let me = [p[0], p[1], r];
         let pr = self.cfg.people.radius;
-        if self
-            .people
-            .iter()
-            .any(|(_, q)| contact_disc_disc(me, [q.p[0], q.p[1], pr]).is_some())
+        if overlap(ext, [0.0, self.cfg.people.height])
+            && self
+                .people
+                .iter()
+                .any(|(_, q)| contact_disc_disc(me, [q.p[0], q.p[1], pr]).is_some())
         {
             return Some(Touch::Person);
         }
-        let robot = self.robot_ids.iter().enumerate().any(|(j, &h)| {
-            let o = self.robots.get(h).expect("live robot").body.pose;
-            j != i && contact_disc_disc(me, [o[0], o[1], r]).is_some()
+        let robot = (0..self.robot_ids.len()).any(|j| {
+            let o = self.robot(j).body.pose();
+            j != i
+                && overlap(ext, self.extent(j))
+                && contact_disc_disc(me, [o[0], o[1], r]).is_some()
         });
         robot.then_some(Touch::Robot)
     }
 
     /// Counts a navigating step of robot `i`, and whether it is within the safety margin of
-    /// a walking person.
+    /// a walking person (a drone flying at least the margin above people keeps it).
     pub(crate) fn count_margin(&mut self, i: usize) {
         self.counters.nav_steps += 1;
-        let [cx, cy, _] = self.robot(i).body.pose;
-        let gap = self.cfg.robot.radius + self.cfg.people.radius + self.cfg.nav.safety_margin;
+        let [cx, cy, _] = self.robot(i).body.pose();
+        let margin = self.cfg.nav.safety_margin;
+        if self.extent(i)[0] - self.cfg.people.height >= margin {
+            return;
+        }
+        let gap = self.cfg.robot.radius + self.cfg.people.radius + margin;
         if self
             .people
             .iter()
@@ -131,7 +145,7 @@ mod tests {
         assert!((0.5..0.52).contains(&gap), "{gap}");
         assert_eq!(w.counters().collisions, 1);
         assert_eq!(w.counters().wall_collisions, 0);
-        assert_eq!(w.touch_at(0, [5.6, 10.0]), Some(Touch::Robot));
+        assert_eq!(w.touch_at(0, [5.6, 10.0], [0.0, 0.5]), Some(Touch::Robot));
 
         let mut w = world(&[[5.0, 10.0, 0.0]], 1);
         let h = w.people.iter().next().map(|(h, _)| h).unwrap();
@@ -140,6 +154,6 @@ mod tests {
         let gap = 6.0 - w.robot_pose(0)[0];
         assert!((0.5..0.52).contains(&gap), "{gap}");
         assert_eq!(w.counters().collisions, 1);
-        assert_eq!(w.touch_at(0, [5.6, 10.0]), Some(Touch::Person));
+        assert_eq!(w.touch_at(0, [5.6, 10.0], [0.0, 0.5]), Some(Touch::Person));
     }
 }

@@ -82,7 +82,7 @@ impl OfficeWorld {
                 let busy = self
                     .robots
                     .iter()
-                    .any(|(_, c)| rect.distance(c.body.pose[0], c.body.pose[1]) < rr)
+                    .any(|(_, c)| rect.distance(c.body.pose()[0], c.body.pose()[1]) < rr)
                     || self
                         .people
                         .iter()

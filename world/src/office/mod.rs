@@ -6,11 +6,15 @@
 //! Doors close and reopen at random. `docs/worlds.md` (section Office) is the reference
 //! programs are written against.
 
+pub mod body;
 pub mod config;
 mod contact;
+pub mod drone;
 mod events;
+mod fly;
 pub mod layout;
 mod model;
+mod motion;
 pub mod people;
 mod plan;
 mod scene;

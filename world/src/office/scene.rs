@@ -37,7 +37,7 @@ impl OfficeWorld {
     pub(crate) fn make_frame(&self) -> Frame {
         let mut bodies = Vec::new();
         for (_, c) in self.robots.iter() {
-            let [x, y, theta] = c.body.pose;
+            let [x, y, theta] = c.body.pose();
             let path = match &c.skill {
                 Some(Skill::Goto(g, _)) => {
                     let t = &g.tracker;
@@ -55,7 +55,10 @@ impl OfficeWorld {
                 theta,
                 radius: self.cfg.robot.radius,
                 team: Some(c.team.clone()),
-                action: c.skill.as_ref().map(Skill::label),
+                action: c.skill.as_ref().map(|s| match c.body.drone() {
+                    Some(d) => format!("{} at {:.1} m", s.label(), d.z()),
+                    None => s.label(),
+                }),
                 path,
                 program: None,
             });
@@ -76,7 +79,7 @@ impl OfficeWorld {
         }
         for (_, q) in self.parcels.iter() {
             let [x, y] = q.holder.map_or(q.p, |i| {
-                let p = self.robot(i).body.pose;
+                let p = self.robot(i).body.pose();
                 [p[0], p[1]]
             });
             bodies.push(BodyFrame {

@@ -1,5 +1,5 @@
 //! The couriers' laser and door sensing: a scan at the laser rate against walls, closed
-//! doors, people and other robots; door beliefs refreshed within `door_sense_range`, and a
+//! doors, and the people and other robots its plane cuts; door beliefs refreshed within `door_sense_range`, and a
 //! goto told to re-route when a door on its remaining path turns out closed.
 
 use super::skills::Skill;
@@ -8,15 +8,20 @@ use crate::sensor::scan;
 
 impl OfficeWorld {
     pub(crate) fn sense_laser(&mut self, i: usize) {
-        let pose = self.robot(i).body.pose;
-        let mut discs: Vec<[f64; 3]> = self
-            .people
-            .iter()
-            .map(|(_, p)| [p.p[0], p.p[1], self.cfg.people.radius])
-            .collect();
-        for (j, &h) in self.robot_ids.iter().enumerate() {
-            let o = self.robots.get(h).expect("live robot").body.pose;
-            if j != i {
+        let pose = self.robot(i).body.pose();
+        // The scan's plane: half a wheeled robot's height, or the drone's middle; it sees the
+        // bodies whose altitudes it cuts.
+        let ext = self.extent(i);
+        let plane = (ext[0] + ext[1]) / 2.0;
+        let cuts = |e: [f64; 2]| e[0] <= plane && plane < e[1];
+        let mut discs: Vec<[f64; 3]> = Vec::new();
+        if cuts([0.0, self.cfg.people.height]) {
+            let pr = self.cfg.people.radius;
+            discs.extend(self.people.iter().map(|(_, p)| [p.p[0], p.p[1], pr]));
+        }
+        for j in 0..self.robot_ids.len() {
+            let o = self.robot(j).body.pose();
+            if j != i && cuts(self.extent(j)) {
                 discs.push([o[0], o[1], self.cfg.robot.radius]);
             }
         }
@@ -39,7 +44,7 @@ impl OfficeWorld {
     }
 
     fn sense_doors(&mut self, i: usize) {
-        let [x, y, _] = self.robot(i).body.pose;
+        let [x, y, _] = self.robot(i).body.pose();
         for d in 0..self.door_ids.len() {
             let door = self.door(d);
             if door.rect.distance(x, y) > self.cfg.door_sense_range {

@@ -179,7 +179,7 @@ impl OfficeWorld {
     }
 
     fn grab(&mut self, i: usize, r: u32) -> SkillDone {
-        let [x, y, _] = self.robot(i).body.pose;
+        let [x, y, _] = self.robot(i).body.pose();
         if let Some(c) = self.robot(i).carrying {
             return done("missed", Some(format!("already carrying request {c}")));
         }
@@ -203,7 +203,7 @@ impl OfficeWorld {
     }
 
     fn put_down(&mut self, i: usize, r: u32) -> SkillDone {
-        let [x, y, _] = self.robot(i).body.pose;
+        let [x, y, _] = self.robot(i).body.pose();
         if self.robot(i).carrying != Some(r) {
             return done("wrong_room", Some(format!("not carrying request {r}")));
         }
@@ -223,7 +223,7 @@ impl OfficeWorld {
     }
 
     fn open(&mut self, i: usize, d: usize) -> SkillDone {
-        let [x, y, _] = self.robot(i).body.pose;
+        let [x, y, _] = self.robot(i).body.pose();
         let door = self.door(d);
         let (name, open) = (door.name.clone(), door.open);
         if door.rect.distance(x, y) > self.cfg.reach {
@@ -241,7 +241,7 @@ impl OfficeWorld {
 
     fn give_up(&mut self, i: usize, r: u32, why: String) -> SkillDone {
         if self.robot(i).carrying == Some(r) {
-            let [x, y, _] = self.robot(i).body.pose;
+            let [x, y, _] = self.robot(i).body.pose();
             self.robot_mut(i).carrying = None;
             if let Some(h) = self.parcel_of(r) {
                 let p = self.parcels.get_mut(h).expect("live parcel");

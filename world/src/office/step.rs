@@ -2,12 +2,12 @@
 //! controller (at the control rate) and motion, stopped by contacts ([`super::contact`]),
 //! then the sensors at theirs.
 
-use super::contact::Touch;
+use super::body::{Body, overlap};
 use super::people::{Surroundings, random_spot};
 use super::skills::Skill;
 use super::world::{OfficeWorld, exp_wait};
 use crate::model::SkillDone;
-use crate::nav::goto::{NavEnd, NavStep};
+use crate::nav::goto::{Goto, NavEnd, NavStep};
 use crate::nav::local::{Mover, Window, choose};
 use crate::nav::track::Tracker;
 use crate::sensor::noisy_pose;
@@ -16,7 +16,17 @@ use rand::Rng;
 /// How far (m) the local planner looks for people, robots and closed doors.
 const NEAR: f64 = 4.0;
 
-fn end(outcome: &str, reason: String) -> SkillDone {
+/// The end of goto `g` with outcome `e`: an arrival after a reroute says so.
+pub(super) fn goto_end(g: &Goto, e: NavEnd, why: String) -> SkillDone {
+    let why = if e == NavEnd::Arrived && !g.reroutes.is_empty() {
+        format!("rerouted: {} closed", g.reroutes.join(", "))
+    } else {
+        why
+    };
+    end(e.name(), why)
+}
+
+pub(super) fn end(outcome: &str, reason: String) -> SkillDone {
     SkillDone {
         outcome: outcome.into(),
         sensed: None,
@@ -48,7 +58,7 @@ impl OfficeWorld {
             if pose {
                 let c = self.robot(i);
                 let (sd, st) = (self.cfg.robot.pose_noise, self.cfg.robot.heading_noise);
-                let p = noisy_pose(c.body.pose, sd, st, &mut self.rng);
+                let p = noisy_pose(c.body.pose(), sd, st, &mut self.rng);
                 self.robot_mut(i).sensed = p;
             }
             if laser {
@@ -60,11 +70,11 @@ impl OfficeWorld {
     fn step_people(&mut self, dt: f64) {
         let mut people = std::mem::take(&mut self.people);
         let others: Vec<[f64; 2]> = people.iter().map(|(_, p)| p.p).collect();
-        let robots: Vec<[f64; 4]> = self
-            .robots
-            .iter()
-            .map(|(_, c)| {
-                let [x, y, th] = c.body.pose;
+        let tall = [0.0, self.cfg.people.height + self.cfg.nav.safety_margin];
+        let robots: Vec<[f64; 4]> = (0..self.robot_ids.len())
+            .filter(|&j| overlap(self.extent(j), tall))
+            .map(|j| {
+                let [x, y, th] = self.robot(j).body.pose();
                 [x, y, self.cfg.robot.radius, th]
             })
             .collect();
@@ -143,7 +153,7 @@ impl OfficeWorld {
 
     fn window_cmd(&self, i: usize, want: (f64, f64)) -> (f64, f64) {
         let c = self.robot(i);
-        let [x, y, _] = c.body.pose;
+        let [x, y, _] = c.body.pose();
         let near = |px: f64, py: f64| (px - x).hypot(py - y) < NEAR;
         let mut movers: Vec<Mover> = self
             .people
@@ -155,14 +165,14 @@ impl OfficeWorld {
                 r: self.cfg.people.radius,
             })
             .collect();
-        for (j, &h) in self.robot_ids.iter().enumerate() {
-            let o = self.robots.get(h).expect("live robot");
-            let [ox, oy, oth] = o.body.pose;
-            if j != i && near(ox, oy) {
-                let (v, _) = o.body.velocity();
+        let mine = self.extent(i);
+        for j in 0..self.robot_ids.len() {
+            let o = &self.robot(j).body;
+            let [ox, oy, _] = o.pose();
+            if j != i && near(ox, oy) && overlap(mine, self.extent(j)) {
                 movers.push(Mover {
                     p: [ox, oy],
-                    v: [v * oth.cos(), v * oth.sin()],
+                    v: o.velocity_xy(),
                     r: self.cfg.robot.radius,
                 });
             }
@@ -172,14 +182,17 @@ impl OfficeWorld {
             .into_iter()
             .filter(|r| r.distance(x, y) < NEAR)
             .collect();
-        let lim = &c.body.limits;
+        let Body::Ground(body) = &c.body else {
+            return (0.0, 0.0);
+        };
+        let lim = &body.limits;
         let nav = &self.cfg.nav;
         let w = Window {
             map: &self.map,
             blockers: &blockers,
             movers: &movers,
-            pose: c.body.pose,
-            vel: c.body.velocity(),
+            pose: body.pose,
+            vel: body.velocity(),
             radius: self.cfg.robot.radius,
             max: (
                 nav.max_speed.min(lim.max_speed()),
@@ -197,12 +210,16 @@ impl OfficeWorld {
     }
 
     fn control(&mut self, i: usize) {
+        if matches!(self.robot(i).body, Body::Air(_)) {
+            self.control_drone(i);
+            return;
+        }
         let skill = self.robot_mut(i).skill.take();
         let (skill, cmd, done) = match skill {
             Some(Skill::Goto(g, label)) => self.control_goto(i, g, label),
             Some(Skill::Turn(th)) => {
                 let c = self.robot(i);
-                let err = crate::math::wrap_angle(th - c.body.pose[2]);
+                let err = crate::math::wrap_angle(th - c.body.pose()[2]);
                 let nav = self.cfg.nav;
                 if err.abs() < nav.heading_tolerance {
                     (None, (0.0, 0.0), Some(end("done", String::new())))
@@ -224,62 +241,64 @@ impl OfficeWorld {
     fn control_goto(
         &mut self,
         i: usize,
-        mut g: Box<crate::nav::goto::Goto>,
+        mut g: Box<Goto>,
         label: String,
     ) -> (Option<Skill>, (f64, f64), Option<SkillDone>) {
         let nav = self.cfg.nav;
         let decel = 0.5 * self.cfg.robot.wheels.max_wheel_accel;
         for _ in 0..3 {
-            let pose = self.robot(i).body.pose;
+            let pose = self.robot(i).body.pose();
             match g.control(self.time, pose, &nav, decel) {
                 NavStep::Plan => {
-                    let reason = g.replan.clone().unwrap_or_default();
-                    let belief = self.robot(i).belief;
-                    let planned = self.replan(i, belief, &reason, g.goal);
-                    match planned {
-                        Ok(path) => {
-                            if reason.starts_with("door") {
-                                self.counters.reroutes += 1;
-                            }
-                            g.set_path(path, self.time, &nav);
-                        }
-                        Err(e) => {
-                            let why = if g.reroutes.is_empty() {
-                                format!("no route: {e}")
-                            } else {
-                                format!("no route: {e} ({} closed)", g.reroutes.join(", "))
-                            };
-                            return (None, (0.0, 0.0), Some(end("blocked", why)));
-                        }
+                    if let Err(d) = self.plan_goto(i, &mut g) {
+                        return (None, (0.0, 0.0), Some(d));
                     }
                 }
                 NavStep::Want(v, om) => {
                     let cmd = self.window_cmd(i, (v, om));
                     return (Some(Skill::Goto(g, label)), cmd, None);
                 }
-                NavStep::End(e, why) => {
-                    let why = if e == NavEnd::Arrived && !g.reroutes.is_empty() {
-                        format!("rerouted: {} closed", g.reroutes.join(", "))
-                    } else {
-                        why
-                    };
-                    return (None, (0.0, 0.0), Some(end(e.name(), why)));
-                }
+                NavStep::End(e, why) => return (None, (0.0, 0.0), Some(goto_end(&g, e, why))),
             }
         }
         (Some(Skill::Goto(g, label)), (0.0, 0.0), None)
     }
 
+    /// Gives goto `g` of robot `i` the plan it asks for; its end (`blocked`) when there is
+    /// none.
+    pub(super) fn plan_goto(&mut self, i: usize, g: &mut Goto) -> Result<(), SkillDone> {
+        let nav = self.cfg.nav;
+        let reason = g.replan.clone().unwrap_or_default();
+        let belief = self.robot(i).belief;
+        match self.replan(i, belief, &reason, g.goal) {
+            Ok(path) => {
+                if reason.starts_with("door") {
+                    self.counters.reroutes += 1;
+                }
+                g.set_path(path, self.time, &nav);
+                Ok(())
+            }
+            Err(e) => {
+                let why = if g.reroutes.is_empty() {
+                    format!("no route: {e}")
+                } else {
+                    format!("no route: {e} ({} closed)", g.reroutes.join(", "))
+                };
+                Err(end("blocked", why))
+            }
+        }
+    }
+
     /// A new path for robot `i`: after no progress, first one around the people and robots
     /// within 3 m (if there is one), else the plain plan.
-    fn replan(
+    pub(super) fn replan(
         &self,
         i: usize,
         belief: u64,
         reason: &str,
         goal: [f64; 2],
     ) -> Result<Vec<[f64; 2]>, readylog_planner::PlanError> {
-        let [x, y, _] = self.robot(i).body.pose;
+        let [x, y, _] = self.robot(i).body.pose();
         let mut pl = self.planning.lock().unwrap_or_else(|e| e.into_inner());
         if reason == "no progress" {
             let near = |p: [f64; 2]| (p[0] - x).hypot(p[1] - y) < 3.0;
@@ -290,7 +309,7 @@ impl OfficeWorld {
                 .map(|(_, p)| [p.p[0], p.p[1], self.cfg.people.radius])
                 .collect();
             for (j, &h) in self.robot_ids.iter().enumerate() {
-                let [ox, oy, _] = self.robots.get(h).expect("live robot").body.pose;
+                let [ox, oy, _] = self.robots.get(h).expect("live robot").body.pose();
                 if j != i && near([ox, oy]) {
                     standing.push([ox, oy, self.cfg.robot.radius]);
                 }
@@ -301,37 +320,5 @@ impl OfficeWorld {
             }
         }
         self.plan_with(&mut pl, belief, false, [x, y], goal)
-    }
-
-    pub(super) fn move_robot(&mut self, i: usize, dt: f64) {
-        let c = self.robot(i);
-        let (body, (v, om)) = (c.body, c.cmd);
-        let navigating = matches!(c.skill, Some(Skill::Goto(..)));
-        let m = body.propose(v, om, dt, &mut self.rng);
-        let [x, y, _] = m.pose;
-        if navigating {
-            self.count_margin(i);
-        }
-        let touch = self.touch_at(i, [x, y]);
-        let c = self.robot_mut(i);
-        if let Some(t) = touch {
-            c.body.stop();
-            let first = !c.in_contact;
-            c.in_contact = true;
-            if first {
-                self.counters.collisions += 1;
-                if t == Touch::Wall {
-                    self.counters.wall_collisions += 1;
-                }
-            }
-            return;
-        }
-        let [ox, oy, _] = c.body.pose;
-        c.body.commit(m);
-        c.in_contact = false;
-        self.counters.distance += (x - ox).hypot(y - oy);
-        if let Some(room) = self.room_at(x, y) {
-            self.robot_mut(i).here = room;
-        }
     }
 }

@@ -1,7 +1,9 @@
 //! The office world's state and its constructor: couriers, people, parcels and doors behind
 //! arena handles, the floor, the requests and the run's counters.
 
+use super::body::Body;
 use super::config::OfficeConfig;
+use super::drone::Drone;
 use super::layout::{self, Door, Room};
 use super::people::{Person, random_spot};
 use super::plan::Planning;
@@ -24,7 +26,7 @@ pub struct Courier {
     /// Its team.
     pub team: String,
     /// Its body.
-    pub body: DiffDrive,
+    pub body: Body,
     /// The skill in flight.
     pub skill: Option<Skill>,
     /// The end of the last skill, until taken.
@@ -229,12 +231,15 @@ impl OfficeWorld {
         let r = self.cfg.robot.radius;
         for (i, spec) in robots.iter().enumerate() {
             let key = format!("robots[{i}]");
-            if spec.model != "diff_drive" {
-                return Err(format!(
-                    "`{key}.model` = `{}`: office robots are `diff_drive`",
-                    spec.model
-                ));
-            }
+            let body = match spec.model.as_str() {
+                "diff_drive" => Body::Ground(DiffDrive::new(spec.start, self.cfg.robot.wheels)),
+                "multirotor" => Body::Air(Drone::landed(spec.start)),
+                other => {
+                    return Err(format!(
+                        "`{key}.model` = `{other}`: office robots are `diff_drive` or `multirotor`"
+                    ));
+                }
+            };
             let [x, y, th] = spec.start;
             if !(x.is_finite() && y.is_finite() && th.is_finite())
                 || self.map.disc_hits(x, y, r, &self.closed_rects())
@@ -255,7 +260,7 @@ impl OfficeWorld {
             let c = Courier {
                 name: spec.name.clone(),
                 team: spec.team.clone(),
-                body: DiffDrive::new(spec.start, self.cfg.robot.wheels),
+                body,
                 skill: None,
                 done: None,
                 belief,
@@ -347,13 +352,22 @@ impl OfficeWorld {
     /// Robot `i`'s true pose `[x, y, theta]`.
     #[must_use]
     pub fn robot_pose(&self, i: usize) -> [f64; 3] {
-        self.robot(i).body.pose
+        self.robot(i).body.pose()
     }
 
-    /// Robot `i`'s wheel speeds `[left, right]` (m/s).
+    /// Robot `i`'s wheel speeds `[left, right]` (m/s); `[0, 0]` for a drone.
     #[must_use]
     pub fn robot_wheels(&self, i: usize) -> [f64; 2] {
-        self.robot(i).body.wheels
+        match &self.robot(i).body {
+            Body::Ground(b) => b.wheels,
+            Body::Air(_) => [0.0, 0.0],
+        }
+    }
+
+    /// Robot `i`'s drone body, if it flies.
+    #[must_use]
+    pub fn robot_drone(&self, i: usize) -> Option<&Drone> {
+        self.robot(i).body.drone()
     }
 
     /// Opens or closes door `name` now (a scripted event), raising `door_opened` or
