@@ -6,10 +6,15 @@
 //! Doors close and reopen at random. `docs/worlds.md` (section Office) is the reference
 //! programs are written against.
 
+pub mod body;
 pub mod config;
+mod contact;
+pub mod drone;
 mod events;
+mod fly;
 pub mod layout;
 mod model;
+mod motion;
 pub mod people;
 mod plan;
 mod scene;
@@ -18,7 +23,7 @@ pub mod skills;
 mod step;
 pub mod world;
 
+pub use crate::nav::shapes::wall_rects;
 pub use config::OfficeConfig;
 pub use model::NO_ROUTE;
-pub use scene::wall_rects;
 pub use world::{Counters, OfficeWorld};
