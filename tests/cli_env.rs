@@ -52,17 +52,19 @@ fn a_dying_lying_or_outdated_process_is_a_clear_error() {
     if !has_python() {
         return;
     }
-    for (mode, needle) in [
-        ("die", "closed its output"),
-        ("garbage", "malformed line"),
-        ("old", "protocol version 0"),
-        ("backwards", "time went backwards"),
+    // A dying process is seen either when reading (it closed its output) or, if the
+    // runner writes first, when writing (it stopped reading): which one depends on timing.
+    for (mode, needles) in [
+        ("die", &["closed its output", "stopped reading"][..]),
+        ("garbage", &["malformed line"][..]),
+        ("old", &["protocol version 0"][..]),
+        ("backwards", &["time went backwards"][..]),
     ] {
         let out = run_with(mode);
         let err = String::from_utf8_lossy(&out.stderr);
         assert_eq!(out.status.code(), Some(1), "{mode}: {err}");
         assert!(
-            err.contains(needle) && !err.contains("internal error"),
+            needles.iter().any(|n| err.contains(n)) && !err.contains("internal error"),
             "{mode}: {err}"
         );
     }
