@@ -11,17 +11,7 @@ impl Semantics<'_> {
     pub fn is_final(&mut self, n: NodeId, s: &State) -> Result<bool, RunError> {
         match self.nodes.get(n) {
             Node::Nil => Ok(true),
-            Node::List { list, pos, env } => {
-                let sid = self.prog.lists[list as usize][pos as usize];
-                if let Stmt::Let(..) = &self.prog.stmts[sid as usize].0 {
-                    // A `let` never blocks; what follows decides.
-                    let rest = self.list(list, pos + 1, env);
-                    return self.is_final(rest, s);
-                }
-                let head = self.nodes.intern(Node::Stmt { stmt: sid, env });
-                let rest = self.list(list, pos + 1, env);
-                Ok(self.is_final(head, s)? && self.is_final(rest, s)?)
-            }
+            Node::List { list, pos, env } => self.final_list(list, pos, env, s),
             Node::Stmt { stmt, env } => self.final_stmt(stmt, env, s),
             Node::Seq(a, b) | Node::Conc(a, b) => Ok(self.is_final(a, s)? && self.is_final(b, s)?),
             Node::PConc(a, b) => Ok((self.is_interrupt(a) || self.is_final(a, s)?)
@@ -33,6 +23,25 @@ impl Semantics<'_> {
                 Ok(pos as usize >= p.steps.len())
             }
         }
+    }
+
+    /// Whether the node of `list` from `pos` in frame `env` is final, without interning it
+    /// (nor its head statement's node).
+    fn final_list(
+        &mut self,
+        list: ListId,
+        pos: u32,
+        env: EnvId,
+        s: &State,
+    ) -> Result<bool, RunError> {
+        let Some(&sid) = self.prog.lists[list as usize].get(pos as usize) else {
+            return Ok(true);
+        };
+        // Final when the head is (a `let` always is) and what follows is too.
+        if !self.final_stmt(sid, env, s)? {
+            return Ok(false);
+        }
+        self.final_list(list, pos + 1, env, s)
     }
 
     /// A branch that is only `whenever`s waiting for their conditions.
@@ -49,7 +58,12 @@ impl Semantics<'_> {
         }
     }
 
-    fn final_stmt(&mut self, sid: StmtId, env: EnvId, s: &State) -> Result<bool, RunError> {
+    pub(crate) fn final_stmt(
+        &mut self,
+        sid: StmtId,
+        env: EnvId,
+        s: &State,
+    ) -> Result<bool, RunError> {
         let prog = self.prog;
         let (stmt, loc) = &prog.stmts[sid as usize];
         let at = |e: RunError| e.at(*loc);
@@ -77,10 +91,7 @@ impl Semantics<'_> {
                     *e
                 };
                 match branch {
-                    Some(l) => {
-                        let n = self.list(l, 0, env);
-                        self.is_final(n, s)
-                    }
+                    Some(l) => self.final_list(l, 0, env, s),
                     None => Ok(true),
                 }
             }
@@ -88,17 +99,14 @@ impl Semantics<'_> {
                 if !self.cond(sid, c, env, s).map_err(at)? {
                     return Ok(true);
                 }
-                let n = self.list(*body, 0, env);
-                self.is_final(n, s)
+                self.final_list(*body, 0, env, s)
             }
             Stmt::Loop(body) | Stmt::Search(_, body) | Stmt::Solve(_, body) => {
-                let n = self.list(*body, 0, env);
-                self.is_final(n, s)
+                self.final_list(*body, 0, env, s)
             }
             Stmt::Choose(bs) => {
                 for b in bs {
-                    let n = self.list(*b, 0, env);
-                    if self.is_final(n, s)? {
+                    if self.final_list(*b, 0, env, s)? {
                         return Ok(true);
                     }
                 }

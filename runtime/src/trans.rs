@@ -183,6 +183,15 @@ impl<'p> Semantics<'p> {
 
     /// Appends every transition of `n` in `s` to `out`, in online preference order.
     pub fn trans(&mut self, n: NodeId, s: &State, out: &mut Vec<Tr>) -> Result<(), RunError> {
+        self.nested(|sem| sem.trans_node(n, s, out))
+    }
+
+    /// Runs `k` one level deeper, as `trans` does for each node it visits (the guard against
+    /// unbounded recursion).
+    fn nested(
+        &mut self,
+        k: impl FnOnce(&mut Self) -> Result<(), RunError>,
+    ) -> Result<(), RunError> {
         self.depth += 1;
         if self.depth > MAX_DEPTH {
             self.depth = 0;
@@ -193,9 +202,27 @@ impl<'p> Semantics<'p> {
                 "make sure every recursive call comes after an action or a test that can fail",
             ));
         }
-        let r = self.trans_node(n, s, out);
+        let r = k(self);
         self.depth -= 1;
         r
+    }
+
+    /// What `trans` gives for the node of `list` from `pos` in frame `env`, without
+    /// interning that node.
+    fn trans_list_at(
+        &mut self,
+        list: ListId,
+        pos: u32,
+        env: EnvId,
+        s: &State,
+        out: &mut Vec<Tr>,
+    ) -> Result<(), RunError> {
+        self.nested(|sem| {
+            if pos as usize >= sem.prog.lists[list as usize].len() {
+                return Ok(());
+            }
+            sem.trans_list(list, pos, env, s, out)
+        })
     }
 
     fn wrap(&mut self, out: &mut [Tr], f: impl Fn(&mut Nodes, NodeId) -> NodeId) {
@@ -283,12 +310,13 @@ impl<'p> Semantics<'p> {
             let rest = self.list(list, pos + 1, env2);
             return self.trans(rest, s, out);
         }
-        let head = self.nodes.intern(Node::Stmt { stmt: sid, env });
+        // The head statement's node is not interned: `trans` and `is_final` of it are
+        // `trans_stmt` and `final_stmt`.
         let rest = self.list(list, pos + 1, env);
         let start = out.len();
-        self.trans(head, s, out)?;
+        self.nested(|sem| sem.trans_stmt(sid, env, s, out))?;
         self.wrap(&mut out[start..], |ns, x| ns.seq(x, rest));
-        if rest != 0 && self.is_final(head, s)? {
+        if rest != 0 && self.final_stmt(sid, env, s)? {
             self.trans(rest, s, out)?;
         }
         Ok(())
@@ -361,10 +389,7 @@ impl<'p> Semantics<'p> {
                     *e
                 };
                 match branch {
-                    Some(l) => {
-                        let n = self.list(l, 0, env);
-                        self.trans(n, s, out)
-                    }
+                    Some(l) => self.trans_list_at(l, 0, env, s, out),
                     None => Ok(()),
                 }
             }
@@ -383,8 +408,7 @@ impl<'p> Semantics<'p> {
             }
             Stmt::Choose(bs) => {
                 for b in bs {
-                    let n = self.list(*b, 0, env);
-                    self.trans(n, s, out)?;
+                    self.trans_list_at(*b, 0, env, s, out)?;
                 }
                 Ok(())
             }
@@ -496,9 +520,8 @@ impl<'p> Semantics<'p> {
         out: &mut Vec<Tr>,
     ) -> Result<(), RunError> {
         let again = self.nodes.intern(Node::Stmt { stmt: sid, env });
-        let n = self.list(body, 0, env);
         let start = out.len();
-        self.trans(n, s, out)?;
+        self.trans_list_at(body, 0, env, s, out)?;
         self.wrap(&mut out[start..], |ns, x| ns.seq(x, again));
         Ok(())
     }
