@@ -15,7 +15,7 @@ fn frame<T>(a: &Action, args: &[Value], k: impl FnOnce(&mut Vec<Value>) -> T) ->
 /// Whether `requires` holds.
 pub fn possible(prog: &Program, s: &State, a: ActionId, args: &[Value]) -> Result<bool, RunError> {
     let act = &prog.actions[a as usize];
-    let code = prog.code().actions.get(a as usize);
+    let code = prog.code().action(prog, a, args);
     match (&act.requires, code.and_then(|c| c.requires.as_ref())) {
         (Some(_), Some(c)) => frame(act, args, |f| Ctx::new(prog, s).run_cond(c, f)),
         (Some(c), None) => frame(act, args, |f| Ctx::new(prog, s).truth(c, f)),
@@ -58,7 +58,7 @@ fn each_outcome(
     mut k: impl FnMut(usize, f64),
 ) -> Result<(), RunError> {
     let act = &prog.actions[a as usize];
-    let code = prog.code().actions.get(a as usize);
+    let code = prog.code().action(prog, a, args);
     let mut out = [(0usize, 0.0f64); 8];
     let mut n = 0;
     let mut more = Vec::new();
@@ -127,7 +127,7 @@ pub fn apply(
     outcome: Option<usize>,
 ) -> Result<State, RunError> {
     let act = &prog.actions[a as usize];
-    let code = prog.code().actions.get(a as usize);
+    let code = prog.code().action(prog, a, args);
     frame(act, args, |f| apply_in(prog, s, act, code, outcome, f))
 }
 

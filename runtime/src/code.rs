@@ -243,6 +243,8 @@ pub struct ProgramCode {
     /// The condition of each statement that has one (`test`, `if`, `while`, `whenever`,
     /// `with_ctrl`, `wait_for`).
     pub(crate) conds: Vec<Option<Cond>>,
+    /// Actions specialised to the constant arguments the program calls them with.
+    special: std::sync::OnceLock<crate::special::Specialised>,
 }
 
 impl std::fmt::Debug for ProgramCode {
@@ -255,25 +257,16 @@ impl ProgramCode {
     /// Compiles `prog`'s function bodies, actions and statement conditions.
     #[must_use]
     pub fn of(prog: &Program) -> Self {
-        let fns = prog.fns.iter().map(|f| f.body.as_ref().map(code)).collect();
+        let inline = |e: &Ex| crate::inline::inline(prog, e);
+        let fns = prog
+            .fns
+            .iter()
+            .map(|f| f.body.as_ref().map(|b| code(&inline(b))))
+            .collect();
         let actions = prog
             .actions
             .iter()
-            .map(|a| ActionCode {
-                requires: a.requires.as_ref().map(cond),
-                effects: effects(&a.effects),
-                outcomes: a
-                    .outcomes
-                    .iter()
-                    .map(|o| {
-                        (
-                            code(&o.prob),
-                            o.requires.as_ref().map(cond),
-                            effects(&o.effects),
-                        )
-                    })
-                    .collect(),
-            })
+            .map(|a| action_code(&crate::inline::inline_action(prog, a)))
             .collect();
         let conds = prog
             .stmts
@@ -284,7 +277,7 @@ impl ProgramCode {
                 | Stmt::While(c, _)
                 | Stmt::Whenever(c, _)
                 | Stmt::WithCtrl(c, _)
-                | Stmt::WaitFor(c) => Some(cond(c)),
+                | Stmt::WaitFor(c) => Some(cond(&inline(c))),
                 _ => None,
             })
             .collect();
@@ -292,7 +285,49 @@ impl ProgramCode {
             fns,
             actions,
             conds,
+            special: std::sync::OnceLock::new(),
         }
+    }
+
+    /// The code of action `a` for arguments `args`: specialised to them when the program
+    /// calls `a` with these constant arguments (built on first use, once the program's
+    /// functions are compiled), else the action's own.
+    pub(crate) fn action(
+        &self,
+        prog: &Program,
+        a: ActionId,
+        args: &[Value],
+    ) -> Option<&ActionCode> {
+        if !args.is_empty() {
+            let special = self
+                .special
+                .get_or_init(|| crate::special::specialise_all(prog));
+            if let Some(list) = special.get(a as usize) {
+                if let Some((_, c)) = list.iter().find(|(v, _)| v[..] == *args) {
+                    return Some(c);
+                }
+            }
+        }
+        self.actions.get(a as usize)
+    }
+}
+
+/// An action's precondition, outcomes and effects, compiled.
+pub(crate) fn action_code(a: &Action) -> ActionCode {
+    ActionCode {
+        requires: a.requires.as_ref().map(cond),
+        effects: effects(&a.effects),
+        outcomes: a
+            .outcomes
+            .iter()
+            .map(|o| {
+                (
+                    code(&o.prob),
+                    o.requires.as_ref().map(cond),
+                    effects(&o.effects),
+                )
+            })
+            .collect(),
     }
 }
 

@@ -218,9 +218,13 @@ impl<'a, 'p> Solver<'a, 'p> {
     pub fn new(sem: &'a mut Semantics<'p>, policies: &'a mut Policies, cfg: SolveConfig) -> Self {
         let stop = policies.add(PolicyNode::Stop);
         let fail = policies.add(PolicyNode::Fail);
+        let prog = sem.prog;
         Solver {
             sem,
-            reward: cfg.reward.as_ref().map(crate::code::code),
+            reward: cfg
+                .reward
+                .as_ref()
+                .map(|e| crate::code::code(&crate::inline::inline(prog, e))),
             cfg,
             policies,
             memo: HashMap::default(),
