@@ -303,13 +303,23 @@ impl ProgramCode {
                 .special
                 .get_or_init(|| crate::special::specialise_all(prog));
             if let Some(list) = special.get(a as usize) {
-                if let Some((_, c)) = list.iter().find(|(v, _)| v[..] == *args) {
+                if let Some((_, c)) = list.iter().find(|(v, _)| same_args(v, args)) {
                     return Some(c);
                 }
             }
         }
         self.actions.get(a as usize)
     }
+}
+
+/// `a == b` for argument lists, comparing symbols and integers directly.
+fn same_args(a: &[Value], b: &[Value]) -> bool {
+    a.len() == b.len()
+        && a.iter().zip(b).all(|(x, y)| match (x, y) {
+            (Value::Sym(p), Value::Sym(q)) => p == q,
+            (Value::Int(p), Value::Int(q)) => p == q,
+            _ => x == y,
+        })
 }
 
 /// An action's precondition, outcomes and effects, compiled.
