@@ -34,6 +34,20 @@ impl Default for SimParams {
     }
 }
 
+/// The time after `steps` steps of `dt`: the nearest double to the exact product. When `dt`
+/// divides a second into a whole number of steps (0.01 s: 100), the count is divided by that
+/// number, so 24,420 steps of 10 ms read `244.2`, not the `244.20000000000002` of
+/// `24420.0 * 0.01`; otherwise it is the product.
+#[must_use]
+pub fn step_time(steps: u64, dt: f64) -> f64 {
+    let per_second = (1.0 / dt).round();
+    if per_second >= 1.0 && (per_second * dt - 1.0).abs() < 1e-12 {
+        steps as f64 / per_second
+    } else {
+        steps as f64 * dt
+    }
+}
+
 impl SimParams {
     /// Every physics steps, how many physics steps make one period of a rate in Hz (at least 1).
     #[must_use]
@@ -69,6 +83,16 @@ impl SimParams {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn step_times_are_the_nearest_doubles() {
+        assert_eq!(step_time(24_420, 0.01), 244.2);
+        assert_eq!(step_time(200, 0.01), 2.0);
+        assert_eq!(step_time(3, 0.1), 0.3);
+        assert_eq!(step_time(7, 0.004), 0.028);
+        // A step that does not divide a second: the product.
+        assert_eq!(step_time(3, 0.03), 3.0 * 0.03);
+    }
 
     #[test]
     fn defaults_give_ten_steps_per_cycle() {

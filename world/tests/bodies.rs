@@ -48,11 +48,12 @@ proptest! {
         x in -20.0..20.0f64, y in -20.0..20.0f64, z in 0.0..15.0f64,
     ) {
         let lim = MultirotorLimits::default();
+        let mut rng = ChaCha8Rng::seed_from_u64((x.to_bits() ^ y.to_bits()) % 1000);
         let mut m = Multirotor::at(Vector3::new(0.0, 0.0, 1.0));
         let goal = Vector3::new(x, y, z);
         for _ in 0..3000 {
             let v0 = m.vel;
-            let thrust = m.step(m.acc_to(goal, &lim, 0.01), &lim, 0.01);
+            let thrust = m.step(m.acc_to(goal, &lim, 0.01), &lim, 0.01, &mut rng);
             prop_assert!(thrust.norm() <= lim.max_thrust + 1e-9);
             prop_assert!(thrust.z >= 0.0);
             prop_assert!(m.vel.norm() <= lim.max_speed + 1e-9);

@@ -1,8 +1,11 @@
 //! A multirotor as a point mass in 3D: the controller commands an acceleration, the rotors
 //! supply it plus gravity compensation within a thrust limit, the speed is capped, and the
-//! vehicle never sinks below an altitude floor (the ground).
+//! vehicle never sinks below an altitude floor (the ground). Motion noise (gusts, rotor
+//! imprecision) perturbs the commanded acceleration from the world's seeded RNG.
 
 use crate::math::Vector3;
+use rand::Rng;
+use rand_distr::{Distribution, StandardNormal};
 use serde::Deserialize;
 
 /// Gravity (m/s²).
@@ -24,6 +27,9 @@ pub struct MultirotorLimits {
     pub floor: f64,
     /// The position gain of the setpoint controller (1/s). Default 1.5.
     pub gain: f64,
+    /// Motion noise: the standard deviation of the error on each axis of the commanded
+    /// acceleration (m/s²), drawn every step before the limits apply. Default 0.2.
+    pub noise: f64,
 }
 
 impl Default for MultirotorLimits {
@@ -34,6 +40,7 @@ impl Default for MultirotorLimits {
             max_thrust: 2.0 * GRAVITY,
             floor: 0.0,
             gain: 1.5,
+            noise: 0.2,
         }
     }
 }
@@ -65,6 +72,9 @@ impl MultirotorLimits {
                 self.max_thrust
             ));
         }
+        if !(self.noise.is_finite() && self.noise >= 0.0) {
+            return Err(format!("`noise` must be at least 0, not {}", self.noise));
+        }
         if !self.floor.is_finite() {
             return Err(format!("`floor` must be a number, not {}", self.floor));
         }
@@ -82,11 +92,23 @@ impl Multirotor {
         }
     }
 
-    /// Advances by `dt` under the commanded acceleration `acc` (gravity excluded), saturated
-    /// so that its norm is at most `max_accel`, the thrust `acc + g` at most `max_thrust`
-    /// and never downwards (rotors only push), and the speed at most `max_speed`. Returns the
-    /// thrust per unit mass used.
-    pub fn step(&mut self, acc: Vector3, lim: &MultirotorLimits, dt: f64) -> Vector3 {
+    /// Advances by `dt` under the commanded acceleration `acc` (gravity excluded), perturbed
+    /// by the motion noise, then saturated so that its norm is at most `max_accel`, the thrust
+    /// `acc + g` at most `max_thrust` and never downwards (rotors only push), and the speed
+    /// at most `max_speed`. Returns the thrust per unit mass used. With noise, three normal
+    /// draws are taken from `rng` every step, whatever the command.
+    pub fn step<R: Rng>(
+        &mut self,
+        acc: Vector3,
+        lim: &MultirotorLimits,
+        dt: f64,
+        rng: &mut R,
+    ) -> Vector3 {
+        let mut acc = acc;
+        if lim.noise > 0.0 {
+            let mut n = || -> f64 { StandardNormal.sample(&mut *rng) };
+            acc += Vector3::new(n(), n(), n()) * lim.noise;
+        }
         let mut a = clamp3(acc, lim.max_accel);
         a.z = a.z.max(-GRAVITY);
         let g = Vector3::new(0.0, 0.0, GRAVITY);
@@ -140,6 +162,12 @@ fn clamp3(v: Vector3, max: f64) -> Vector3 {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use rand::SeedableRng;
+    use rand_chacha::ChaCha8Rng;
+
+    fn rng() -> ChaCha8Rng {
+        ChaCha8Rng::seed_from_u64(7)
+    }
 
     #[test]
     fn reaches_a_setpoint_within_the_limits() {
@@ -147,9 +175,10 @@ mod tests {
         let mut m = Multirotor::at(Vector3::new(0.0, 0.0, 0.0));
         let goal = Vector3::new(8.0, -3.0, 4.0);
         let dt = 0.01;
+        let mut r = rng();
         for _ in 0..3000 {
             let v0 = m.vel;
-            let thrust = m.step(m.acc_to(goal, &lim, dt), &lim, dt);
+            let thrust = m.step(m.acc_to(goal, &lim, dt), &lim, dt, &mut r);
             assert!(thrust.norm() <= lim.max_thrust + 1e-9);
             assert!(thrust.z >= -1e-12);
             assert!(m.vel.norm() <= lim.max_speed + 1e-9);
@@ -168,7 +197,7 @@ mod tests {
         };
         let mut m = Multirotor::at(Vector3::new(0.0, 0.0, 2.0));
         for _ in 0..1000 {
-            m.step(Vector3::new(0.0, 0.0, -100.0), &lim, 0.01);
+            m.step(Vector3::new(0.0, 0.0, -100.0), &lim, 0.01, &mut rng());
             assert!(m.pos.z >= 0.5);
         }
         assert_eq!(m.pos.z, 0.5);
@@ -178,12 +207,30 @@ mod tests {
     fn a_weak_thrust_limit_shortens_the_acceleration() {
         let lim = MultirotorLimits {
             max_thrust: 11.0,
+            noise: 0.0,
             ..MultirotorLimits::default()
         };
         let mut m = Multirotor::at(Vector3::new(0.0, 0.0, 1.0));
-        let t = m.step(Vector3::new(4.0, 0.0, 0.0), &lim, 0.01);
+        let t = m.step(Vector3::new(4.0, 0.0, 0.0), &lim, 0.01, &mut rng());
         assert!(t.norm() <= 11.0 + 1e-9);
         assert!((t.z - GRAVITY).abs() < 1e-9);
         assert!(m.vel.x > 0.0);
+    }
+
+    #[test]
+    fn noise_perturbs_a_hover_and_the_controller_holds_it() {
+        let lim = MultirotorLimits::default();
+        let goal = Vector3::new(0.0, 0.0, 2.0);
+        let (mut quiet, mut noisy) = (Multirotor::at(goal), Multirotor::at(goal));
+        let still = MultirotorLimits { noise: 0.0, ..lim };
+        let mut r = rng();
+        let mut worst: f64 = 0.0;
+        for _ in 0..2000 {
+            quiet.step(quiet.acc_to(goal, &still, 0.01), &still, 0.01, &mut r);
+            noisy.step(noisy.acc_to(goal, &lim, 0.01), &lim, 0.01, &mut r);
+            worst = worst.max((noisy.pos - goal).norm());
+        }
+        assert_eq!(quiet.pos, goal, "no noise, no drift");
+        assert!(worst > 0.0 && worst < 0.05, "{worst}");
     }
 }

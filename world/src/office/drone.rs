@@ -116,9 +116,9 @@ impl Drone {
 
     /// One physics step of `dt`: accelerate towards the wished velocity within `cfg`'s
     /// limits, and yaw at the wished rate within `yaw_rate`.
-    pub fn step(&mut self, cfg: &DroneConfig, dt: f64) {
+    pub fn step<R: rand::Rng>(&mut self, cfg: &DroneConfig, dt: f64, rng: &mut R) {
         let acc = (self.want - self.body.vel) / dt;
-        self.thrust = self.body.step(acc, &cfg.limits, dt);
+        self.thrust = self.body.step(acc, &cfg.limits, dt, rng);
         let w = self.yaw_want.clamp(-cfg.yaw_rate, cfg.yaw_rate);
         self.yaw = wrap_angle(self.yaw + w * dt);
     }
@@ -170,12 +170,15 @@ mod tests {
 
     #[test]
     fn a_hovering_drone_climbs_to_cruise_within_its_limits() {
-        let cfg = DroneConfig::default();
+        use rand::SeedableRng;
+        let mut cfg = DroneConfig::default();
+        cfg.limits.noise = 0.0;
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(1);
         let mut d = Drone::landed([1.0, 2.0, 0.0]);
         for _ in 0..800 {
             let v0 = d.body.vel;
             d.want = Vector3::new(0.0, 0.0, climb_to(d.z(), cfg.cruise_height, &cfg));
-            d.step(&cfg, 0.01);
+            d.step(&cfg, 0.01, &mut rng);
             assert!((d.body.vel - v0).norm() <= cfg.limits.max_accel * 0.01 + 1e-9);
             assert!(d.thrust.norm() <= cfg.limits.max_thrust + 1e-9);
             assert!(d.z() + THICKNESS <= cfg.ceiling + 1e-9);

@@ -19,7 +19,7 @@ impl OfficeWorld {
                 let m = b.propose(v, om, dt, &mut self.rng);
                 b.commit(m);
             }
-            Body::Air(d) => d.step(&self.cfg.drone, dt),
+            Body::Air(d) => d.step(&self.cfg.drone, dt, &mut self.rng),
         }
         let [x, y, _] = next.pose();
         let ext = next.extent(self.cfg.robot.height);

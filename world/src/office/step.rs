@@ -35,11 +35,12 @@ pub(super) fn end(outcome: &str, reason: String) -> SkillDone {
 }
 
 impl OfficeWorld {
-    /// Advances everything by `dt` (the world's fixed step). The time is the step count
-    /// times `dt`, never a running sum, so it reads `2.0` after 200 steps of 10 ms.
+    /// Advances everything by `dt` (the world's fixed step). The time is computed from the
+    /// step count ([`crate::params::step_time`]), never a running sum, so it reads `2.0`
+    /// after 200 steps of 10 ms and `244.2` after 24,420.
     pub(crate) fn advance(&mut self, dt: f64) {
         self.steps += 1;
-        self.time = self.steps as f64 * dt;
+        self.time = crate::params::step_time(self.steps, dt);
         self.requests_due();
         self.doors_due();
         self.step_people(dt);

@@ -339,7 +339,7 @@ impl WorldModel for SoccerWorld {
         self.think_all();
         self.control_all();
         // Time from the integer step count, not a running sum: no rounding drift.
-        self.time = (self.steps + 1) as f64 * dt;
+        self.time = crate::params::step_time(self.steps + 1, dt);
         self.physics_step(dt);
         self.referee_step();
         self.steps += 1;
