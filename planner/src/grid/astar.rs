@@ -19,7 +19,7 @@ pub(crate) enum Outcome {
 }
 
 /// The best-first search behind A* and Dijkstra: expands from `start` in order of
-/// `g + h(x, y)` on a radix heap, stopping when `goal` (if any) is expanded.
+/// `g + h(x, y)` on a bucket queue, stopping when `goal` (if any) is expanded.
 /// `step(to, diagonal)` gives a move's cost. Closed nodes are never reopened and keys must
 /// not decrease, so `h` must be consistent with `step`.
 pub(crate) fn best_first(
@@ -32,22 +32,23 @@ pub(crate) fn best_first(
     step: impl Fn(u32, bool) -> Cost,
 ) -> (Outcome, u64) {
     space.begin(grid.padded_len());
-    space.radix.clear();
+    let (sx, sy) = grid.cell(start);
+    let h0 = h(sx, sy);
+    space.open.clear(h0);
     let generation = space.generation;
     let closed = generation + 1;
-    let SearchSpace { nodes, radix, .. } = space;
+    let SearchSpace { nodes, open, .. } = space;
     nodes[start as usize] = super::search::Node {
         g: 0,
         parent: start,
         mark: generation,
     };
-    let (sx, sy) = grid.cell(start);
-    radix.push(h(sx, sy), start);
+    open.push(h0, start);
     let mut expansions = 0u64;
     let limit = budget.unwrap_or(u64::MAX);
     let free = grid.raw();
     let stride = grid.stride();
-    while let Some((_, u)) = radix.pop() {
+    while let Some((_, u)) = open.pop() {
         let n = &mut nodes[u as usize];
         if n.mark == closed {
             continue;
@@ -77,7 +78,7 @@ pub(crate) fn best_first(
             } else {
                 return;
             }
-            radix.push(ng + h(vx, vy), v);
+            open.push(ng + h(vx, vy), v);
         };
         let at = |i: u32| free[i as usize] != 0;
         let (e, w, s, no) = (at(u + 1), at(u - 1), at(u + stride), at(u - stride));

@@ -31,7 +31,8 @@ pub(crate) struct Node {
 pub struct SearchSpace {
     pub(crate) nodes: Vec<Node>,
     pub(crate) heap: BinaryHeap<Open>,
-    pub(crate) radix: super::radix::RadixHeap,
+    /// The open list of A* and Dijkstra.
+    pub(crate) open: super::bucket::BucketQueue<u32>,
     /// Closed flags as a bitset, for planners that visit far-apart nodes (JPS).
     pub(crate) shut: Vec<u64>,
     /// JPS's open list: entries carry their parent.
