@@ -154,7 +154,7 @@ pub fn astar(
 ) -> Result<GridPath, PlanError> {
     check_endpoints(grid, start, goal)?;
     let (s, t) = (grid.index(start), grid.index(goal));
-    let run = best_first(grid, space, s, Some(t), budget, octile_to(goal), uniform);
+    let run = super::octile::uniform_astar(grid, space, s, (goal, t), budget);
     finish(grid, space, t, run)
 }
 

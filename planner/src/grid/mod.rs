@@ -35,6 +35,7 @@ mod jump;
 pub mod map;
 pub mod movingai;
 pub mod occupancy;
+mod octile;
 pub mod path;
 pub mod plan;
 pub mod radix;
