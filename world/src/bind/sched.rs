@@ -234,7 +234,10 @@ impl<'o> Sched<'o> {
                 });
             }
         }
-        if !s.queue.is_empty() || until.is_some_and(|u| u <= now + 1e-9) {
+        // Strictly before `now + 1e-9`: a program asks for its time limit plus 1e-9 to mean
+        // "past the end", and answering that at the limit itself (the run's last step) would
+        // hand it back its own instant forever (the run never ended).
+        if !s.queue.is_empty() || until.is_some_and(|u| u < now + 1e-9) {
             return Some(std::mem::take(&mut s.queue));
         }
         None
