@@ -119,8 +119,8 @@ fn the_readylog_team_beats_the_scripted_team_by_two_goals_a_match() {
 }
 
 /// Issue 8 asks the planned team to beat its ablation. Over 50 seeds of the 10-minute match
-/// the goal differences are +8.3 ± 0.9 planned and +6.1 ± 0.9 rules (95% intervals, see
-/// docs/worlds.md); over seeds 1..3 they are +9.3 and +4.0, so the margin asked here (one
+/// the goal differences are +9.0 ± 1.2 planned and +6.6 ± 0.9 rules (95% intervals, see
+/// docs/worlds.md); over seeds 1..3 they are +12.3 and +4.0, so the margin asked here (one
 /// goal a match) leaves 4.3 goals of room. Three seeds are few: a change to the world that
 /// reshuffles the matches can move either mean by about 2.5 goals.
 #[test]
