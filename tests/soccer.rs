@@ -121,7 +121,7 @@ fn the_readylog_team_beats_the_scripted_team_by_two_goals_a_match() {
 /// Issue 8 asks the planned team to beat its ablation. Over 50 seeds of the 10-minute match
 /// the goal differences are +9.0 ± 1.2 planned and +6.6 ± 0.9 rules (95% intervals, see
 /// docs/worlds.md); over seeds 1..3 they are +12.3 and +4.0, so the margin asked here (one
-/// goal a match) leaves 4.3 goals of room. Three seeds are few: a change to the world that
+/// goal a match) leaves 7.3 goals of room. Three seeds are few: a change to the world that
 /// reshuffles the matches can move either mean by about 2.5 goals.
 #[test]
 fn the_planned_team_does_better_than_the_ablation() {
