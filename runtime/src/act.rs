@@ -12,15 +12,74 @@ fn frame<T>(a: &Action, args: &[Value], k: impl FnOnce(&mut Vec<Value>) -> T) ->
     crate::eval::with_frame(args, a.locals.max(a.arity as u16) as usize, k)
 }
 
+/// An action with its arguments and its code, looked up once for the several questions
+/// planning asks of one call (possible? which outcomes? the state after each?).
+pub(crate) struct Call<'a> {
+    prog: &'a Program,
+    act: &'a Action,
+    args: &'a [Value],
+    code: Option<&'a ActionCode>,
+}
+
+impl<'a> Call<'a> {
+    /// Action `a` with arguments `args`.
+    pub(crate) fn new(prog: &'a Program, a: ActionId, args: &'a [Value]) -> Self {
+        Call {
+            prog,
+            act: &prog.actions[a as usize],
+            args,
+            code: prog.code().action(prog, a, args),
+        }
+    }
+
+    /// Whether `requires` holds in `s`.
+    pub(crate) fn possible(&self, s: &State) -> Result<bool, RunError> {
+        let (prog, act) = (self.prog, self.act);
+        match (&act.requires, self.code.and_then(|c| c.requires.as_ref())) {
+            (Some(_), Some(c)) => frame(act, self.args, |f| Ctx::new(prog, s).run_cond(c, f)),
+            (Some(c), None) => frame(act, self.args, |f| Ctx::new(prog, s).truth(c, f)),
+            (None, _) => Ok(true),
+        }
+    }
+
+    /// Hands each possible outcome with its probability to `k`, after checking them all.
+    pub(crate) fn each_outcome(
+        &self,
+        s: &State,
+        mut k: impl FnMut(usize, f64),
+    ) -> Result<(), RunError> {
+        if let Some(fixed) = self.code.and_then(|c| c.fixed.as_deref()) {
+            fixed.iter().for_each(|(i, p)| k(*i, *p));
+            return Ok(());
+        }
+        let mut out = [(0usize, 0.0f64); 8];
+        let mut n = 0;
+        let mut more = Vec::new();
+        frame(self.act, self.args, |f| {
+            outcomes_in(self.prog, s, self.act, self.code, f, &mut |i, p| {
+                if n < out.len() {
+                    out[n] = (i, p);
+                    n += 1;
+                } else {
+                    more.push((i, p));
+                }
+            })
+        })?;
+        out[..n].iter().chain(&more).for_each(|(i, p)| k(*i, *p));
+        Ok(())
+    }
+
+    /// The state after doing the action with `outcome` (an index into its outcomes) in `s`.
+    pub(crate) fn apply(&self, s: &State, outcome: Option<usize>) -> Result<State, RunError> {
+        frame(self.act, self.args, |f| {
+            apply_in(self.prog, s, self.act, self.code, outcome, f)
+        })
+    }
+}
+
 /// Whether `requires` holds.
 pub fn possible(prog: &Program, s: &State, a: ActionId, args: &[Value]) -> Result<bool, RunError> {
-    let act = &prog.actions[a as usize];
-    let code = prog.code().action(prog, a, args);
-    match (&act.requires, code.and_then(|c| c.requires.as_ref())) {
-        (Some(_), Some(c)) => frame(act, args, |f| Ctx::new(prog, s).run_cond(c, f)),
-        (Some(c), None) => frame(act, args, |f| Ctx::new(prog, s).truth(c, f)),
-        (None, _) => Ok(true),
-    }
+    Call::new(prog, a, args).possible(s)
 }
 
 /// The possible outcomes with their probabilities (checked to lie in [0, 1] and to sum to 1
@@ -32,48 +91,8 @@ pub fn outcomes(
     args: &[Value],
 ) -> Result<Vec<(usize, f64)>, RunError> {
     let mut out = Vec::new();
-    each_outcome(prog, s, a, args, |i, p| out.push((i, p)))?;
+    Call::new(prog, a, args).each_outcome(s, |i, p| out.push((i, p)))?;
     Ok(out)
-}
-
-/// Whether some outcome of `a` is possible (as [`outcomes`] is not empty, with the same
-/// errors), without building the list.
-pub fn some_outcome(
-    prog: &Program,
-    s: &State,
-    a: ActionId,
-    args: &[Value],
-) -> Result<bool, RunError> {
-    let mut some = false;
-    each_outcome(prog, s, a, args, |_, _| some = true)?;
-    Ok(some)
-}
-
-/// Hands each possible outcome with its probability to `k`, after checking them all.
-fn each_outcome(
-    prog: &Program,
-    s: &State,
-    a: ActionId,
-    args: &[Value],
-    mut k: impl FnMut(usize, f64),
-) -> Result<(), RunError> {
-    let act = &prog.actions[a as usize];
-    let code = prog.code().action(prog, a, args);
-    let mut out = [(0usize, 0.0f64); 8];
-    let mut n = 0;
-    let mut more = Vec::new();
-    frame(act, args, |f| {
-        outcomes_in(prog, s, act, code, f, &mut |i, p| {
-            if n < out.len() {
-                out[n] = (i, p);
-                n += 1;
-            } else {
-                more.push((i, p));
-            }
-        })
-    })?;
-    out[..n].iter().chain(&more).for_each(|(i, p)| k(*i, *p));
-    Ok(())
 }
 
 fn outcomes_in(
@@ -126,9 +145,7 @@ pub fn apply(
     args: &[Value],
     outcome: Option<usize>,
 ) -> Result<State, RunError> {
-    let act = &prog.actions[a as usize];
-    let code = prog.code().action(prog, a, args);
-    frame(act, args, |f| apply_in(prog, s, act, code, outcome, f))
+    Call::new(prog, a, args).apply(s, outcome)
 }
 
 fn apply_in(

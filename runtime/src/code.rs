@@ -231,6 +231,10 @@ pub(crate) struct ActionCode {
     pub effects: Vec<CEff>,
     /// Per outcome: probability, `requires`, effects.
     pub outcomes: Vec<(Code, Option<Cond>, Vec<CEff>)>,
+    /// The possible outcomes with their probabilities, worked out once when every
+    /// probability is a constant (valid: in [0, 1], summing to 1) and no outcome has a
+    /// `requires`, so no state changes them.
+    pub fixed: Option<Box<[(usize, f64)]>>,
 }
 
 /// The compiled form of a program's hot expressions, built on first use (see
@@ -243,6 +247,8 @@ pub struct ProgramCode {
     /// The condition of each statement that has one (`test`, `if`, `while`, `whenever`,
     /// `with_ctrl`, `wait_for`).
     pub(crate) conds: Vec<Option<Cond>>,
+    /// The arguments of each action statement whose arguments are all constants.
+    pub(crate) const_args: Vec<Option<std::sync::Arc<[Value]>>>,
     /// Actions specialised to the constant arguments the program calls them with.
     special: std::sync::OnceLock<crate::special::Specialised>,
 }
@@ -281,10 +287,19 @@ impl ProgramCode {
                 _ => None,
             })
             .collect();
+        let const_args = prog
+            .stmts
+            .iter()
+            .map(|(s, _)| match s {
+                Stmt::Action(_, args) => const_values(args).map(std::sync::Arc::from),
+                _ => None,
+            })
+            .collect();
         ProgramCode {
             fns,
             actions,
             conds,
+            const_args,
             special: std::sync::OnceLock::new(),
         }
     }
@@ -322,9 +337,37 @@ fn same_args(a: &[Value], b: &[Value]) -> bool {
         })
 }
 
+/// The values of expressions that are all constants.
+pub(crate) fn const_values(es: &[Ex]) -> Option<Vec<Value>> {
+    es.iter()
+        .map(|e| match e {
+            Ex::Const(v) => Some(v.clone()),
+            _ => None,
+        })
+        .collect()
+}
+
+/// The possible outcomes of `a`, when constants decide them (see [`ActionCode::fixed`]).
+fn fixed_outcomes(a: &Action) -> Option<Box<[(usize, f64)]>> {
+    let mut total = 0.0;
+    let mut out = Vec::new();
+    for (i, o) in a.outcomes.iter().enumerate() {
+        let (Ex::Const(v), None) = (&o.prob, &o.requires) else {
+            return None;
+        };
+        let p = v.as_f64().filter(|p| (0.0..=1.0).contains(p))?;
+        total += p;
+        if p > 0.0 {
+            out.push((i, p));
+        }
+    }
+    ((total - 1.0).abs() <= 1e-9 && !a.outcomes.is_empty()).then(|| out.into())
+}
+
 /// An action's precondition, outcomes and effects, compiled.
 pub(crate) fn action_code(a: &Action) -> ActionCode {
     ActionCode {
+        fixed: fixed_outcomes(a),
         requires: a.requires.as_ref().map(cond),
         effects: effects(&a.effects),
         outcomes: a

@@ -26,14 +26,7 @@ pub(crate) fn specialise_all(prog: &Program) -> Specialised {
         let Stmt::Action(a, args) = stmt else {
             continue;
         };
-        let Some(vals) = args
-            .iter()
-            .map(|e| match e {
-                Ex::Const(v) => Some(v.clone()),
-                _ => None,
-            })
-            .collect::<Option<Vec<Value>>>()
-        else {
+        let Some(vals) = crate::code::const_values(args) else {
             continue;
         };
         if vals.is_empty() || out[*a as usize].iter().any(|(v, _)| *v == vals) {

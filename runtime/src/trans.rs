@@ -344,6 +344,17 @@ impl<'p> Semantics<'p> {
         let (stmt, loc) = &prog.stmts[sid as usize];
         let at = |e: RunError| e.at(*loc);
         match stmt {
+            Stmt::Action(a, _) if prog.code().const_args[sid as usize].is_some() => {
+                let args = prog.code().const_args[sid as usize].as_ref();
+                let args = args.expect("constant arguments");
+                if self.possible(*a, args, s).map_err(at)? {
+                    out.push(Tr {
+                        step: Step::Action(*a, args.clone()),
+                        next: 0,
+                    });
+                }
+                Ok(())
+            }
             Stmt::Action(a, args) => {
                 let mut vals = std::mem::take(&mut self.args);
                 vals.clear();
@@ -501,13 +512,16 @@ impl<'p> Semantics<'p> {
     /// Whether action `a` can be done: `requires` holds and, for a stochastic action, some
     /// outcome is possible.
     pub fn possible(&self, a: ActionId, args: &[Value], s: &State) -> Result<bool, RunError> {
-        if !crate::act::possible(self.prog, s, a, args)? {
+        let call = crate::act::Call::new(self.prog, a, args);
+        if !call.possible(s)? {
             return Ok(false);
         }
         if self.prog.actions[a as usize].outcomes.is_empty() {
             return Ok(true);
         }
-        crate::act::some_outcome(self.prog, s, a, args)
+        let mut some = false;
+        call.each_outcome(s, |_, _| some = true)?;
+        Ok(some)
     }
 
     /// The body once more, then the statement again (`while`, `loop`, `star`, `whenever`).

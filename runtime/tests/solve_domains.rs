@@ -282,6 +282,31 @@ proc body() { loop { grow; } }
 }
 
 #[test]
+fn constant_probabilities_that_do_not_sum_to_one_are_still_an_error_while_planning() {
+    // Probabilities that are constants once the action is specialised to its arguments
+    // (`grow(a)`) are worked out once; invalid ones must still fail while planning.
+    let text = "
+domain D = { a, b }
+fluent k: int = 1
+action grow(d: D) {
+  outcome yes prob (if d == a then 0.5 else 0.4) { k := k + 1; }
+  outcome no prob 0.6 { }
+}
+proc body() { loop { grow(a); } }
+";
+    let err = solve_common::plan_err(text, "body", 2);
+    assert!(err.contains("`grow`") && err.contains("sum to"), "{err}");
+    let err = solve_common::plan_err(&text.replace("0.5", "1.5"), "body", 2);
+    assert!(err.contains("outside [0, 1]"), "{err}");
+    // Valid once specialised: the value is the reference's (k counts the successes).
+    let ok = text.replace("grow(a)", "grow(b)") + "reward = k;";
+    let got = both(&ok, "body", 2);
+    // V = R(s0) + E[R(s1)] + E[R(s2)] = 1 + 1.4 + 1.8.
+    assert!(close(got.value, 4.2), "{}", got.value);
+    assert!(close(got.success, 1.0));
+}
+
+#[test]
 fn a_loop_without_an_action_is_an_error_not_a_hang() {
     let text = "
 fluent n: int = 0

@@ -128,18 +128,25 @@ fn outcomes(
     s: &State,
 ) -> Result<Vec<(Option<usize>, f64, State)>, RunError> {
     let prog = sem.prog;
+    let call = crate::act::Call::new(prog, a, args);
     if prog.actions[a as usize].outcomes.is_empty() {
-        return Ok(vec![(
-            None,
-            1.0,
-            crate::act::apply(prog, s, a, args, None)?,
-        )]);
+        return Ok(vec![(None, 1.0, call.apply(s, None)?)]);
     }
-    let probs = crate::act::outcomes(prog, s, a, args)
-        .map_err(|e| RunError::new(format!("{} (state at t = {})", e.message, s.time)))?;
-    let mut outs = Vec::with_capacity(probs.len());
-    for (i, p) in probs {
-        outs.push((Some(i), p, crate::act::apply(prog, s, a, args, Some(i))?));
+    let mut probs = [(0usize, 0.0f64); 8];
+    let mut n = 0;
+    let mut more = Vec::new();
+    call.each_outcome(s, |i, p| {
+        if n < probs.len() {
+            probs[n] = (i, p);
+            n += 1;
+        } else {
+            more.push((i, p));
+        }
+    })
+    .map_err(|e| RunError::new(format!("{} (state at t = {})", e.message, s.time)))?;
+    let mut outs = Vec::with_capacity(n + more.len());
+    for &(i, p) in probs[..n].iter().chain(&more) {
+        outs.push((Some(i), p, call.apply(s, Some(i))?));
     }
     Ok(outs)
 }
