@@ -199,11 +199,30 @@ pub struct Solver<'a, 'p> {
     frame: Vec<Value>,
     /// A buffer for a configuration's transitions.
     trs: Vec<crate::trans::Tr>,
+    /// Expansion buffers to reuse (without memo, an expansion lives only while its
+    /// configuration is expanded).
+    pool: Vec<Expansion>,
     /// The reward, compiled.
     reward: Option<crate::code::Code>,
 }
 
 const MAX_DEPTH: u32 = 20_000;
+
+/// An expansion in use: shared with the table when memoising, else owned.
+enum Held {
+    Shared(Rc<Expansion>),
+    Owned(Expansion),
+}
+
+impl std::ops::Deref for Held {
+    type Target = Expansion;
+    fn deref(&self) -> &Expansion {
+        match self {
+            Held::Shared(e) => e,
+            Held::Owned(e) => e,
+        }
+    }
+}
 
 /// The best alternative so far of one expansion.
 struct Best {
@@ -238,6 +257,7 @@ impl<'a, 'p> Solver<'a, 'p> {
             fail,
             frame: Vec::new(),
             trs: Vec::new(),
+            pool: Vec::new(),
         }
     }
 
@@ -291,81 +311,105 @@ impl<'a, 'p> Solver<'a, 'p> {
     /// The value of `(n, s)` with `h` actions left; `silent` when it was reached by a step
     /// that took no action (so it may close a loop).
     fn value(&mut self, n: NodeId, s: &State, h: u32, silent: bool) -> Result<Res, RunError> {
-        let key = (n, s.clone(), h);
         if self.cfg.memo {
-            if let Some(r) = self.memo.get(&key) {
+            if let Some(r) = self.memo.get(&(n, s.clone(), h)) {
                 self.stats.cache_hits += 1;
                 return Ok(*r);
             }
         }
-        if silent && self.open.contains(&key) {
+        if silent && !self.open.is_empty() && self.open.contains(&(n, s.clone(), h)) {
             return Err(RunError::new(
                 "a loop inside `solve` takes no action, so the plan never ends",
             )
             .with_hint("make every loop in the body do an action, or bound it with a test"));
         }
         self.depth += 1;
-        let r = self.expand(key, h);
+        let r = self.expand(n, s, h);
         self.depth -= 1;
-        let (key, r) = r?;
+        let r = r?;
         if self.cfg.memo {
-            self.memo.insert(key, r);
+            self.memo.insert((n, s.clone(), h), r);
             self.stats.peak_table = self.stats.peak_table.max(self.memo.len());
         }
         Ok(r)
     }
 
-    /// The expansion of `(n, s)`, from the table when memoising.
-    fn expansion(&mut self, n: NodeId, s: &State) -> Result<Rc<Expansion>, RunError> {
+    /// The expansion of `(n, s)`, from the table when memoising, else built in a buffer
+    /// from the pool (given back by [`Solver::release`]).
+    fn expansion(&mut self, n: NodeId, s: &State) -> Result<Held, RunError> {
+        if self.cfg.memo {
+            if let Some(e) = self.expansions.get(&(n, s.clone())) {
+                return Ok(Held::Shared(e.clone()));
+            }
+        }
+        let mut e = self.pool.pop().unwrap_or_default();
+        let r = expansion::expand(self.sem, n, s, &mut self.trs, &mut e);
         if !self.cfg.memo {
-            return Ok(Rc::new(expansion::expand(self.sem, n, s, &mut self.trs)?));
+            return match r {
+                Ok(()) => Ok(Held::Owned(e)),
+                Err(err) => {
+                    self.pool.push(e);
+                    Err(err)
+                }
+            };
         }
-        let key = (n, s.clone());
-        if let Some(e) = self.expansions.get(&key) {
-            return Ok(e.clone());
-        }
-        let e = Rc::new(expansion::expand(self.sem, n, s, &mut self.trs)?);
-        self.expansions.insert(key, e.clone());
-        Ok(e)
+        r?;
+        let e = Rc::new(e);
+        self.expansions.insert((n, s.clone()), e.clone());
+        Ok(Held::Shared(e))
     }
 
-    fn expand(&mut self, key: Key, h: u32) -> Result<(Key, Res), RunError> {
+    /// Gives an owned expansion's buffers back to the pool.
+    fn release(&mut self, ex: Held) {
+        if let Held::Owned(e) = ex {
+            self.pool.push(e);
+        }
+    }
+
+    fn expand(&mut self, n: NodeId, s: &State, h: u32) -> Result<Res, RunError> {
         self.stats.nodes += 1;
         if self.stats.nodes > self.cfg.budget || self.depth > MAX_DEPTH {
             return Err(RunError::new(format!("`solve` used up its budget of {} nodes", self.cfg.budget))
                 .with_hint("raise it with `solve (horizon: H, budget: N)`, lower the horizon, or constrain the body"));
         }
-        let (n, s) = (key.0, &key.1);
         let ex = if h == 0 {
             None
         } else {
             Some(self.expansion(n, s)?)
         };
-        let Some(ex) = ex.filter(|e| !e.fin) else {
-            let q = self.leaf_q(s)?;
-            return Ok((
-                key,
-                Res {
+        let ex = match ex {
+            Some(e) if !e.fin => e,
+            leaf => {
+                if let Some(e) = leaf {
+                    self.release(e);
+                }
+                let q = self.leaf_q(s)?;
+                return Ok(Res {
                     q,
                     p: 1.0,
                     policy: self.stop,
-                },
-            ));
+                });
+            }
         };
-        let opened = ex.alts.iter().any(Alt::is_silent) && self.open.insert(key.clone());
-        let r = self.best(n, &ex, &key.1, h);
-        if opened {
-            self.open.remove(&key);
+        let key = ex
+            .alts
+            .iter()
+            .any(Alt::is_silent)
+            .then(|| (n, s.clone(), h));
+        let opened = key.as_ref().is_some_and(|k| self.open.insert(k.clone()));
+        let r = self.best(n, &ex, s, h);
+        self.release(ex);
+        if let (true, Some(k)) = (opened, &key) {
+            self.open.remove(k);
         }
-        let r = match r? {
+        Ok(match r? {
             Some(r) => r,
             None => Res {
-                q: self.leaf_q(&key.1)?,
+                q: self.leaf_q(s)?,
                 p: 0.0,
                 policy: self.fail,
             },
-        };
-        Ok((key, r))
+        })
     }
 
     /// The reward a leaf adds: R(s) with `reward leaves`, else 0 (its state's reward was
@@ -392,7 +436,7 @@ impl<'a, 'p> Solver<'a, 'p> {
         for (i, alt) in ex.alts.iter().enumerate() {
             let pol = self.policies.nodes.len();
             let kids = self.kids.len();
-            let r = match self.alternative(alt, s, h) {
+            let r = match self.alternative(ex, alt, s, h) {
                 Ok(r) => r,
                 Err(e) => {
                     self.kids.truncate(kids0);
@@ -429,7 +473,7 @@ impl<'a, 'p> Solver<'a, 'p> {
         let Some(b) = best else {
             return Ok(None);
         };
-        let policy = self.policy_node(n, &ex.alts[b.alt], kids0);
+        let policy = self.policy_node(n, ex, &ex.alts[b.alt], kids0);
         self.kids.truncate(kids0);
         Ok(Some(Res { policy, ..b.res }))
     }
@@ -469,12 +513,18 @@ impl<'a, 'p> Solver<'a, 'p> {
     }
 
     /// The value of one alternative; its children's policies are pushed on `kids`.
-    fn alternative(&mut self, alt: &Alt, s: &State, h: u32) -> Result<Res, RunError> {
+    fn alternative(
+        &mut self,
+        ex: &Expansion,
+        alt: &Alt,
+        s: &State,
+        h: u32,
+    ) -> Result<Res, RunError> {
         match alt {
             Alt::Act { outs, next, .. } => {
                 let g = self.cfg.discount;
                 let (mut q, mut p) = (0.0, 0.0);
-                for (_, prob, after) in outs {
+                for (_, prob, after) in ex.outs_of(*outs) {
                     let r = self.value(*next, after, h - 1, false)?;
                     let v = self.inner_reward(after)? + r.q;
                     q += prob * g * v;
@@ -509,7 +559,7 @@ impl<'a, 'p> Solver<'a, 'p> {
 
     /// The policy node of the winning alternative of `(n, _)`, whose children's policies
     /// are on `kids` from `k`.
-    fn policy_node(&mut self, n: NodeId, alt: &Alt, k: usize) -> PolicyId {
+    fn policy_node(&mut self, n: NodeId, ex: &Expansion, alt: &Alt, k: usize) -> PolicyId {
         let kids = &self.kids[k..];
         let node = match alt {
             Alt::Act {
@@ -520,7 +570,8 @@ impl<'a, 'p> Solver<'a, 'p> {
             } => PolicyNode::Act {
                 action: *action,
                 args: args.clone(),
-                branches: outs
+                branches: ex
+                    .outs_of(*outs)
                     .iter()
                     .zip(kids)
                     .map(|((outcome, prob, after), kid)| Branch {

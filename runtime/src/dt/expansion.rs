@@ -11,12 +11,22 @@ use crate::value::Value;
 use std::sync::Arc;
 
 /// A configuration's finality and alternatives, in the order `trans` gives them.
-#[derive(Debug)]
+#[derive(Debug, Default)]
 pub(super) struct Expansion {
     /// The remainder is final here: the plan stops.
     pub fin: bool,
     /// The alternatives (none when final).
     pub alts: Vec<Alt>,
+    /// The outcomes of the actions among them, each action's a range of this list: outcome
+    /// index (for stochastic actions), probability, successor state.
+    pub outs: Vec<(Option<usize>, f64, State)>,
+}
+
+impl Expansion {
+    /// The outcomes of an action alternative (`start..end` of [`Expansion::outs`]).
+    pub fn outs_of(&self, range: (u32, u32)) -> &[(Option<usize>, f64, State)] {
+        &self.outs[range.0 as usize..range.1 as usize]
+    }
 }
 
 /// One alternative of a configuration.
@@ -30,8 +40,8 @@ pub(super) enum Alt {
         args: Arc<[Value]>,
         /// The remainder after it.
         next: NodeId,
-        /// Outcome index (for stochastic actions), probability, successor state.
-        outs: Vec<(Option<usize>, f64, State)>,
+        /// Its outcomes: a range of [`Expansion::outs`].
+        outs: (u32, u32),
     },
     /// A silent step (`test`, `report`): the same state, the remainder `next`.
     Silent(NodeId),
@@ -62,44 +72,44 @@ impl Alt {
     }
 }
 
-/// The expansion of `(n, s)`: `is_final`, then every transition with its successors;
-/// `trs` is a buffer for the transitions, cleared first.
+/// Writes into `ex` (cleared first) the expansion of `(n, s)`: `is_final`, then every
+/// transition with its successors; `trs` is a buffer for the transitions.
 pub(super) fn expand(
     sem: &mut Semantics<'_>,
     n: NodeId,
     s: &State,
     trs: &mut Vec<Tr>,
-) -> Result<Expansion, RunError> {
-    if sem.is_final(n, s)? {
-        return Ok(Expansion {
-            fin: true,
-            alts: Vec::new(),
-        });
+    ex: &mut Expansion,
+) -> Result<(), RunError> {
+    ex.alts.clear();
+    ex.outs.clear();
+    ex.fin = sem.is_final(n, s)?;
+    if ex.fin {
+        return Ok(());
     }
     trs.clear();
     sem.trans(n, s, trs)?;
-    let mut alts = Vec::with_capacity(trs.len());
-    let mut i = 0;
-    while i < trs.len() {
-        let t = &trs[i];
-        i += 1;
-        match &t.step {
+    let mut trs = trs.drain(..);
+    while let Some(t) = trs.next() {
+        match t.step {
             Step::Action(a, args) => {
-                let outs = outcomes(sem, *a, args, s)?;
-                if !outs.is_empty() {
-                    alts.push(Alt::Act {
-                        action: *a,
-                        args: args.clone(),
+                let start = ex.outs.len() as u32;
+                outcomes(sem, a, &args, s, &mut ex.outs)?;
+                let end = ex.outs.len() as u32;
+                if end > start {
+                    ex.alts.push(Alt::Act {
+                        action: a,
+                        args,
                         next: t.next,
-                        outs,
+                        outs: (start, end),
                     });
                 }
             }
-            Step::Tau | Step::Report(_) => alts.push(Alt::Silent(t.next)),
+            Step::Tau | Step::Report(_) => ex.alts.push(Alt::Silent(t.next)),
             Step::Wait(..) => {
-                if let Some((_, after)) = sem.successors(t, s)?.into_iter().next() {
-                    alts.push(Alt::Wait {
-                        step: t.step.clone(),
+                if let Some((_, after)) = sem.successors(&t, s)?.into_iter().next() {
+                    ex.alts.push(Alt::Wait {
+                        step: t.step,
                         after,
                         next: t.next,
                     });
@@ -107,30 +117,32 @@ pub(super) fn expand(
             }
             Step::Chance { p, .. } => {
                 // `prob` gives its two sides as consecutive transitions.
-                let tails = trs.get(i).map_or(t.next, |u: &Tr| u.next);
-                i += 1;
-                alts.push(Alt::Chance {
-                    p: *p,
+                let tails = trs.next().map_or(t.next, |u| u.next);
+                ex.alts.push(Alt::Chance {
+                    p,
                     heads: t.next,
                     tails,
                 });
             }
         }
     }
-    Ok(Expansion { fin: false, alts })
+    Ok(())
 }
 
-/// The possible outcomes of an action with their probabilities and successor states.
+/// Appends the possible outcomes of an action with their probabilities and successor
+/// states to `outs`.
 fn outcomes(
     sem: &Semantics<'_>,
     a: ActionId,
     args: &[Value],
     s: &State,
-) -> Result<Vec<(Option<usize>, f64, State)>, RunError> {
+    outs: &mut Vec<(Option<usize>, f64, State)>,
+) -> Result<(), RunError> {
     let prog = sem.prog;
     let call = crate::act::Call::new(prog, a, args);
     if prog.actions[a as usize].outcomes.is_empty() {
-        return Ok(vec![(None, 1.0, call.apply(s, None)?)]);
+        outs.push((None, 1.0, call.apply(s, None)?));
+        return Ok(());
     }
     let mut probs = [(0usize, 0.0f64); 8];
     let mut n = 0;
@@ -144,9 +156,8 @@ fn outcomes(
         }
     })
     .map_err(|e| RunError::new(format!("{} (state at t = {})", e.message, s.time)))?;
-    let mut outs = Vec::with_capacity(n + more.len());
     for &(i, p) in probs[..n].iter().chain(&more) {
         outs.push((Some(i), p, call.apply(s, Some(i))?));
     }
-    Ok(outs)
+    Ok(())
 }
