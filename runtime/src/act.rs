@@ -165,7 +165,11 @@ fn apply_in(
         Some(i) => c.outcomes.get(i).map(|o| &o.2),
         None => Some(&c.effects),
     });
-    let mut next = s.clone();
+    let mut next = if effs.is_empty() {
+        s.clone()
+    } else {
+        s.copy_for_write()
+    };
     // Effects are simultaneous: every value is computed in `s`, so each write can go into
     // `next` at once; the first write outside its fluent's domains is reported, after any
     // error computing the writes, as when the writes were collected first.

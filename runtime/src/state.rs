@@ -16,7 +16,9 @@ type SparseEntry = (FluentId, Arc<[Value]>, Value);
 #[derive(Clone, Debug)]
 pub struct State {
     dense: Arc<[Value]>,
-    sparse: Arc<Vec<SparseEntry>>,
+    /// `None` while empty, so that copying a state without sparse fluents costs no
+    /// reference count.
+    sparse: Option<Arc<Vec<SparseEntry>>>,
     /// The simulated time in seconds.
     pub time: f64,
 }
@@ -25,7 +27,7 @@ impl PartialEq for State {
     fn eq(&self, other: &Self) -> bool {
         self.time.to_bits() == other.time.to_bits()
             && (Arc::ptr_eq(&self.dense, &other.dense) || self.dense == other.dense)
-            && self.sparse == other.sparse
+            && self.sparse_list() == other.sparse_list()
     }
 }
 
@@ -35,7 +37,7 @@ impl Hash for State {
     fn hash<H: Hasher>(&self, h: &mut H) {
         self.time.to_bits().hash(h);
         self.dense.hash(h);
-        self.sparse.hash(h);
+        self.sparse_list().hash(h);
     }
 }
 
@@ -45,7 +47,7 @@ impl State {
     pub fn empty(prog: &Program) -> Self {
         State {
             dense: Arc::from(vec![Value::None; prog.slots]),
-            sparse: Arc::new(Vec::new()),
+            sparse: None,
             time: 0.0,
         }
     }
@@ -77,7 +79,7 @@ impl State {
         if prog.fluents[f as usize].dense.is_some() {
             return State::slot(prog, f, args).map(|s| &self.dense[s]);
         }
-        self.sparse
+        self.sparse_list()
             .iter()
             .find(|(g, a, _)| *g == f && a.as_ref() == args)
             .map(|(_, _, v)| v)
@@ -93,7 +95,7 @@ impl State {
             Arc::make_mut(&mut self.dense)[s] = v;
             return true;
         }
-        let sparse = Arc::make_mut(&mut self.sparse);
+        let sparse = Arc::make_mut(self.sparse.get_or_insert_with(Default::default));
         match sparse
             .iter_mut()
             .find(|(g, a, _)| *g == f && a.as_ref() == args)
@@ -104,10 +106,27 @@ impl State {
         true
     }
 
+    /// A copy of the state with its own dense values, for an action to write into: no
+    /// reference count of `self`'s values is touched (a clone followed by a write would
+    /// count up, copy, and count down again).
+    #[must_use]
+    pub(crate) fn copy_for_write(&self) -> State {
+        State {
+            dense: Arc::from(&self.dense[..]),
+            sparse: self.sparse.clone(),
+            time: self.time,
+        }
+    }
+
+    /// The sparse entries (empty when there are none).
+    fn sparse_list(&self) -> &[SparseEntry] {
+        self.sparse.as_deref().map_or(&[], Vec::as_slice)
+    }
+
     /// The fluent instances stored outside the dense vector (fluents with a parameter of a
     /// type that is not a finite domain): fluent, arguments, value.
     pub fn sparse_entries(&self) -> impl Iterator<Item = (FluentId, &[Value], &Value)> {
-        self.sparse.iter().map(|(f, a, v)| (*f, a.as_ref(), v))
+        self.sparse_list().iter().map(|(f, a, v)| (*f, a.as_ref(), v))
     }
 
     /// A cheap 64-bit digest of the state, for memo tables and golden digests.
@@ -136,9 +155,9 @@ impl State {
                 }
             }
         }
-        for e in after.sparse.iter() {
-            if !before.sparse.contains(e) {
-                let sparse = Arc::make_mut(&mut self.sparse);
+        for e in after.sparse_list() {
+            if !before.sparse_list().contains(e) {
+                let sparse = Arc::make_mut(self.sparse.get_or_insert_with(Default::default));
                 match sparse.iter_mut().find(|x| x.0 == e.0 && x.1 == e.1) {
                     Some(x) => x.2 = e.2.clone(),
                     None => sparse.push(e.clone()),
@@ -168,7 +187,7 @@ impl State {
         }
         let unsensed = |s: &State| -> Vec<SparseEntry> {
             let mut v: Vec<SparseEntry> = s
-                .sparse
+                .sparse_list()
                 .iter()
                 .filter(|e| prog.fluents[e.0 as usize].kind != FluentKind::Sensed)
                 .cloned()
