@@ -33,6 +33,23 @@ pub(crate) fn code(e: &Ex) -> Code {
             let f = *f;
             Box::new(move |c, _, _| c.fluent0(f))
         }
+        Ex::Bin(op, a, b) if matches!((&**a, &**b), (Ex::Fluent(_, xs), Ex::Const(_)) if xs.is_empty()) =>
+        {
+            // A fluent without parameters and a constant: both read in place.
+            let (Ex::Fluent(f, _), Ex::Const(k)) = (&**a, &**b) else {
+                unreachable!()
+            };
+            let (op, f, k) = (*op, *f, k.clone());
+            Box::new(move |c, _, _| {
+                let x = c.fluent0(f)?;
+                if let (Value::Int(p), Value::Int(q)) = (&x, &k) {
+                    if let Some(v) = int_fast(op, *p, *q) {
+                        return Ok(v);
+                    }
+                }
+                binary_in(op, &x, &k)
+            })
+        }
         Ex::Bin(op, a, b) if matches!(**b, Ex::Const(_)) => {
             // A constant right operand is used in place, not cloned.
             let Ex::Const(k) = &**b else { unreachable!() };
@@ -91,10 +108,21 @@ pub(crate) fn cond(e: &Ex) -> Cond {
             let x = cond(x);
             Box::new(move |c, fr, base| Ok(!x(c, fr, base)?))
         }
-        Ex::And(a, b) => {
-            let (a, b) = (cond(a), cond(b));
-            Box::new(move |c, fr, base| Ok(a(c, fr, base)? && b(c, fr, base)?))
+        Ex::And(..) => {
+            // `a and b and c ...` as one loop over its parts, in order.
+            let mut parts = Vec::new();
+            conjuncts(e, &mut parts);
+            let parts: Vec<Cond> = parts.into_iter().map(cond).collect();
+            Box::new(move |c, fr, base| {
+                for p in &parts {
+                    if !p(c, fr, base)? {
+                        return Ok(false);
+                    }
+                }
+                Ok(true)
+            })
         }
+        Ex::Fn(f, args) => call_cond(*f, args),
         Ex::Or(a, b) => {
             let (a, b) = (cond(a), cond(b));
             Box::new(move |c, fr, base| Ok(a(c, fr, base)? || b(c, fr, base)?))
@@ -104,6 +132,40 @@ pub(crate) fn cond(e: &Ex) -> Cond {
             let v = code(e);
             Box::new(move |c, fr, base| as_truth(v(c, fr, base)?))
         }
+    }
+}
+
+/// The parts of `a and b and ...`, left to right.
+fn conjuncts<'e>(e: &'e Ex, out: &mut Vec<&'e Ex>) {
+    match e {
+        Ex::And(a, b) => {
+            conjuncts(a, out);
+            conjuncts(b, out);
+        }
+        e => out.push(e),
+    }
+}
+
+/// A call of function `f` as a condition: as [`call`], with the body run as a condition
+/// (see [`Ctx::call_cond`]).
+fn call_cond(f: FnId, args: &[Ex]) -> Cond {
+    if args.len() > 2 {
+        let v = call(f, args);
+        return Box::new(move |c, fr, base| as_truth(v(c, fr, base)?));
+    }
+    let mut args: Vec<Code> = args.iter().map(code).collect();
+    let b = if args.len() == 2 { args.pop() } else { None };
+    match (args.pop(), b) {
+        (None, _) => Box::new(move |c, fr, _| c.call_cond(f, &mut [], fr)),
+        (Some(a), None) => Box::new(move |c, fr, base| {
+            let mut buf = [a(c, fr, base)?];
+            c.call_cond(f, &mut buf, fr)
+        }),
+        (Some(a), Some(b)) => Box::new(move |c, fr, base| {
+            let x = a(c, fr, base)?;
+            let mut buf = [x, b(c, fr, base)?];
+            c.call_cond(f, &mut buf, fr)
+        }),
     }
 }
 
@@ -242,6 +304,8 @@ pub(crate) struct ActionCode {
 pub struct ProgramCode {
     /// Function bodies (`None` for an extern function without one).
     pub(crate) fns: Vec<Option<Code>>,
+    /// Function bodies compiled as conditions, for calls in conditions.
+    pub(crate) fn_conds: Vec<Option<Cond>>,
     /// Actions.
     pub(crate) actions: Vec<ActionCode>,
     /// The condition of each statement that has one (`test`, `if`, `while`, `whenever`,
@@ -268,6 +332,11 @@ impl ProgramCode {
             .fns
             .iter()
             .map(|f| f.body.as_ref().map(|b| code(&inline(b))))
+            .collect();
+        let fn_conds = prog
+            .fns
+            .iter()
+            .map(|f| f.body.as_ref().map(|b| cond(&inline(b))))
             .collect();
         let actions = prog
             .actions
@@ -297,6 +366,7 @@ impl ProgramCode {
             .collect();
         ProgramCode {
             fns,
+            fn_conds,
             actions,
             conds,
             const_args,
@@ -416,6 +486,7 @@ mod tests {
              fn sel(x: D): int = if x == a then 1 else if x == b then -1 else 0
              fn two(x: int, y: int): bool = x < y and not (x == y)
              fn many(p: int, q: int, r: int): int = p * q - r
+             fn num(x: int): int = x + 1
              action bump { effect { n := n - 1; } }
              reward = sel(d) + t(d) + many(2, 3, 4) + (if two(1, 2) then 10 else 20)
                + (if n + 1 > 0 then 1 else 0) + (sum y in D: t(y));",
@@ -441,6 +512,31 @@ mod tests {
             let [w, c] = both(&prog, &e, &s0);
             assert!(w.is_err(), "{w:?}");
             assert_eq!(w, c);
+        }
+        // A call in a condition runs the body as a condition: a body that is not a bool
+        // (`not num(1)`) and one that overflows (`two(n + 1, 1) and ...`) are the errors
+        // of the call's value; an `and` chain stops at its first false part.
+        let num = prog.fns.iter().position(|f| f.name == "num").unwrap() as FnId;
+        let two = prog.fns.iter().position(|f| f.name == "two").unwrap() as FnId;
+        let int = |i: i64| Ex::Const(Value::Int(i));
+        let n = Ex::Fluent(0, vec![]);
+        let n1 = Ex::Bin(BinOp::Add, Box::new(n.clone()), Box::new(int(1)));
+        let call_two = |x: Ex| Ex::Fn(two, vec![x, int(1)]);
+        for (e, fails) in [
+            (Ex::Not(Box::new(Ex::Fn(num, vec![int(1)]))), true),
+            (
+                Ex::And(Box::new(call_two(n1.clone())), Box::new(call_two(int(0)))),
+                true,
+            ),
+            (
+                Ex::And(Box::new(call_two(int(3))), Box::new(call_two(n1))),
+                false,
+            ),
+            (Ex::Not(Box::new(call_two(int(0)))), false),
+        ] {
+            let [w, c] = both(&prog, &e, &s0);
+            assert_eq!(w.is_err(), fails, "{e:?}: {w:?}");
+            assert_eq!(w, c, "{e:?}");
         }
         // A condition that is not a bool is the same error both ways.
         let not_bool = Ex::Not(Box::new(Ex::Const(Value::Int(1))));

@@ -343,6 +343,32 @@ impl<'a> Ctx<'a> {
         r
     }
 
+    /// [`Ctx::call_code`] for a call in a condition: the body's compiled condition gives the
+    /// truth value (and the error when the body's value is not a bool) that the call's value
+    /// would give.
+    pub(crate) fn call_cond(
+        &self,
+        f: FnId,
+        args: &mut [Value],
+        fr: &mut Vec<Value>,
+    ) -> Result<bool, E> {
+        let func = &self.prog.fns[f as usize];
+        let Some(body) = self.prog.code().fn_conds[f as usize]
+            .as_ref()
+            .filter(|_| func.native.is_none())
+        else {
+            return as_truth(self.call_code(f, args, fr)?);
+        };
+        let start = fr.len();
+        fr.extend(args.iter_mut().map(std::mem::take));
+        if fr.len() < start + func.locals as usize {
+            fr.resize(start + func.locals as usize, Value::None);
+        }
+        let r = body(self, fr, start);
+        fr.truncate(start);
+        r
+    }
+
     /// Evaluates compiled code with locals in `frame`, as [`Ctx::eval`] its expression.
     pub(crate) fn run(&self, c: &Code, frame: &mut Vec<Value>) -> Result<Value, RunError> {
         room(frame);

@@ -126,7 +126,9 @@ impl State {
     /// The fluent instances stored outside the dense vector (fluents with a parameter of a
     /// type that is not a finite domain): fluent, arguments, value.
     pub fn sparse_entries(&self) -> impl Iterator<Item = (FluentId, &[Value], &Value)> {
-        self.sparse_list().iter().map(|(f, a, v)| (*f, a.as_ref(), v))
+        self.sparse_list()
+            .iter()
+            .map(|(f, a, v)| (*f, a.as_ref(), v))
     }
 
     /// A cheap 64-bit digest of the state, for memo tables and golden digests.
