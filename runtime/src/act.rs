@@ -174,9 +174,12 @@ fn apply_in(
     // `next` at once; the first write outside its fluent's domains is reported, after any
     // error computing the writes, as when the writes were collected first.
     let mut outside = None;
-    let mut write = |fl: FluentId, fargs: &[Value], v: Value| {
-        if !next.set(prog, fl, fargs, v) && outside.is_none() {
-            outside = Some(fl);
+    let mut write = |to: To<'_>, v: Value| match to {
+        To::Slot(i) => next.set_slot(i, v),
+        To::Fluent(fl, fargs) => {
+            if !next.set(prog, fl, fargs, v) && outside.is_none() {
+                outside = Some(fl);
+            }
         }
     };
     match compiled {
@@ -185,7 +188,7 @@ fn apply_in(
             let mut writes = Vec::new();
             collect(&ctx, effs, f, &mut writes)?;
             for (fl, fargs, v) in writes {
-                write(fl, &fargs, v);
+                write(To::Fluent(fl, &fargs), v);
             }
         }
     }
@@ -221,18 +224,30 @@ pub fn duration(prog: &Program, s: &State, a: ActionId, args: &[Value]) -> Resul
 
 type Write = (FluentId, Vec<Value>, Value);
 
+/// Where a compiled effect writes.
+enum To<'a> {
+    /// A dense slot.
+    Slot(usize),
+    /// A fluent instance.
+    Fluent(FluentId, &'a [Value]),
+}
+
 /// [`collect`] for compiled effects, handing each write to `out`.
 fn collect_code(
     ctx: &Ctx<'_>,
     effs: &[CEff],
     f: &mut Vec<Value>,
-    out: &mut dyn FnMut(FluentId, &[Value], Value),
+    out: &mut dyn FnMut(To<'_>, Value),
 ) -> Result<(), RunError> {
     for e in effs {
         match e {
+            CEff::Slot(i, v) => {
+                let v = ctx.run(v, f)?;
+                out(To::Slot(*i), v);
+            }
             CEff::Assign(fl, args, v) if args.is_empty() => {
                 let v = ctx.run(v, f)?;
-                out(*fl, &[], v);
+                out(To::Fluent(*fl, &[]), v);
             }
             CEff::Assign(fl, args, v) => {
                 let args = args
@@ -240,7 +255,7 @@ fn collect_code(
                     .map(|a| ctx.run(a, f))
                     .collect::<Result<Vec<_>, _>>()?;
                 let v = ctx.run(v, f)?;
-                out(*fl, &args, v);
+                out(To::Fluent(*fl, &args), v);
             }
             CEff::If(c, t, o) => {
                 let branch = if ctx.run_cond(c, f)? { t } else { o };
@@ -250,7 +265,7 @@ fn collect_code(
                 let mut writes = Vec::new();
                 collect(ctx, std::slice::from_ref(e), f, &mut writes)?;
                 for (fl, fargs, v) in writes {
-                    out(fl, &fargs, v);
+                    out(To::Fluent(fl, &fargs), v);
                 }
             }
         }

@@ -19,7 +19,7 @@ pub(crate) type Cond =
     Box<dyn Fn(&Ctx<'_>, &mut Vec<Value>, usize) -> Result<bool, E> + Send + Sync>;
 
 /// Compiles an expression.
-pub(crate) fn code(e: &Ex) -> Code {
+pub(crate) fn code(p: &Program, e: &Ex) -> Code {
     match e {
         Ex::Const(v) => {
             let v = v.clone();
@@ -29,31 +29,33 @@ pub(crate) fn code(e: &Ex) -> Code {
             let s = *s as usize;
             Box::new(move |_, fr, base| Ok(fr.get(base + s).cloned().unwrap_or(Value::None)))
         }
-        Ex::Fluent(f, args) if args.is_empty() => {
-            let f = *f;
-            Box::new(move |c, _, _| c.fluent0(f))
-        }
-        Ex::Bin(op, a, b) if matches!((&**a, &**b), (Ex::Fluent(_, xs), Ex::Const(_)) if xs.is_empty()) =>
+        Ex::Fluent(f, args) if args.is_empty() => match dense0(p, *f) {
+            Some(slot) => Box::new(move |c, _, _| Ok(c.dense0(slot))),
+            None => {
+                let f = *f;
+                Box::new(move |c, _, _| c.fluent0(f))
+            }
+        },
+        Ex::Bin(op, a, b) if matches!((&**a, &**b), (Ex::Fluent(f, xs), Ex::Const(_)) if xs.is_empty() && dense0(p, *f).is_some()) =>
         {
-            // A fluent without parameters and a constant: both read in place.
+            // A dense fluent without parameters and a constant: both read in place.
             let (Ex::Fluent(f, _), Ex::Const(k)) = (&**a, &**b) else {
                 unreachable!()
             };
-            let (op, f, k) = (*op, *f, k.clone());
+            let (op, slot, k) = (*op, dense0(p, *f).expect("dense"), k.clone());
             Box::new(move |c, _, _| {
-                let x = c.fluent0(f)?;
-                if let (Value::Int(p), Value::Int(q)) = (&x, &k) {
-                    if let Some(v) = int_fast(op, *p, *q) {
+                if let (Value::Int(x), Value::Int(q)) = (c.state.dense_slot(slot), &k) {
+                    if let Some(v) = int_fast(op, *x, *q) {
                         return Ok(v);
                     }
                 }
-                binary_in(op, &x, &k)
+                binary_in(op, &c.dense0(slot), &k)
             })
         }
         Ex::Bin(op, a, b) if matches!(**b, Ex::Const(_)) => {
             // A constant right operand is used in place, not cloned.
             let Ex::Const(k) = &**b else { unreachable!() };
-            let (op, a, k) = (*op, code(a), k.clone());
+            let (op, a, k) = (*op, code(p, a), k.clone());
             Box::new(move |c, fr, base| {
                 let x = a(c, fr, base)?;
                 if let (Value::Int(p), Value::Int(q)) = (&x, &k) {
@@ -65,7 +67,7 @@ pub(crate) fn code(e: &Ex) -> Code {
             })
         }
         Ex::Bin(op, a, b) => {
-            let (op, a, b) = (*op, code(a), code(b));
+            let (op, a, b) = (*op, code(p, a), code(p, b));
             Box::new(move |c, fr, base| {
                 let x = a(c, fr, base)?;
                 let y = b(c, fr, base)?;
@@ -78,7 +80,7 @@ pub(crate) fn code(e: &Ex) -> Code {
             })
         }
         Ex::If(k, a, b) => {
-            let (k, a, b) = (cond(k), code(a), code(b));
+            let (k, a, b) = (cond(p, k), code(p, a), code(p, b));
             Box::new(move |c, fr, base| {
                 if k(c, fr, base)? {
                     a(c, fr, base)
@@ -87,11 +89,11 @@ pub(crate) fn code(e: &Ex) -> Code {
                 }
             })
         }
-        Ex::Fn(f, args) => call(*f, args),
-        Ex::Fluent(f, args) if args.len() <= 2 => fluent(*f, args),
-        Ex::Neg(x) => neg(x),
+        Ex::Fn(f, args) => call(p, *f, args),
+        Ex::Fluent(f, args) if args.len() <= 2 => fluent(p, *f, args),
+        Ex::Neg(x) => neg(p, x),
         Ex::Not(_) | Ex::And(..) | Ex::Or(..) => {
-            let t = cond(e);
+            let t = cond(p, e);
             Box::new(move |c, fr, base| Ok(Value::Bool(t(c, fr, base)?)))
         }
         _ => {
@@ -102,17 +104,17 @@ pub(crate) fn code(e: &Ex) -> Code {
 }
 
 /// Compiles a condition.
-pub(crate) fn cond(e: &Ex) -> Cond {
+pub(crate) fn cond(p: &Program, e: &Ex) -> Cond {
     match e {
         Ex::Not(x) => {
-            let x = cond(x);
+            let x = cond(p, x);
             Box::new(move |c, fr, base| Ok(!x(c, fr, base)?))
         }
         Ex::And(..) => {
             // `a and b and c ...` as one loop over its parts, in order.
             let mut parts = Vec::new();
             conjuncts(e, &mut parts);
-            let parts: Vec<Cond> = parts.into_iter().map(cond).collect();
+            let parts: Vec<Cond> = parts.into_iter().map(|x| cond(p, x)).collect();
             Box::new(move |c, fr, base| {
                 for p in &parts {
                     if !p(c, fr, base)? {
@@ -122,17 +124,23 @@ pub(crate) fn cond(e: &Ex) -> Cond {
                 Ok(true)
             })
         }
-        Ex::Fn(f, args) => call_cond(*f, args),
+        Ex::Fn(f, args) => call_cond(p, *f, args),
         Ex::Or(a, b) => {
-            let (a, b) = (cond(a), cond(b));
+            let (a, b) = (cond(p, a), cond(p, b));
             Box::new(move |c, fr, base| Ok(a(c, fr, base)? || b(c, fr, base)?))
         }
-        Ex::Bin(op, x, y) => compare(*op, x, y),
+        Ex::Bin(op, x, y) => compare(p, *op, x, y),
         e => {
-            let v = code(e);
+            let v = code(p, e);
             Box::new(move |c, fr, base| as_truth(v(c, fr, base)?))
         }
     }
+}
+
+/// The dense slot of fluent `f` when it has no parameters.
+fn dense0(p: &Program, f: FluentId) -> Option<usize> {
+    let fl = &p.fluents[f as usize];
+    fl.dense.as_ref().filter(|d| d.is_empty()).map(|_| fl.base)
 }
 
 /// The parts of `a and b and ...`, left to right.
@@ -148,12 +156,12 @@ fn conjuncts<'e>(e: &'e Ex, out: &mut Vec<&'e Ex>) {
 
 /// A call of function `f` as a condition: as [`call`], with the body run as a condition
 /// (see [`Ctx::call_cond`]).
-fn call_cond(f: FnId, args: &[Ex]) -> Cond {
+fn call_cond(p: &Program, f: FnId, args: &[Ex]) -> Cond {
     if args.len() > 2 {
-        let v = call(f, args);
+        let v = call(p, f, args);
         return Box::new(move |c, fr, base| as_truth(v(c, fr, base)?));
     }
-    let mut args: Vec<Code> = args.iter().map(code).collect();
+    let mut args: Vec<Code> = args.iter().map(|x| code(p, x)).collect();
     let b = if args.len() == 2 { args.pop() } else { None };
     match (args.pop(), b) {
         (None, _) => Box::new(move |c, fr, _| c.call_cond(f, &mut [], fr)),
@@ -171,7 +179,7 @@ fn call_cond(f: FnId, args: &[Ex]) -> Cond {
 
 /// A comparison (or any binary operator) as a condition; a local compared with a constant
 /// is read in place.
-fn compare(op: BinOp, x: &Ex, y: &Ex) -> Cond {
+fn compare(p: &Program, op: BinOp, x: &Ex, y: &Ex) -> Cond {
     match (x, y) {
         (Ex::Local(i), Ex::Const(k)) => {
             let (i, k) = (*i as usize, k.clone());
@@ -183,8 +191,17 @@ fn compare(op: BinOp, x: &Ex, y: &Ex) -> Cond {
                 as_truth(binary_in(op, &x, &k)?)
             })
         }
+        (Ex::Fluent(f, xs), Ex::Const(k)) if xs.is_empty() && dense0(p, *f).is_some() => {
+            let (slot, k) = (dense0(p, *f).expect("dense"), k.clone());
+            Box::new(move |c, _, _| {
+                if let Some(t) = compare_fast(op, c.state.dense_slot(slot), &k) {
+                    return Ok(t);
+                }
+                as_truth(binary_in(op, &c.dense0(slot), &k)?)
+            })
+        }
         (a, Ex::Const(k)) => {
-            let (a, k) = (code(a), k.clone());
+            let (a, k) = (code(p, a), k.clone());
             Box::new(move |c, fr, base| {
                 let x = a(c, fr, base)?;
                 if let Some(t) = compare_fast(op, &x, &k) {
@@ -194,7 +211,7 @@ fn compare(op: BinOp, x: &Ex, y: &Ex) -> Cond {
             })
         }
         (a, b) => {
-            let (a, b) = (code(a), code(b));
+            let (a, b) = (code(p, a), code(p, b));
             Box::new(move |c, fr, base| {
                 let x = a(c, fr, base)?;
                 let y = b(c, fr, base)?;
@@ -208,10 +225,12 @@ fn compare(op: BinOp, x: &Ex, y: &Ex) -> Cond {
 }
 
 /// `-x`: a constant's negation is worked out here when it cannot fail.
-fn neg(x: &Ex) -> Code {
+fn neg(p: &Program, x: &Ex) -> Code {
     match x {
-        Ex::Const(Value::Int(i)) if i.checked_neg().is_some() => code(&Ex::Const(Value::Int(-i))),
-        Ex::Const(Value::Real(r)) => code(&Ex::Const(Value::Real(-r))),
+        Ex::Const(Value::Int(i)) if i.checked_neg().is_some() => {
+            code(p, &Ex::Const(Value::Int(-i)))
+        }
+        Ex::Const(Value::Real(r)) => code(p, &Ex::Const(Value::Real(-r))),
         x => {
             let e = Ex::Neg(Box::new(x.clone()));
             Box::new(move |c, fr, base| c.ev(&e, fr, base))
@@ -220,8 +239,8 @@ fn neg(x: &Ex) -> Code {
 }
 
 /// A fluent instance with one or two arguments, evaluated in order.
-fn fluent(f: FluentId, args: &[Ex]) -> Code {
-    let mut args: Vec<Code> = args.iter().map(code).collect();
+fn fluent(p: &Program, f: FluentId, args: &[Ex]) -> Code {
+    let mut args: Vec<Code> = args.iter().map(|x| code(p, x)).collect();
     let b = if args.len() == 2 { args.pop() } else { None };
     let a = args.pop().expect("one or two arguments");
     match b {
@@ -234,8 +253,8 @@ fn fluent(f: FluentId, args: &[Ex]) -> Code {
 }
 
 /// A call of function `f`: the arguments in order, then the call (see [`Ctx::call_code`]).
-fn call(f: FnId, args: &[Ex]) -> Code {
-    let mut args: Vec<Code> = args.iter().map(code).collect();
+fn call(p: &Program, f: FnId, args: &[Ex]) -> Code {
+    let mut args: Vec<Code> = args.iter().map(|x| code(p, x)).collect();
     match args.len() {
         0 => Box::new(move |c, fr, _| c.call_code(f, &mut [], fr)),
         1 => {
@@ -266,6 +285,8 @@ fn call(f: FnId, args: &[Ex]) -> Code {
 
 /// A compiled effect.
 pub(crate) enum CEff {
+    /// `f := value` for a dense fluent without parameters: its slot.
+    Slot(usize, Code),
     /// `f(args) := value`
     Assign(FluentId, Vec<Code>, Code),
     /// `if c { } else { }`
@@ -275,11 +296,14 @@ pub(crate) enum CEff {
 }
 
 /// Compiles effects.
-pub(crate) fn effects(effs: &[Eff]) -> Vec<CEff> {
+pub(crate) fn effects(p: &Program, effs: &[Eff]) -> Vec<CEff> {
     effs.iter()
         .map(|e| match e {
-            Eff::Assign(f, args, v) => CEff::Assign(*f, args.iter().map(code).collect(), code(v)),
-            Eff::If(c, t, o) => CEff::If(cond(c), effects(t), effects(o)),
+            Eff::Assign(f, args, v) => match dense0(p, *f) {
+                Some(slot) if args.is_empty() => CEff::Slot(slot, code(p, v)),
+                _ => CEff::Assign(*f, args.iter().map(|x| code(p, x)).collect(), code(p, v)),
+            },
+            Eff::If(c, t, o) => CEff::If(cond(p, c), effects(p, t), effects(p, o)),
             e => CEff::Other(e.clone()),
         })
         .collect()
@@ -331,17 +355,17 @@ impl ProgramCode {
         let fns = prog
             .fns
             .iter()
-            .map(|f| f.body.as_ref().map(|b| code(&inline(b))))
+            .map(|f| f.body.as_ref().map(|b| code(prog, &inline(b))))
             .collect();
         let fn_conds = prog
             .fns
             .iter()
-            .map(|f| f.body.as_ref().map(|b| cond(&inline(b))))
+            .map(|f| f.body.as_ref().map(|b| cond(prog, &inline(b))))
             .collect();
         let actions = prog
             .actions
             .iter()
-            .map(|a| action_code(&crate::inline::inline_action(prog, a)))
+            .map(|a| action_code(prog, &crate::inline::inline_action(prog, a)))
             .collect();
         let conds = prog
             .stmts
@@ -352,7 +376,7 @@ impl ProgramCode {
                 | Stmt::While(c, _)
                 | Stmt::Whenever(c, _)
                 | Stmt::WithCtrl(c, _)
-                | Stmt::WaitFor(c) => Some(cond(&inline(c))),
+                | Stmt::WaitFor(c) => Some(cond(prog, &inline(c))),
                 _ => None,
             })
             .collect();
@@ -435,19 +459,19 @@ fn fixed_outcomes(a: &Action) -> Option<Box<[(usize, f64)]>> {
 }
 
 /// An action's precondition, outcomes and effects, compiled.
-pub(crate) fn action_code(a: &Action) -> ActionCode {
+pub(crate) fn action_code(p: &Program, a: &Action) -> ActionCode {
     ActionCode {
         fixed: fixed_outcomes(a),
-        requires: a.requires.as_ref().map(cond),
-        effects: effects(&a.effects),
+        requires: a.requires.as_ref().map(|x| cond(p, x)),
+        effects: effects(p, &a.effects),
         outcomes: a
             .outcomes
             .iter()
             .map(|o| {
                 (
-                    code(&o.prob),
-                    o.requires.as_ref().map(cond),
-                    effects(&o.effects),
+                    code(p, &o.prob),
+                    o.requires.as_ref().map(|x| cond(p, x)),
+                    effects(p, &o.effects),
                 )
             })
             .collect(),
@@ -472,7 +496,7 @@ mod tests {
     fn both(prog: &Program, e: &Ex, s: &crate::State) -> [Result<Value, RunError>; 2] {
         let ctx = Ctx::new(prog, s);
         let walked = ctx.eval(e, &mut vec![Value::None; 4]);
-        let compiled = ctx.run(&code(e), &mut vec![Value::None; 4]);
+        let compiled = ctx.run(&code(prog, e), &mut vec![Value::None; 4]);
         [walked, compiled]
     }
 

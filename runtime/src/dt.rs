@@ -243,7 +243,7 @@ impl<'a, 'p> Solver<'a, 'p> {
             reward: cfg
                 .reward
                 .as_ref()
-                .map(|e| crate::code::code(&crate::inline::inline(prog, e))),
+                .map(|e| crate::code::code(prog, &crate::inline::inline(prog, e))),
             cfg,
             policies,
             memo: HashMap::default(),

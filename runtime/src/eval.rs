@@ -229,12 +229,19 @@ impl<'a> Ctx<'a> {
     pub(crate) fn fluent0(&self, f: FluentId) -> R {
         let fl = &self.prog.fluents[f as usize];
         if fl.dense.is_some() {
-            return Ok(match self.state.dense_slot(fl.base) {
-                Value::Traj(t) => Value::Real(t.at(self.state.time)),
-                v => v.clone(),
-            });
+            return Ok(self.dense0(fl.base));
         }
         self.fluent_in(f, &[])
+    }
+
+    /// The value now of the fluent in dense slot `slot` (a continuous one at the current
+    /// time).
+    #[inline]
+    pub(crate) fn dense0(&self, slot: usize) -> Value {
+        match self.state.dense_slot(slot) {
+            Value::Traj(t) => Value::Real(t.at(self.state.time)),
+            v => v.clone(),
+        }
     }
 
     /// [`Ctx::args`] appending the values to `out`.

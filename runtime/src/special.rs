@@ -41,7 +41,7 @@ pub(crate) fn specialise_all(prog: &Program) -> Specialised {
             prog,
             &prog.actions[*a as usize],
         ));
-        out[*a as usize].push((vals, action_code(&act)));
+        out[*a as usize].push((vals, action_code(prog, &act)));
     }
     out
 }

@@ -123,6 +123,11 @@ impl State {
         self.sparse.as_deref().map_or(&[], Vec::as_slice)
     }
 
+    /// Stores a value in dense slot `i`.
+    pub(crate) fn set_slot(&mut self, i: usize, v: Value) {
+        Arc::make_mut(&mut self.dense)[i] = v;
+    }
+
     /// The fluent instances stored outside the dense vector (fluents with a parameter of a
     /// type that is not a finite domain): fluent, arguments, value.
     pub fn sparse_entries(&self) -> impl Iterator<Item = (FluentId, &[Value], &Value)> {
