@@ -39,6 +39,7 @@ fn quiet(beams: usize) -> LaserSpec {
         range: 10.0,
         noise: 0.0,
         near: 0.5,
+        detect_noise: 0.0,
     }
 }
 

@@ -49,6 +49,13 @@ const STEPS: usize = 12;
 /// The least clearance (m, a lower bound) an arc may keep from walls and closed doors,
 /// unless the robot is already nearer and the arc brings it no nearer.
 const WALL_GAP: f64 = 0.05;
+/// Nearer than this to a wall (m, by the pose estimate, whose error is a few millimetres),
+/// an arc must take the robot away from it: one that only keeps the clearance may be one
+/// that closes it in truth.
+const WALL_FLOOR: f64 = 0.02;
+/// Nearer than this to a mover (m, as tracked, within a few centimetres), an arc must take
+/// the robot away from it.
+const MOVER_FLOOR: f64 = 0.05;
 /// Samples of the speed and turning-rate windows.
 const NV: usize = 6;
 const NW: usize = 11;
@@ -83,7 +90,7 @@ fn score(w: &Window<'_>, v: f64, om: f64, want: (f64, f64), now: &Now<'_>) -> Op
         y += hy * chord[0] + hx * chord[1];
         (hx, hy) = (hx * cs - hy * sn, hx * sn + hy * cs);
         let c = w.map.clearance(x, y, w.blockers) - w.radius;
-        if c < WALL_GAP && c < now.wall - 1e-9 {
+        if (c < WALL_GAP && c < now.wall - 1e-9) || (c < WALL_FLOOR && c <= now.wall + 1e-3) {
             return None;
         }
         min_wall = min_wall.min(c);
@@ -91,7 +98,9 @@ fn score(w: &Window<'_>, v: f64, om: f64, want: (f64, f64), now: &Now<'_>) -> Op
         for &(m, gap_now) in &now.near {
             let (dx, dy) = (m.p[0] + m.v[0] * t - x, m.p[1] + m.v[1] * t - y);
             let gap = (dx * dx + dy * dy).sqrt() - w.radius - m.r;
-            if t <= FIRM && gap < w.margin && gap < gap_now - 1e-9 {
+            let closing = (gap < w.margin && gap < gap_now - 1e-9)
+                || (gap < MOVER_FLOOR && gap <= gap_now + 1e-3);
+            if t <= FIRM && closing {
                 return None;
             }
             min_gap = min_gap.min(gap / (1.0 + 0.5 * t));

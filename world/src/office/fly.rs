@@ -31,7 +31,7 @@ impl OfficeWorld {
                 Err(d) => (None, self.settle(i, 0.0), Some(d)),
             },
             Some(Skill::Turn(th)) => {
-                let yaw = self.robot(i).body.pose()[2];
+                let yaw = self.robot(i).est[2];
                 if (crate::math::wrap_angle(th - yaw)).abs() < self.cfg.nav.heading_tolerance {
                     (None, self.settle(i, 0.0), Some(end("done", String::new())))
                 } else {
@@ -67,7 +67,7 @@ impl OfficeWorld {
 
     fn fly_goto(&mut self, i: usize, mut g: Box<Goto>) -> Result<(Box<Goto>, Wish), SkillDone> {
         let (nav, cfg) = (self.cfg.nav, self.cfg.drone);
-        let [x, y, yaw] = self.robot(i).body.pose();
+        let [x, y, yaw] = self.robot(i).est;
         let z = self.robot(i).body.extent(0.0)[0];
         for _ in 0..3 {
             match g.progress(self.time, [x, y], &nav) {
@@ -142,27 +142,18 @@ impl OfficeWorld {
     }
 
     /// The wished horizontal velocity `h` of drone `i`, scaled down until flying it for up
-    /// to a second keeps off walls and closed doors and keeps the safety margin from the
-    /// people, robots and drones at its altitude (unless it is already nearer and gets no
-    /// nearer).
+    /// to a second (from its pose estimate) keeps off walls and closed doors and keeps the
+    /// safety margin from the people, robots and drones its laser tracks (those its plane
+    /// cuts: at cruise, other drones), unless it is already nearer and gets no nearer.
     fn clear_velocity(&self, i: usize, h: [f64; 2]) -> [f64; 2] {
-        let [x, y, _] = self.robot(i).body.pose();
-        let ext = self.extent(i);
+        let [x, y, _] = self.robot(i).est;
         let (r, margin) = (self.cfg.robot.radius, self.cfg.nav.safety_margin);
         let closed = self.closed_rects();
-        let high = [ext[0] - margin, ext[1] + margin];
-        let mut bodies: Vec<([f64; 2], [f64; 2], f64)> = Vec::new();
-        if high[0] < self.cfg.people.height {
-            let pr = self.cfg.people.radius;
-            bodies.extend(self.people.iter().map(|(_, p)| (p.p, p.v, pr)));
-        }
-        for j in (0..self.robot_ids.len()).filter(|&j| j != i) {
-            if super::body::overlap(high, self.extent(j)) {
-                let b = &self.robot(j).body;
-                let [ox, oy, _] = b.pose();
-                bodies.push(([ox, oy], b.velocity_xy(), r));
-            }
-        }
+        let bodies: Vec<([f64; 2], [f64; 2], f64)> = self
+            .tracked(i, 4.0)
+            .iter()
+            .map(|m| (m.p, m.v, m.r))
+            .collect();
         let gap_at = |q: [f64; 2], b: &([f64; 2], [f64; 2], f64), t: f64| {
             let (bx, by) = (b.0[0] + b.1[0] * t, b.0[1] + b.1[1] * t);
             (q[0] - bx).hypot(q[1] - by) - r - b.2

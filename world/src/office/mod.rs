@@ -9,6 +9,7 @@
 pub mod body;
 pub mod config;
 mod contact;
+mod detect;
 pub mod drone;
 mod events;
 mod fly;

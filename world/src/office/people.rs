@@ -63,6 +63,9 @@ const PATIENCE: f64 = 1.0;
 const YIELD: f64 = 2.0;
 /// Seconds blocked after which a person gives up keeping the margin from robots.
 const JAM: f64 = 8.0;
+/// The gap (m) a person squeezing past a robot still keeps: a hair, so that rounding never
+/// makes the two discs overlap.
+const SQUEEZE: f64 = 1e-3;
 
 /// `v` turned by `a` radians.
 fn turned(v: [f64; 2], a: f64) -> [f64; 2] {
@@ -125,7 +128,7 @@ impl Person {
         let turns = [0.6, -0.6, 1.2, -1.2].map(|a| turned(straight, a));
         // Blocked long (a jam in a doorway), a person squeezes past robots, touching none.
         let gap = if self.blocked > JAM {
-            0.0
+            SQUEEZE
         } else {
             s.margin + BUFFER
         };

@@ -56,14 +56,17 @@ impl OfficeWorld {
                 self.control(i);
             }
             self.move_robot(i, dt);
+            self.odometry(i, dt);
             if pose {
                 let c = self.robot(i);
                 let (sd, st) = (self.cfg.robot.pose_noise, self.cfg.robot.heading_noise);
                 let p = noisy_pose(c.body.pose(), sd, st, &mut self.rng);
                 self.robot_mut(i).sensed = p;
+                self.fix_estimate(i);
             }
             if laser {
                 self.sense_laser(i);
+                self.detect(i);
             }
         }
     }
@@ -154,30 +157,8 @@ impl OfficeWorld {
 
     fn window_cmd(&self, i: usize, want: (f64, f64)) -> (f64, f64) {
         let c = self.robot(i);
-        let [x, y, _] = c.body.pose();
-        let near = |px: f64, py: f64| (px - x).hypot(py - y) < NEAR;
-        let mut movers: Vec<Mover> = self
-            .people
-            .iter()
-            .filter(|(_, p)| near(p.p[0], p.p[1]))
-            .map(|(_, p)| Mover {
-                p: p.p,
-                v: p.v,
-                r: self.cfg.people.radius,
-            })
-            .collect();
-        let mine = self.extent(i);
-        for j in 0..self.robot_ids.len() {
-            let o = &self.robot(j).body;
-            let [ox, oy, _] = o.pose();
-            if j != i && near(ox, oy) && overlap(mine, self.extent(j)) {
-                movers.push(Mover {
-                    p: [ox, oy],
-                    v: o.velocity_xy(),
-                    r: self.cfg.robot.radius,
-                });
-            }
-        }
+        let [x, y, _] = c.est;
+        let movers: Vec<Mover> = self.tracked(i, NEAR);
         let blockers: Vec<_> = self
             .closed_rects()
             .into_iter()
@@ -192,7 +173,7 @@ impl OfficeWorld {
             map: &self.map,
             blockers: &blockers,
             movers: &movers,
-            pose: body.pose,
+            pose: c.est,
             vel: body.velocity(),
             radius: self.cfg.robot.radius,
             max: (
@@ -207,7 +188,12 @@ impl OfficeWorld {
             wall_margin: nav.wall_margin,
             margin: nav.safety_margin,
         };
-        choose(&w, want)
+        let (v, om) = choose(&w, want);
+        // The last resort: never drive on into something the laser sees just ahead.
+        if v > 0.0 && self.front_blocked(i) {
+            return (0.0, om);
+        }
+        (v, om)
     }
 
     fn control(&mut self, i: usize) {
@@ -220,7 +206,7 @@ impl OfficeWorld {
             Some(Skill::Goto(g, label)) => self.control_goto(i, g, label),
             Some(Skill::Turn(th)) => {
                 let c = self.robot(i);
-                let err = crate::math::wrap_angle(th - c.body.pose()[2]);
+                let err = crate::math::wrap_angle(th - c.est[2]);
                 let nav = self.cfg.nav;
                 if err.abs() < nav.heading_tolerance {
                     (None, (0.0, 0.0), Some(end("done", String::new())))
@@ -248,7 +234,7 @@ impl OfficeWorld {
         let nav = self.cfg.nav;
         let decel = 0.5 * self.cfg.robot.wheels.max_wheel_accel;
         for _ in 0..3 {
-            let pose = self.robot(i).body.pose();
+            let pose = self.robot(i).est;
             match g.control(self.time, pose, &nav, decel) {
                 NavStep::Plan => {
                     if let Err(d) = self.plan_goto(i, &mut g) {
@@ -290,8 +276,8 @@ impl OfficeWorld {
         }
     }
 
-    /// A new path for robot `i`: after no progress, first one around the people and robots
-    /// within 3 m (if there is one), else the plain plan.
+    /// A new path for robot `i` from its pose estimate: after no progress, first one around
+    /// the people and robots it tracks within 3 m (if there is one), else the plain plan.
     pub(super) fn replan(
         &self,
         i: usize,
@@ -299,22 +285,16 @@ impl OfficeWorld {
         reason: &str,
         goal: [f64; 2],
     ) -> Result<Vec<[f64; 2]>, readylog_planner::PlanError> {
-        let [x, y, _] = self.robot(i).body.pose();
+        let [x, y, _] = self.robot(i).est;
+        // Tracks are taken before the planning lock: `tracked` needs none, but keep the
+        // lock's span to the planning itself.
+        let standing: Vec<[f64; 3]> = self
+            .tracked(i, 3.0)
+            .iter()
+            .map(|m| [m.p[0], m.p[1], m.r])
+            .collect();
         let mut pl = self.planning.lock().unwrap_or_else(|e| e.into_inner());
         if reason == "no progress" {
-            let near = |p: [f64; 2]| (p[0] - x).hypot(p[1] - y) < 3.0;
-            let mut standing: Vec<[f64; 3]> = self
-                .people
-                .iter()
-                .filter(|(_, p)| near(p.p))
-                .map(|(_, p)| [p.p[0], p.p[1], self.cfg.people.radius])
-                .collect();
-            for (j, &h) in self.robot_ids.iter().enumerate() {
-                let [ox, oy, _] = self.robots.get(h).expect("live robot").body.pose();
-                if j != i && near([ox, oy]) {
-                    standing.push([ox, oy, self.cfg.robot.radius]);
-                }
-            }
             let clear = self.cfg.robot.radius + self.cfg.nav.safety_margin;
             if let Ok(p) = self.plan_around(&mut pl, belief, &standing, [x, y], goal, clear) {
                 return Ok(p);

@@ -37,8 +37,12 @@ pub struct Courier {
     pub here: usize,
     /// The request whose parcel it holds.
     pub carrying: Option<u32>,
-    /// The sensed pose.
+    /// The sensed pose (the last noisy fix).
     pub sensed: [f64; 3],
+    /// Navigation's pose estimate: odometry between fixes, pulled towards each fix.
+    pub est: [f64; 3],
+    /// The people and robots its laser saw lately.
+    pub tracks: Vec<super::detect::Track>,
     /// The shortest laser range of the last scan (m).
     pub min_range: f64,
     /// The command `(v, omega)` of this control period.
@@ -267,6 +271,8 @@ impl OfficeWorld {
                 here,
                 carrying: None,
                 sensed: spec.start,
+                est: spec.start,
+                tracks: Vec::new(),
                 min_range: self.cfg.laser.range,
                 cmd: (0.0, 0.0),
                 in_contact: false,

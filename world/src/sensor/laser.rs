@@ -22,6 +22,9 @@ pub struct LaserSpec {
     pub noise: f64,
     /// `obstacle_near` holds when the shortest beam is below this (m). Default 0.6.
     pub near: f64,
+    /// The standard deviation (m) of each axis of a detected body's position relative to
+    /// the scanner (people and robots in its plane, for navigation). Default 0.02.
+    pub detect_noise: f64,
 }
 
 impl Default for LaserSpec {
@@ -32,6 +35,7 @@ impl Default for LaserSpec {
             range: 8.0,
             noise: 0.01,
             near: 0.6,
+            detect_noise: 0.02,
         }
     }
 }
@@ -51,8 +55,10 @@ impl LaserSpec {
                 return Err(format!("`{name}` must be in (0, {hi}], not {v}"));
             }
         }
-        if !(self.noise.is_finite() && self.noise >= 0.0) {
-            return Err(format!("`noise` must be 0 or more, not {}", self.noise));
+        for (name, v) in [("noise", self.noise), ("detect_noise", self.detect_noise)] {
+            if !(v.is_finite() && v >= 0.0) {
+                return Err(format!("`{name}` must be 0 or more, not {v}"));
+            }
         }
         Ok(())
     }
