@@ -335,7 +335,8 @@ pub struct ProgramCode {
     /// The condition of each statement that has one (`test`, `if`, `while`, `whenever`,
     /// `with_ctrl`, `wait_for`).
     pub(crate) conds: Vec<Option<Cond>>,
-    /// The arguments of each action statement whose arguments are all constants.
+    /// The arguments of each action statement whose arguments are all constants (one list
+    /// shared by the statements that call an action with the same ones).
     pub(crate) const_args: Vec<Option<std::sync::Arc<[Value]>>>,
     /// Actions specialised to the constant arguments the program calls them with.
     special: std::sync::OnceLock<crate::special::Specialised>,
@@ -380,12 +381,20 @@ impl ProgramCode {
                 _ => None,
             })
             .collect();
+        let mut shared: Vec<(ActionId, std::sync::Arc<[Value]>)> = Vec::new();
         let const_args = prog
             .stmts
             .iter()
-            .map(|(s, _)| match s {
-                Stmt::Action(_, args) => const_values(args).map(std::sync::Arc::from),
-                _ => None,
+            .map(|(s, _)| {
+                let Stmt::Action(a, args) = s else {
+                    return None;
+                };
+                let vals = const_values(args)?;
+                if let Some((_, v)) = shared.iter().find(|(b, v)| b == a && **v == *vals) {
+                    return Some(v.clone());
+                }
+                shared.push((*a, std::sync::Arc::from(vals)));
+                shared.last().map(|(_, v)| v.clone())
             })
             .collect();
         ProgramCode {
@@ -412,6 +421,12 @@ impl ProgramCode {
                 .special
                 .get_or_init(|| crate::special::specialise_all(prog));
             if let Some(list) = special.get(a as usize) {
+                // By address first: the lists of action statements with constant arguments
+                // are the table's own.
+                let same = |v: &std::sync::Arc<[Value]>| std::ptr::eq(v.as_ptr(), args.as_ptr());
+                if let Some((_, c)) = list.iter().find(|(v, _)| v.len() == args.len() && same(v)) {
+                    return Some(c);
+                }
                 if let Some((_, c)) = list.iter().find(|(v, _)| same_args(v, args)) {
                     return Some(c);
                 }

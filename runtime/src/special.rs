@@ -12,36 +12,36 @@ use crate::eval::Ctx;
 use crate::ir::*;
 use crate::state::State;
 use crate::value::Value;
+use std::sync::Arc;
 
 /// Per action, the specialised code for each list of constant arguments it is called with
 /// somewhere in the program (actions without parameters need none).
 /// The lists are short (one entry per literal call), so they are searched in order.
-pub(crate) type Specialised = Vec<Vec<(Vec<Value>, ActionCode)>>;
+/// The argument lists are the ones the action statements share (`ProgramCode::const_args`),
+/// so a call from such a statement is found by address.
+pub(crate) type Specialised = Vec<Vec<(Arc<[Value]>, ActionCode)>>;
 
 /// The specialised code of every action called with constant arguments in `prog`.
 pub(crate) fn specialise_all(prog: &Program) -> Specialised {
     let mut out: Specialised = prog.actions.iter().map(|_| Vec::new()).collect();
     let s = State::empty(prog);
-    for (stmt, _) in &prog.stmts {
-        let Stmt::Action(a, args) = stmt else {
+    for (sid, (stmt, _)) in prog.stmts.iter().enumerate() {
+        let (Stmt::Action(a, _), Some(vals)) = (stmt, &prog.code().const_args[sid]) else {
             continue;
         };
-        let Some(vals) = crate::code::const_values(args) else {
-            continue;
-        };
-        if vals.is_empty() || out[*a as usize].iter().any(|(v, _)| *v == vals) {
+        if vals.is_empty() || out[*a as usize].iter().any(|(v, _)| v == vals) {
             continue;
         }
         let fold = Folder {
             prog,
-            args: &vals,
+            args: vals,
             s: &s,
         };
         let act = fold.action(&crate::inline::inline_action(
             prog,
             &prog.actions[*a as usize],
         ));
-        out[*a as usize].push((vals, action_code(prog, &act)));
+        out[*a as usize].push((vals.clone(), action_code(prog, &act)));
     }
     out
 }
