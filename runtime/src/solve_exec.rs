@@ -129,18 +129,24 @@ impl Semantics<'_> {
         )
     }
 
-    /// Whether the silent step of a marker, planned at `before` and leading to `after`, is
+    /// The silent step of a marker, planned at `before` and leading to `after`, if it is
     /// still a transition of `before` in `s` (its `test` still holds), with `before`
-    /// explored as planning explores it.
-    fn marker_holds(&mut self, before: NodeId, after: NodeId, s: &State) -> Result<bool, RunError> {
+    /// explored as planning explores it: a `report` with its values in `s`.
+    fn marker_step(
+        &mut self,
+        before: NodeId,
+        after: NodeId,
+        s: &State,
+    ) -> Result<Option<Step>, RunError> {
         let was = std::mem::replace(&mut self.searching, true);
         let mut trs = Vec::new();
         let r = self.trans(before, s, &mut trs);
         self.searching = was;
         r?;
         Ok(trs
-            .iter()
-            .any(|t| matches!(t.step, Step::Tau | Step::Report(_)) && t.next == after))
+            .into_iter()
+            .find(|t| matches!(t.step, Step::Tau | Step::Report(_)) && t.next == after)
+            .map(|t| t.step))
     }
 
     pub(crate) fn trans_solve(
@@ -186,17 +192,20 @@ impl Semantics<'_> {
         match self.policies.nodes[pos.pol as usize].clone() {
             PolicyNode::Stop | PolicyNode::Fail => Ok(()),
             PolicyNode::Marker(next) => {
+                let mut step = Step::Tau;
                 if let Some((before, after)) = self.policies.mark(pos.pol) {
-                    if !self.marker_holds(before, after, s)? {
-                        let reason = "a `test` the policy relies on no longer holds".to_string();
-                        return self.replan(pos, before, pos.h, s, reason, out);
+                    match self.marker_step(before, after, s)? {
+                        Some(now) => step = now,
+                        None => {
+                            let reason =
+                                "a `test` the policy relies on no longer holds".to_string();
+                            return self.replan(pos, before, pos.h, s, reason, out);
+                        }
                     }
                 }
+                // A `report` in the body is done when the policy reaches it.
                 let next = self.at(PolicyPos { pol: next, ..pos });
-                out.push(Tr {
-                    step: Step::Tau,
-                    next,
-                });
+                out.push(Tr { step, next });
                 Ok(())
             }
             PolicyNode::Chance { p, heads, tails } => {

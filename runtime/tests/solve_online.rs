@@ -174,3 +174,33 @@ fn an_exogenous_event_breaks_the_policy_and_solve_plans_again() {
             .any(|e| matches!(e, Event::Action { action, .. } if action == "pickup"))
     );
 }
+
+#[test]
+fn a_report_in_the_body_of_solve_is_made_when_the_policy_reaches_it() {
+    let text = "
+fluent n: int = 0
+action inc { effect { n := n + 1; } }
+reward = n;
+proc main() {
+  solve (horizon: 2) {
+    inc;
+    report \"after one\", n;
+    inc;
+  }
+  report \"done\", n;
+}";
+    let (prog, sources) = compiled(text);
+    let s0 = act::initial_state(&prog).unwrap();
+    let mut env = Symbolic::new(s0.clone(), 1, Vec::new());
+    let main = prog.proc_named("main").unwrap();
+    let mut runner = Runner::new(&prog, &sources, main, s0, RunOptions::default());
+    let mut seen = Vec::new();
+    runner
+        .run(&mut env, &mut |e| match e {
+            Event::Action { action, .. } => seen.push(action.clone()),
+            Event::Report { text, .. } => seen.push(text.clone()),
+            _ => {}
+        })
+        .unwrap();
+    assert_eq!(seen, ["inc", "after one 1", "inc", "done 2"]);
+}
