@@ -332,6 +332,8 @@ pub struct SolveOpts {
     pub discount: Option<Ex>,
     /// The node budget.
     pub budget: Option<Ex>,
+    /// How often a broken policy may be planned again.
+    pub replans: Option<Ex>,
 }
 
 /// What a name means, for tools that take names (`--proc`, `--exog`).

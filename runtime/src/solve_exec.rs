@@ -8,9 +8,13 @@ use crate::ir::*;
 use crate::node::{EnvId, Node, NodeId, PolicyPos};
 use crate::state::State;
 use crate::trans::{Note, Semantics, Step, Tr};
+use crate::value::Value;
 
 /// The default node budget of `solve`.
 pub const DEFAULT_SOLVE_BUDGET: u64 = 50_000_000;
+/// The default replanning budget of `solve`: how often one execution of it may plan again
+/// after its policy broke.
+pub const DEFAULT_REPLANS: u32 = 100;
 
 impl Semantics<'_> {
     /// The configuration of a `solve` statement in a state.
@@ -51,6 +55,48 @@ impl Semantics<'_> {
             budget: num(&opts.budget)?.map_or(DEFAULT_SOLVE_BUDGET, |b| b as u64),
             memo: self.memo,
         })
+    }
+
+    /// Counts planning again at `pos` in `s` against the replanning budget of its `solve`
+    /// execution; an error once the budget is used up. Planning again at the same position
+    /// and state counts once (the runner looks at the same configuration again after an event
+    /// halts an action, and that is the same break).
+    fn count_replan(&mut self, pos: PolicyPos, s: &State, reason: &str) -> Result<(), RunError> {
+        use std::hash::{Hash, Hasher};
+        let mut h = std::collections::hash_map::DefaultHasher::new();
+        (pos.pol, pos.h, pos.after, s.digest()).hash(&mut h);
+        let at = h.finish();
+        let key = (pos.stmt, pos.env);
+        let (count, last) = self.replans.get(&key).copied().unwrap_or((0, None));
+        if last == Some(at) {
+            return Ok(());
+        }
+        let budget = self.replan_budget(pos.stmt, pos.env, s)?;
+        if count >= budget {
+            return Err(RunError::new(format!(
+                "the policy of `solve` broke ({reason}) and its replanning budget of {budget} is used up"
+            ))
+            .with_hint("the world keeps deviating from the model: make the model fit it, or raise the budget with `solve (horizon: H, replans: N)`"));
+        }
+        self.replans.insert(key, (count + 1, Some(at)));
+        Ok(())
+    }
+
+    /// The replanning budget of a `solve` statement in a state (`replans`, or
+    /// [`DEFAULT_REPLANS`]).
+    fn replan_budget(&self, sid: StmtId, env: EnvId, s: &State) -> Result<u32, RunError> {
+        let Stmt::Solve(opts, _) = &self.prog.stmts[sid as usize].0 else {
+            return Ok(DEFAULT_REPLANS);
+        };
+        let Some(e) = &opts.replans else {
+            return Ok(DEFAULT_REPLANS);
+        };
+        match Ctx::new(self.prog, s).eval(e, &mut self.frame(env))? {
+            Value::Int(n) if n >= 0 => Ok(u32::try_from(n).unwrap_or(u32::MAX)),
+            v => Err(RunError::new(format!(
+                "the replanning budget of `solve` is {v:?}, not a non-negative integer"
+            ))),
+        }
     }
 
     /// Plans `body` from `s` with `cfg`; records the plan in the notes.
@@ -104,6 +150,7 @@ impl Semantics<'_> {
         out: &mut Vec<Tr>,
     ) -> Result<(), RunError> {
         let loc = self.prog.stmts[pos.stmt as usize].1;
+        self.count_replan(pos, s, &reason).map_err(|e| e.at(loc))?;
         self.notes.push(Note::Replan { loc, reason });
         let mut cfg = self
             .solve_config(pos.stmt, pos.env, s)
@@ -166,6 +213,8 @@ impl Semantics<'_> {
             .map_err(|e| e.at(self.prog.stmts[sid as usize].1))?;
         let h = cfg.horizon;
         let pol = self.plan_policy(sid, node, s, cfg)?;
+        // A new execution of the statement: its replanning budget starts afresh.
+        self.replans.remove(&(sid, env));
         self.trans_policy(
             PolicyPos {
                 stmt: sid,

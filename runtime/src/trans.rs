@@ -104,6 +104,9 @@ pub struct Semantics<'p> {
     /// Online: an exogenous event happened since the last action started (it invalidates
     /// an executing policy's expectations).
     pub exog_seen: bool,
+    /// Per executing `solve` (statement, frame): how often it planned again, and where
+    /// (position and state, hashed) it last did.
+    pub(crate) replans: rustc_hash::FxHashMap<(StmtId, EnvId), (u32, Option<u64>)>,
     depth: u32,
     /// A buffer for the arguments of actions.
     args: Vec<Value>,
@@ -129,6 +132,7 @@ impl<'p> Semantics<'p> {
             clock: None,
             last_outcome: None,
             exog_seen: false,
+            replans: Default::default(),
             depth: 0,
             args: Vec::new(),
             no_args: Arc::from(Vec::new()),

@@ -204,3 +204,61 @@ proc main() {
         .unwrap();
     assert_eq!(seen, ["inc", "after one 1", "inc", "done 2"]);
 }
+
+/// The delivery program with a parcel that an exogenous event moves at `times`, planned with
+/// `opts` added to its `solve`: the events of the run, or its error.
+fn moved_parcel_run(times: &[f64], opts: &str) -> Result<Vec<Event>, RunError> {
+    let text = DELIVERY
+        .replace(
+            "action drop {",
+            "exogenous action parcel_moved(x: Coord, y: Coord) { effect { px := x; py := y; } }\ndomain Coord = 1..4\naction drop {",
+        )
+        .replace("action pickup {", "action pickup {\n  duration 1.0;")
+        .replace("action move(d: Dir) {", "action move(d: Dir) {\n  duration 1.0;")
+        .replace("solve (horizon: 8)", &format!("solve (horizon: 8{opts})"));
+    let (prog, sources) = compiled(&text);
+    let Some(Named::Action(a)) = prog.names.get("parcel_moved").copied() else {
+        panic!()
+    };
+    let spots = [(1, 2), (2, 1), (1, 3), (3, 1)];
+    let evs = times
+        .iter()
+        .zip(spots.iter().cycle())
+        .map(|(t, (x, y))| Scheduled {
+            time: *t,
+            call: ActionCall {
+                action: a,
+                args: Arc::from(vec![Value::Int(*x), Value::Int(*y)]),
+            },
+        })
+        .collect();
+    let s0 = act::initial_state(&prog).unwrap();
+    let mut env = Symbolic::new(s0.clone(), 1, evs);
+    let main = prog.proc_named("main").unwrap();
+    let mut runner = Runner::new(&prog, &sources, main, s0, RunOptions::default());
+    let mut events = Vec::new();
+    runner.run(&mut env, &mut |e| events.push(e.clone()))?;
+    Ok(events)
+}
+
+#[test]
+fn planning_again_is_bounded_by_the_replanning_budget() {
+    let times = [0.5, 1.5, 2.5];
+    let replans = |events: &[Event]| {
+        events
+            .iter()
+            .filter(|e| matches!(e, Event::Replan { .. }))
+            .count()
+    };
+    // Within the default budget every break is planned again.
+    let events = moved_parcel_run(&times, "").unwrap();
+    assert_eq!(replans(&events), 3, "{events:#?}");
+    // With a budget of two, the third break fails the `solve`, saying why.
+    let err = moved_parcel_run(&times, ", replans: 2").unwrap_err();
+    assert!(
+        err.message.contains("replanning budget of 2 is used up")
+            && err.message.contains("differs from every outcome"),
+        "{err:?}"
+    );
+    assert!(moved_parcel_run(&times[..2], ", replans: 2").is_ok());
+}

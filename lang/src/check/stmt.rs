@@ -153,7 +153,7 @@ impl Checker {
 
     fn plan_opts(&mut self, opts: &[PlanOpt], span: Span, is_solve: bool) {
         let allowed: &[&str] = if is_solve {
-            &["horizon", "reward", "discount", "budget"]
+            &["horizon", "reward", "discount", "budget", "replans"]
         } else {
             &["budget"]
         };
@@ -210,16 +210,18 @@ impl Checker {
                 }
             }
             _ => {
-                let what = if key == "horizon" {
-                    "the horizon"
-                } else {
-                    "the budget"
+                let what = match key {
+                    "horizon" => "the horizon",
+                    "replans" => "the replanning budget",
+                    _ => "the budget",
                 };
                 if !matches!(fold(value), Some(Num::Real(_))) {
                     self.expect(value, &Ty::Int, what);
                 }
+                // `replans: 0` is allowed: the `solve` fails as soon as its policy breaks.
+                let least = i64::from(key != "replans");
                 let bad = match fold(value) {
-                    Some(Num::Int(v)) => v <= 0,
+                    Some(Num::Int(v)) => v < least,
                     Some(Num::Real(_)) => true,
                     None => false,
                 };
@@ -229,16 +231,16 @@ impl Checker {
                     } else {
                         Code::PlanOption
                     };
-                    self.error(
-                        code,
-                        value.span,
-                        format!("{what} must be a positive integer"),
-                    )
-                    .hint(if key == "horizon" {
-                        "the horizon counts agent actions: 1 or more"
-                    } else {
-                        "the budget counts nodes: 1 or more"
-                    });
+                    let (kind, hint) = match key {
+                        "horizon" => ("a positive", "the horizon counts agent actions: 1 or more"),
+                        "replans" => (
+                            "a non-negative",
+                            "the replanning budget counts how often a broken policy is planned again: 0 or more",
+                        ),
+                        _ => ("a positive", "the budget counts nodes: 1 or more"),
+                    };
+                    self.error(code, value.span, format!("{what} must be {kind} integer"))
+                        .hint(hint);
                 }
             }
         }

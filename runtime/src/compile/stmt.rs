@@ -99,6 +99,7 @@ impl Compiler<'_> {
                         "horizon" => so.horizon = v,
                         "reward" => so.reward = v,
                         "discount" => so.discount = v,
+                        "replans" => so.replans = v,
                         _ => so.budget = v,
                     }
                 }
