@@ -181,6 +181,15 @@ fn call_cond(p: &Program, f: FnId, args: &[Ex]) -> Cond {
 /// is read in place.
 fn compare(p: &Program, op: BinOp, x: &Ex, y: &Ex) -> Cond {
     match (x, y) {
+        (Ex::Local(i), Ex::Const(Value::Int(k))) if int_cmp(op, 0, 0).is_some() => {
+            // A local integer compared with an integer: the comparison in place, anything
+            // else out of line.
+            let (i, k) = (*i as usize, *k);
+            Box::new(move |_, fr, base| match fr.get(base + i) {
+                Some(Value::Int(x)) => Ok(int_cmp(op, *x, k).unwrap_or_default()),
+                x => compare_slow(op, x.cloned().unwrap_or(Value::None), &Value::Int(k)),
+            })
+        }
         (Ex::Local(i), Ex::Const(k)) => {
             let (i, k) = (*i as usize, k.clone());
             Box::new(move |_, fr, base| {
@@ -188,7 +197,7 @@ fn compare(p: &Program, op: BinOp, x: &Ex, y: &Ex) -> Cond {
                     return Ok(t);
                 }
                 let x = fr.get(base + i).cloned().unwrap_or(Value::None);
-                as_truth(binary_in(op, &x, &k)?)
+                compare_slow(op, x, &k)
             })
         }
         (Ex::Fluent(f, xs), Ex::Const(k)) if xs.is_empty() && dense0(p, *f).is_some() => {
@@ -197,7 +206,7 @@ fn compare(p: &Program, op: BinOp, x: &Ex, y: &Ex) -> Cond {
                 if let Some(t) = compare_fast(op, c.state.dense_slot(slot), &k) {
                     return Ok(t);
                 }
-                as_truth(binary_in(op, &c.dense0(slot), &k)?)
+                compare_slow(op, c.dense0(slot), &k)
             })
         }
         (a, Ex::Const(k)) => {
@@ -222,6 +231,27 @@ fn compare(p: &Program, op: BinOp, x: &Ex, y: &Ex) -> Cond {
             })
         }
     }
+}
+
+/// A comparison of two integers, for the comparison operators (`None` for the others).
+#[inline]
+fn int_cmp(op: BinOp, a: i64, b: i64) -> Option<bool> {
+    Some(match op {
+        BinOp::Eq => a == b,
+        BinOp::Ne => a != b,
+        BinOp::Lt => a < b,
+        BinOp::Le => a <= b,
+        BinOp::Gt => a > b,
+        BinOp::Ge => a >= b,
+        _ => return None,
+    })
+}
+
+/// What a comparison's fast paths leave: the operator's value as a condition.
+#[cold]
+#[inline(never)]
+fn compare_slow(op: BinOp, x: Value, k: &Value) -> Result<bool, E> {
+    as_truth(binary_in(op, &x, k)?)
 }
 
 /// `-x`: a constant's negation is worked out here when it cannot fail.
