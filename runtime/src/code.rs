@@ -556,6 +556,7 @@ mod tests {
              fn two(x: int, y: int): bool = x < y and not (x == y)
              fn many(p: int, q: int, r: int): int = p * q - r
              fn num(x: int): int = x + 1
+             fn small(x: int): bool = x >= 0 and x <= 4
              action bump { effect { n := n - 1; } }
              reward = sel(d) + t(d) + many(2, 3, 4) + (if two(1, 2) then 10 else 20)
                + (if n + 1 > 0 then 1 else 0) + (sum y in D: t(y));",
@@ -591,6 +592,8 @@ mod tests {
         let n = Ex::Fluent(0, vec![]);
         let n1 = Ex::Bin(BinOp::Add, Box::new(n.clone()), Box::new(int(1)));
         let call_two = |x: Ex| Ex::Fn(two, vec![x, int(1)]);
+        let small = prog.fns.iter().position(|f| f.name == "small").unwrap() as FnId;
+        let call_small = |x: Ex| Ex::Not(Box::new(Ex::Fn(small, vec![x])));
         for (e, fails) in [
             (Ex::Not(Box::new(Ex::Fn(num, vec![int(1)]))), true),
             (
@@ -602,6 +605,11 @@ mod tests {
                 false,
             ),
             (Ex::Not(Box::new(call_two(int(0)))), false),
+            // Integer locals compared with integer constants, in and out of range, and a
+            // local that is not an integer (`none`): the walker's values and error.
+            (call_small(int(3)), false),
+            (call_small(n.clone()), false),
+            (call_small(Ex::Const(Value::None)), true),
         ] {
             let [w, c] = both(&prog, &e, &s0);
             assert_eq!(w.is_err(), fails, "{e:?}: {w:?}");
