@@ -527,15 +527,8 @@ pub(crate) fn action_code(p: &Program, a: &Action) -> ActionCode {
 mod tests {
     use super::*;
     use crate::error::RunError;
-    use readylog_lang::check::{check, load};
 
-    fn program(text: &str) -> Program {
-        let (loaded, d) = load("t.rlg", text.to_string(), &mut |_| Err("none".into()));
-        assert!(d.is_empty(), "{d:?}");
-        let (env, d) = check(&loaded);
-        assert!(d.is_empty(), "{d:?}");
-        crate::compile(&loaded, &env)
-    }
+    use crate::test_program as program;
 
     /// The value (or error) of the tree walker and of the compiled closure, for `e` in `s`.
     fn both(prog: &Program, e: &Ex, s: &crate::State) -> [Result<Value, RunError>; 2] {

@@ -797,15 +797,8 @@ pub fn equal(x: &Value, y: &Value) -> bool {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use readylog_lang::check::{check, load};
 
-    fn program(text: &str) -> Program {
-        let (loaded, d) = load("t.rlg", text.to_string(), &mut |_| Err("none".into()));
-        assert!(d.is_empty(), "{d:?}");
-        let (env, d) = check(&loaded);
-        assert!(d.is_empty(), "{d:?}");
-        crate::compile(&loaded, &env)
-    }
+    use crate::test_program as program;
 
     #[test]
     fn call_frames_on_the_frame_vector_keep_arguments_and_quantifier_slots_apart() {

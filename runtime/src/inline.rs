@@ -117,15 +117,8 @@ mod tests {
     use super::*;
     use crate::eval::Ctx;
     use crate::value::Value;
-    use readylog_lang::check::{check, load};
 
-    fn program(text: &str) -> Program {
-        let (loaded, d) = load("t.rlg", text.to_string(), &mut |_| Err("none".into()));
-        assert!(d.is_empty(), "{d:?}");
-        let (env, d) = check(&loaded);
-        assert!(d.is_empty(), "{d:?}");
-        crate::compile(&loaded, &env)
-    }
+    use crate::test_program as program;
 
     #[test]
     fn calls_without_parameters_are_inlined_with_the_same_values_and_errors() {

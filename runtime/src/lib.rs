@@ -35,3 +35,14 @@ pub use error::RunError;
 pub use online::{RunOptions, Runner, Summary};
 pub use state::State;
 pub use value::Value;
+
+/// A checked and compiled program from its text, for the unit tests.
+#[cfg(test)]
+pub(crate) fn test_program(text: &str) -> ir::Program {
+    use readylog_lang::check::{check, load};
+    let (loaded, d) = load("t.rlg", text.to_string(), &mut |_| Err("none".into()));
+    assert!(d.is_empty(), "{d:?}");
+    let (env, d) = check(&loaded);
+    assert!(d.is_empty(), "{d:?}");
+    compile(&loaded, &env)
+}

@@ -163,15 +163,8 @@ mod tests {
     use crate::eval::Ctx;
     use crate::ir::Program;
     use crate::value::Value;
-    use readylog_lang::check::{check, load};
 
-    fn program(text: &str) -> Program {
-        let (loaded, d) = load("t.rlg", text.to_string(), &mut |_| Err("none".into()));
-        assert!(d.is_empty(), "{d:?}");
-        let (env, d) = check(&loaded);
-        assert!(d.is_empty(), "{d:?}");
-        crate::compile(&loaded, &env)
-    }
+    use crate::test_program as program;
 
     /// `requires` of action 0 by the tree walker, on the unspecialised expression.
     fn walked(prog: &Program, s: &crate::State, args: &[Value]) -> Result<bool, RunError> {
