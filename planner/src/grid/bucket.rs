@@ -7,8 +7,7 @@
 //! cleared to.
 //! Buckets form a ring over the keys `[floor, floor + ring)` cells, which grows when a key
 //! lands past its end. The bucket being popped is kept sorted, so it pops its smallest key
-//! first and, among equal keys, the entry pushed last (the deeper node, as the radix heap
-//! does); on a map without diagonal moves every key in a bucket is equal and push and pop
+//! first and, among equal keys, the entry pushed last (the deeper node); on a map without diagonal moves every key in a bucket is equal and push and pop
 //! are a `Vec` push and pop.
 
 use super::cost::{Cost, SCALE};

@@ -38,7 +38,6 @@ pub mod occupancy;
 mod octile;
 pub mod path;
 pub mod plan;
-pub mod radix;
 pub mod search;
 pub mod smooth;
 pub mod theta;
