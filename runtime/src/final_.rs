@@ -25,9 +25,37 @@ impl Semantics<'_> {
         }
     }
 
+    /// Whether `n` is final in `s`, and when it is not, its transitions appended to `out`
+    /// (`is_final`, then `trans`): a `while` at the head evaluates its condition once for
+    /// both.
+    pub fn final_or_trans(
+        &mut self,
+        n: NodeId,
+        s: &State,
+        out: &mut Vec<crate::trans::Tr>,
+    ) -> Result<bool, RunError> {
+        if let Node::Stmt { stmt, env } = self.nodes.get(n) {
+            if let (Stmt::While(c, body), loc) = &self.prog.stmts[stmt as usize] {
+                if !self.cond(stmt, c, env, s).map_err(|e| e.at(*loc))? {
+                    return Ok(true);
+                }
+                if self.final_list(*body, 0, env, s)? {
+                    return Ok(true);
+                }
+                self.repeat_nested(stmt, *body, env, s, out)?;
+                return Ok(false);
+            }
+        }
+        if self.is_final(n, s)? {
+            return Ok(true);
+        }
+        self.trans(n, s, out)?;
+        Ok(false)
+    }
+
     /// Whether the node of `list` from `pos` in frame `env` is final, without interning it
     /// (nor its head statement's node).
-    fn final_list(
+    pub(crate) fn final_list(
         &mut self,
         list: ListId,
         pos: u32,

@@ -528,6 +528,19 @@ impl<'p> Semantics<'p> {
         Ok(some)
     }
 
+    /// What `trans` gives for a `while` whose condition holds: [`Semantics::repeat`] one
+    /// level deeper.
+    pub(crate) fn repeat_nested(
+        &mut self,
+        sid: StmtId,
+        body: ListId,
+        env: EnvId,
+        s: &State,
+        out: &mut Vec<Tr>,
+    ) -> Result<(), RunError> {
+        self.nested(|sem| sem.repeat(sid, body, env, s, out))
+    }
+
     /// The body once more, then the statement again (`while`, `loop`, `star`, `whenever`).
     fn repeat(
         &mut self,

@@ -83,12 +83,11 @@ pub(super) fn expand(
 ) -> Result<(), RunError> {
     ex.alts.clear();
     ex.outs.clear();
-    ex.fin = sem.is_final(n, s)?;
+    trs.clear();
+    ex.fin = sem.final_or_trans(n, s, trs)?;
     if ex.fin {
         return Ok(());
     }
-    trs.clear();
-    sem.trans(n, s, trs)?;
     let mut trs = trs.drain(..);
     while let Some(t) = trs.next() {
         match t.step {
