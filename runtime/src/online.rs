@@ -63,7 +63,14 @@ pub struct Runner<'p> {
     sources: &'p SourceMap,
     steps: u64,
     actions: u64,
+    /// The transitions (and the notes made finding them) that the check for preemption
+    /// computed at the configuration an action was halted in, so that the next step does
+    /// not compute them again (a `solve` there would plan twice for one break).
+    looked: Option<Looked>,
 }
+
+/// Transitions computed at a configuration: remainder, state, transitions, notes.
+type Looked = (NodeId, State, Vec<Tr>, Vec<Note>);
 
 impl<'p> Runner<'p> {
     /// A run of procedure `proc` from `state`.
@@ -87,6 +94,7 @@ impl<'p> Runner<'p> {
             sources,
             steps: 0,
             actions: 0,
+            looked: None,
         }
     }
 
@@ -125,8 +133,7 @@ impl<'p> Runner<'p> {
             if self.state.time > self.opts.until {
                 return Ok(self.summary("time limit"));
             }
-            let mut trs = Vec::new();
-            self.sem.trans(self.node, &self.state, &mut trs)?;
+            let trs = self.transitions()?;
             self.flush_notes(sink);
             if let Some(i) = trs.iter().position(|t| !matches!(t.step, Step::Wait(..))) {
                 let i = self.choose(&trs, i);
@@ -291,13 +298,18 @@ impl<'p> Runner<'p> {
         let mut trs = Vec::new();
         let notes = self.sem.notes.len();
         self.sem.trans(before, &self.state, &mut trs)?;
-        // A look at what could run instead is not a plan to report.
-        self.sem.notes.truncate(notes);
-        Ok(match trs.first() {
+        // A look at what could run instead is not a plan to report; when the action is
+        // halted, the next step starts here, with these transitions and their notes.
+        let made = self.sem.notes.split_off(notes);
+        let preempted = match trs.first() {
             Some(t) => !matches!(&t.step, Step::Action(a, args)
                 if *a == call.action && (!strict || *args == call.args)),
             None => false,
-        })
+        };
+        if preempted {
+            self.looked = Some((before, self.state.clone(), trs, made));
+        }
+        Ok(preempted)
     }
 
     #[allow(clippy::too_many_arguments)]
@@ -464,6 +476,20 @@ impl<'p> Runner<'p> {
             });
         }
         Ok(true)
+    }
+
+    /// The transitions of the configuration now, with their notes in `sem.notes`: those the
+    /// preemption check computed here, if it did.
+    fn transitions(&mut self) -> Result<Vec<Tr>, RunError> {
+        if let Some((n, s, trs, notes)) = self.looked.take() {
+            if n == self.node && s == self.state {
+                self.sem.notes.extend(notes);
+                return Ok(trs);
+            }
+        }
+        let mut trs = Vec::new();
+        self.sem.trans(self.node, &self.state, &mut trs)?;
+        Ok(trs)
     }
 
     fn flush_notes(&mut self, sink: &mut dyn FnMut(&Event)) {

@@ -121,6 +121,7 @@ impl Semantics<'_> {
         let loc = self.prog.stmts[sid as usize].1;
         let mut policies = std::mem::take(&mut self.policies);
         let started = self.clock.map(|c| c());
+        self.plans_made += 1;
         let sol = Solver::new(self, &mut policies, cfg).solve(body, s);
         let time_ms = self.clock.zip(started).map(|(c, t0)| c() - t0);
         self.policies = policies;

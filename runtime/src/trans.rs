@@ -107,6 +107,9 @@ pub struct Semantics<'p> {
     /// Per executing `solve` (statement, frame): how often it planned again, and where
     /// (position and state, hashed) it last did.
     pub(crate) replans: rustc_hash::FxHashMap<(StmtId, EnvId), (u32, Option<u64>)>,
+    /// How many plans `solve` has made (each is reported once in the notes, unless it was
+    /// made only to look at what could run).
+    pub plans_made: u64,
     depth: u32,
     /// A buffer for the arguments of actions.
     args: Vec<Value>,
@@ -133,6 +136,7 @@ impl<'p> Semantics<'p> {
             last_outcome: None,
             exog_seen: false,
             replans: Default::default(),
+            plans_made: 0,
             depth: 0,
             args: Vec::new(),
             no_args: Arc::from(Vec::new()),

@@ -208,6 +208,11 @@ proc main() {
 /// The delivery program with a parcel that an exogenous event moves at `times`, planned with
 /// `opts` added to its `solve`: the events of the run, or its error.
 fn moved_parcel_run(times: &[f64], opts: &str) -> Result<Vec<Event>, RunError> {
+    moved_parcel_runner(times, opts).map(|(events, _)| events)
+}
+
+/// [`moved_parcel_run`], with the number of plans the run made.
+fn moved_parcel_runner(times: &[f64], opts: &str) -> Result<(Vec<Event>, u64), RunError> {
     let text = DELIVERY
         .replace(
             "action drop {",
@@ -238,7 +243,28 @@ fn moved_parcel_run(times: &[f64], opts: &str) -> Result<Vec<Event>, RunError> {
     let mut runner = Runner::new(&prog, &sources, main, s0, RunOptions::default());
     let mut events = Vec::new();
     runner.run(&mut env, &mut |e| events.push(e.clone()))?;
-    Ok(events)
+    Ok((events, runner.sem.plans_made))
+}
+
+#[test]
+fn a_break_found_while_an_action_is_halted_is_planned_once() {
+    // Each moved parcel halts the action under way; the check for preemption plans again,
+    // and the next step follows that plan instead of planning once more.
+    let (events, plans) = moved_parcel_runner(&[0.5, 1.5, 2.5], "").unwrap();
+    let halted = events
+        .iter()
+        .filter(|e| matches!(e, Event::Halted { .. }))
+        .count();
+    let solves = events
+        .iter()
+        .filter(|e| matches!(e, Event::Solve { .. }))
+        .count();
+    assert!(halted >= 2, "{events:#?}");
+    // Four plans are reported (the first, and three made again). One more is made at 0.5 s
+    // only to look: the event does not preempt the first action, so nothing follows it.
+    // Were the halted breaks planned twice, there would be seven.
+    assert_eq!(solves, 4, "{events:#?}");
+    assert_eq!(plans, 5);
 }
 
 #[test]
