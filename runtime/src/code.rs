@@ -14,6 +14,8 @@ use readylog_lang::ast::BinOp;
 
 /// A compiled expression: its value in a context, with locals in the frame at `fr[base]`.
 pub(crate) type Code = Box<dyn Fn(&Ctx<'_>, &mut Vec<Value>, usize) -> R + Send + Sync>;
+/// Compiled code giving a `T`: `Code` and `Cond` are its two kinds.
+type Compiled<T> = Box<dyn Fn(&Ctx<'_>, &mut Vec<Value>, usize) -> Result<T, E> + Send + Sync>;
 /// A compiled condition.
 pub(crate) type Cond =
     Box<dyn Fn(&Ctx<'_>, &mut Vec<Value>, usize) -> Result<bool, E> + Send + Sync>;
@@ -157,24 +159,12 @@ fn conjuncts<'e>(e: &'e Ex, out: &mut Vec<&'e Ex>) {
 /// A call of function `f` as a condition: as [`call`], with the body run as a condition
 /// (see [`Ctx::call_cond`]).
 fn call_cond(p: &Program, f: FnId, args: &[Ex]) -> Cond {
-    if args.len() > 2 {
-        let v = call(p, f, args);
-        return Box::new(move |c, fr, base| as_truth(v(c, fr, base)?));
-    }
-    let mut args: Vec<Code> = args.iter().map(|x| code(p, x)).collect();
-    let b = if args.len() == 2 { args.pop() } else { None };
-    match (args.pop(), b) {
-        (None, _) => Box::new(move |c, fr, _| c.call_cond(f, &mut [], fr)),
-        (Some(a), None) => Box::new(move |c, fr, base| {
-            let mut buf = [a(c, fr, base)?];
-            c.call_cond(f, &mut buf, fr)
-        }),
-        (Some(a), Some(b)) => Box::new(move |c, fr, base| {
-            let x = a(c, fr, base)?;
-            let mut buf = [x, b(c, fr, base)?];
-            c.call_cond(f, &mut buf, fr)
-        }),
-    }
+    call_with(
+        p,
+        f,
+        args,
+        |c: &Ctx<'_>, f, a: &mut [Value], fr: &mut Vec<Value>| c.call_cond(f, a, fr),
+    )
 }
 
 /// A comparison (or any binary operator) as a condition; a local compared with a constant
@@ -284,14 +274,34 @@ fn fluent(p: &Program, f: FluentId, args: &[Ex]) -> Code {
 
 /// A call of function `f`: the arguments in order, then the call (see [`Ctx::call_code`]).
 fn call(p: &Program, f: FnId, args: &[Ex]) -> Code {
+    call_with(
+        p,
+        f,
+        args,
+        |c: &Ctx<'_>, f, a: &mut [Value], fr: &mut Vec<Value>| c.call_code(f, a, fr),
+    )
+}
+
+/// A compiled call: the arguments in order (on the stack when there are one or two), then
+/// `k` with them ([`Ctx::call_code`], or [`Ctx::call_cond`] in a condition).
+fn call_with<T: 'static>(
+    p: &Program,
+    f: FnId,
+    args: &[Ex],
+    k: impl Fn(&Ctx<'_>, FnId, &mut [Value], &mut Vec<Value>) -> Result<T, E>
+    + Copy
+    + Send
+    + Sync
+    + 'static,
+) -> Compiled<T> {
     let mut args: Vec<Code> = args.iter().map(|x| code(p, x)).collect();
     match args.len() {
-        0 => Box::new(move |c, fr, _| c.call_code(f, &mut [], fr)),
+        0 => Box::new(move |c, fr, _| k(c, f, &mut [], fr)),
         1 => {
             let a = args.pop().expect("one argument");
             Box::new(move |c, fr, base| {
                 let mut buf = [a(c, fr, base)?];
-                c.call_code(f, &mut buf, fr)
+                k(c, f, &mut buf, fr)
             })
         }
         2 => {
@@ -300,7 +310,7 @@ fn call(p: &Program, f: FnId, args: &[Ex]) -> Code {
             Box::new(move |c, fr, base| {
                 let x = a(c, fr, base)?;
                 let mut buf = [x, b(c, fr, base)?];
-                c.call_code(f, &mut buf, fr)
+                k(c, f, &mut buf, fr)
             })
         }
         _ => Box::new(move |c, fr, base| {
@@ -308,7 +318,7 @@ fn call(p: &Program, f: FnId, args: &[Ex]) -> Code {
             for a in &args {
                 vals.push(a(c, fr, base)?);
             }
-            c.call_code(f, &mut vals, fr)
+            k(c, f, &mut vals, fr)
         }),
     }
 }

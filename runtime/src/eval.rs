@@ -60,6 +60,24 @@ pub fn with_frame<T>(values: &[Value], size: usize, k: impl FnOnce(&mut Vec<Valu
     r
 }
 
+/// Runs `k` on the frame of a call of `func` pushed on `fr` (its arguments moved in, its
+/// locals after them), given the frame's start; the frame is popped after.
+fn in_frame<T>(
+    func: &Func,
+    args: &mut [Value],
+    fr: &mut Vec<Value>,
+    k: impl FnOnce(&mut Vec<Value>, usize) -> T,
+) -> T {
+    let start = fr.len();
+    fr.extend(args.iter_mut().map(std::mem::take));
+    if fr.len() < start + func.locals as usize {
+        fr.resize(start + func.locals as usize, Value::None);
+    }
+    let r = k(fr, start);
+    fr.truncate(start);
+    r
+}
+
 /// Makes room on `frame` for the frames of nested calls.
 fn room(frame: &mut Vec<Value>) {
     if frame.capacity() - frame.len() < FRAME_SLACK / 2 {
@@ -322,12 +340,7 @@ impl<'a> Ctx<'a> {
             return (native.0)(args).map_err(|m| err(format!("`{}`: {m}", func.name)));
         }
         let body = self.body(func)?;
-        let start = fr.len();
-        fr.extend(args.iter_mut().map(std::mem::take));
-        fr.resize(start + func.locals as usize, Value::None);
-        let r = self.ev(body, fr, start);
-        fr.truncate(start);
-        r
+        in_frame(func, args, fr, |fr, start| self.ev(body, fr, start))
     }
 
     /// [`Ctx::call_in`] with the function's compiled body.
@@ -340,14 +353,7 @@ impl<'a> Ctx<'a> {
         let Some(body) = &self.prog.code().fns[f as usize] else {
             return self.call_in(f, args, fr);
         };
-        let start = fr.len();
-        fr.extend(args.iter_mut().map(std::mem::take));
-        if fr.len() < start + func.locals as usize {
-            fr.resize(start + func.locals as usize, Value::None);
-        }
-        let r = body(self, fr, start);
-        fr.truncate(start);
-        r
+        in_frame(func, args, fr, |fr, start| body(self, fr, start))
     }
 
     /// [`Ctx::call_code`] for a call in a condition: the body's compiled condition gives the
@@ -366,14 +372,7 @@ impl<'a> Ctx<'a> {
         else {
             return as_truth(self.call_code(f, args, fr)?);
         };
-        let start = fr.len();
-        fr.extend(args.iter_mut().map(std::mem::take));
-        if fr.len() < start + func.locals as usize {
-            fr.resize(start + func.locals as usize, Value::None);
-        }
-        let r = body(self, fr, start);
-        fr.truncate(start);
-        r
+        in_frame(func, args, fr, |fr, start| body(self, fr, start))
     }
 
     /// Evaluates compiled code with locals in `frame`, as [`Ctx::eval`] its expression.
