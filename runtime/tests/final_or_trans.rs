@@ -1,9 +1,9 @@
 //! `final_or_trans` (what `solve` expands with) against `is_final` then `trans`, on every
 //! configuration reachable in a few steps: the same finality, transitions and errors.
 
-use readylog_lang::check::{check, load};
+mod common;
 use readylog_runtime::trans::{Semantics, Step};
-use readylog_runtime::{State, act, compile};
+use readylog_runtime::{State, act};
 
 const TEXT: &str = "
 domain Dir = { left, right }
@@ -50,11 +50,7 @@ fn both(sem: &mut Semantics<'_>, n: u32, s: &State) -> [Result<Seen, String>; 2]
 
 #[test]
 fn final_or_trans_is_is_final_then_trans_on_every_reachable_configuration() {
-    let (loaded, d) = load("t.rlg", TEXT.to_string(), &mut |_| Err("none".into()));
-    assert!(d.is_empty(), "{d:?}");
-    let (env, d) = check(&loaded);
-    assert!(d.is_empty(), "{d:?}");
-    let prog = compile(&loaded, &env);
+    let prog = common::compile_str(TEXT).prog;
     let s0 = act::initial_state(&prog).unwrap();
     let (mut checked, mut errors, mut finals) = (0, 0, 0);
     for name in ["loops", "finals", "errs", "nested"] {

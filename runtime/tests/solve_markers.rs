@@ -2,19 +2,13 @@
 //! state the world reported breaks the policy, and `solve` plans again from there; a plan
 //! made again that cannot succeed is a failure of the `solve`, not a plan waited on forever.
 
-use readylog_lang::check::{check, load};
 use readylog_runtime::event::Event;
-use readylog_runtime::ir::{Named, Program};
+use readylog_runtime::ir::Named;
 use readylog_runtime::symbolic::Symbolic;
-use readylog_runtime::{RunError, RunOptions, Runner, Value, act, compile};
+use readylog_runtime::{RunError, RunOptions, Runner, Value, act};
 
-fn compiled(text: &str) -> (Program, readylog_lang::SourceMap) {
-    let (loaded, d) = load("p.rlg", text.to_string(), &mut |_| Err("none".into()));
-    assert!(d.is_empty(), "{d:?}");
-    let (env, d) = check(&loaded);
-    assert!(d.is_empty(), "{d:?}");
-    (compile(&loaded, &env), loaded.sources)
-}
+mod solve_common;
+use solve_common::compiled_with_sources as compiled;
 
 /// A program whose model believes the light is on; `body` is the body of its `solve`.
 fn program(body: &str) -> String {

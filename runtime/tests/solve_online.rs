@@ -1,24 +1,18 @@
 //! Executing `solve` policies online: the mean return over seeds agrees with the planned
 //! value, and a world that deviates from every expected outcome makes `solve` plan again.
 
-use readylog_lang::check::{check, load};
 use readylog_runtime::env::{ActionCall, Environment, Report, Signature};
 use readylog_runtime::eval::Ctx;
 use readylog_runtime::event::Event;
 use readylog_runtime::ir::{Named, Program};
 use readylog_runtime::symbolic::{Scheduled, Symbolic};
-use readylog_runtime::{RunError, RunOptions, Runner, State, Value, act, compile};
+use readylog_runtime::{RunError, RunOptions, Runner, State, Value, act};
 use std::sync::Arc;
 
 const DELIVERY: &str = include_str!("../../programs/classic/grid_delivery.rlg");
 
-fn compiled(text: &str) -> (Program, readylog_lang::SourceMap) {
-    let (loaded, d) = load("p.rlg", text.to_string(), &mut |_| Err("none".into()));
-    assert!(d.is_empty(), "{d:?}");
-    let (env, d) = check(&loaded);
-    assert!(d.is_empty(), "{d:?}");
-    (compile(&loaded, &env), loaded.sources)
-}
+mod solve_common;
+use solve_common::compiled_with_sources as compiled;
 
 /// The symbolic world, recording its true state after every completed action.
 struct Recording {

@@ -14,11 +14,16 @@ use readylog_runtime::{act, compile};
 
 /// Loads, checks (asserting no diagnostics) and compiles `text`.
 pub fn compiled(text: &str) -> Program {
+    compiled_with_sources(text).0
+}
+
+/// [`compiled`], with the sources a `Runner` reports lines from.
+pub fn compiled_with_sources(text: &str) -> (Program, readylog_lang::SourceMap) {
     let (loaded, d) = load("test.rlg", text.to_string(), &mut |_| Err("none".into()));
     assert!(d.is_empty(), "{d:?}");
     let (env, d) = check(&loaded);
     assert!(d.is_empty(), "{d:?}\n{text}");
-    compile(&loaded, &env)
+    (compile(&loaded, &env), loaded.sources)
 }
 
 /// A plan: its value, success probability, policy and statistics.
