@@ -71,3 +71,35 @@ fn every_command_of_the_guide_runs() {
         assert!(out_dir.join(f).is_file(), "{f} was written");
     }
 }
+
+/// The `text` block of the guide that starts with `proc main() {` and mentions `solve`.
+fn planner_excerpt(doc: &str) -> String {
+    let mut blocks = doc.split("```text\n").skip(1);
+    blocks
+        .find_map(|b| {
+            let body = b.split("```").next()?;
+            (body.starts_with("proc main() {") && body.contains("solve")).then(|| body.to_string())
+        })
+        .expect("the guide shows the planning courier's main")
+}
+
+#[test]
+fn the_guides_planning_courier_is_the_shipped_one_and_serves_every_request() {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let doc = std::fs::read_to_string(root.join("docs/guide.md")).expect("the guide");
+    let program = std::fs::read_to_string(root.join("programs/delivery/first_planner.rlg"))
+        .expect("the planning courier");
+    let excerpt = planner_excerpt(&doc);
+    assert!(
+        program.contains(&excerpt),
+        "docs/guide.md shows a main that first_planner.rlg does not have:\n{excerpt}"
+    );
+    let out = Command::new(env!("CARGO_BIN_EXE_readylog"))
+        .args(["run", "programs/delivery/first_planner.toml", "--quiet"])
+        .current_dir(root)
+        .output()
+        .expect("runs");
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert_eq!(out.status.code(), Some(0), "{text}");
+    assert!(text.contains("served 8/8"), "{text}");
+}

@@ -71,7 +71,9 @@ fn readylog_blocks(markdown: &str) -> Vec<String> {
     let mut current: Option<String> = None;
     for line in markdown.lines() {
         match current.as_mut() {
-            None if line.trim_end() == "```readylog" => current = Some(String::new()),
+            None if matches!(line.trim_end(), "```readylog" | "```readylog-syntax") => {
+                current = Some(String::new())
+            }
             None => {}
             Some(_) if line.trim_end() == "```" => blocks.extend(current.take()),
             Some(block) => {

@@ -1,11 +1,15 @@
 //! `solve`: decision-theoretic planning (DTGolog values, READYLOG policies).
 //!
-//! V(n, s, h) = R(s) + Q(n, s, h), where Q is the value of what follows: 0 at a leaf (final,
-//! horizon 0, or no legal step), the best alternative among the configuration's
-//! transitions (any alternative with success probability P > 0 beats one with P = 0, then
-//! the higher value, ties to the first), an action's `g * V(after)` (a stochastic action's
-//! `g * sum p_i V_i` over its possible outcomes, without renormalising), `prob`'s weighted
-//! branches, and the plain remainder for silent steps. Only actions count against `h`.
+//! V(n, s, h) = R(s) + Q(n, s, h), where Q is the value of what follows: 0 at a leaf
+//! (horizon 0, or no legal step), the best alternative among stopping (when the
+//! configuration may stop: Q = 0, P = 1) and the configuration's transitions (any
+//! alternative with success probability P > 0 beats one with P = 0, then the higher value;
+//! ties to the first, stopping first, as in DTGolog's `nil # (δ; δ*)`), an action's
+//! `g * V(after)` (a stochastic action's `g * sum p_i V_i` over its possible outcomes,
+//! without renormalising), `prob`'s weighted branches, and the plain remainder for silent
+//! steps. Only actions count against `h`. A silent step back to a configuration still being
+//! expanded at the same horizon (a loop without an action) is valued as stopping there: it
+//! cannot do better than stopping, and it fails (P = 0) where stopping is not allowed.
 
 use crate::error::RunError;
 use crate::eval::Ctx;
@@ -15,11 +19,14 @@ use crate::state::State;
 use crate::trans::{Semantics, Step};
 use crate::value::Value;
 use expansion::{Alt, Expansion};
-use rustc_hash::{FxHashMap as HashMap, FxHashSet as HashSet};
+use rustc_hash::FxHashMap as HashMap;
 use std::rc::Rc;
 use std::sync::Arc;
 
+mod dag;
 mod expansion;
+
+pub use dag::{DagBranch, DagNode, PolicyDag};
 
 /// A wall clock in milliseconds from any origin, supplied by an embedder that wants
 /// planning times (`readylog run --timings`); the runtime itself never reads the time of day.
@@ -31,8 +38,10 @@ pub type PolicyId = u32;
 /// What a policy does next.
 #[derive(Clone, Debug, PartialEq)]
 pub enum PolicyNode {
-    /// The plan ends here (final, or the horizon is used up).
+    /// The plan ends here: the body may stop, and stopping is worth the most.
     Stop,
+    /// The horizon is used up: the plan ends here, whether or not the body could stop.
+    Horizon,
     /// No legal step: the branch fails (success probability 0).
     Fail,
     /// Do an action, then follow the branch whose expected state the world matches.
@@ -162,13 +171,20 @@ pub struct SolveStats {
     pub peak_table: usize,
 }
 
-/// A configuration's value: Q (excluding the reward of its own state), success, policy.
+/// A configuration's value: Q (excluding the reward of its own state), success, policy, and
+/// `low`: the smallest depth of a configuration still being expanded where a loop without
+/// an action below was cut ([`NO_CUT`] when none), so a value that depends on a cut above it
+/// is not memoised.
 #[derive(Clone, Copy, Debug)]
 struct Res {
     q: f64,
     p: f64,
     policy: PolicyId,
+    low: u32,
 }
+
+/// `Res::low` of a value that depends on no cut loop.
+const NO_CUT: u32 = u32::MAX;
 
 type Key = (NodeId, State, u32);
 
@@ -187,14 +203,15 @@ pub struct Solver<'a, 'p> {
     expansions: HashMap<(NodeId, State), Rc<Expansion>>,
     rewards: HashMap<State, f64>,
     /// Configurations being expanded that took a silent step (a loop without an action
-    /// comes back to one of them).
-    open: HashSet<Key>,
+    /// comes back to one of them), with their depth and whether they may stop.
+    open: HashMap<Key, (u32, bool)>,
     /// The policies of the children of the alternatives being compared, as a stack.
     kids: Vec<PolicyId>,
     stats: SolveStats,
     depth: u32,
     stop: PolicyId,
     fail: PolicyId,
+    horizon: PolicyId,
     /// The frame the reward is evaluated in, kept to save an allocation per state.
     frame: Vec<Value>,
     /// A buffer for a configuration's transitions.
@@ -206,7 +223,16 @@ pub struct Solver<'a, 'p> {
     reward: Option<crate::code::Code>,
 }
 
-const MAX_DEPTH: u32 = 20_000;
+/// The deepest `solve` recursion (configurations on one path of the plan, silent steps
+/// included): the stack grows as needed (about 2.5 KB a level), so this bounds memory.
+pub const MAX_DEPTH: u32 = 200_000;
+
+/// Every this many levels of recursion, the stack is checked and grown when short.
+const GROW_EVERY: u32 = 32;
+/// The stack left that triggers growing: enough for [`GROW_EVERY`] levels.
+const RED_ZONE: usize = 512 * 1024;
+/// The size of each new stack segment.
+const SEGMENT: usize = 8 * 1024 * 1024;
 
 /// An expansion in use: shared with the table when memoising, else owned.
 enum Held {
@@ -227,7 +253,8 @@ impl std::ops::Deref for Held {
 /// The best alternative so far of one expansion.
 struct Best {
     res: Res,
-    alt: usize,
+    /// The alternative, or `None` for stopping.
+    alt: Option<usize>,
     /// Where its policy nodes start in the arena.
     pol: usize,
 }
@@ -237,6 +264,7 @@ impl<'a, 'p> Solver<'a, 'p> {
     pub fn new(sem: &'a mut Semantics<'p>, policies: &'a mut Policies, cfg: SolveConfig) -> Self {
         let stop = policies.add(PolicyNode::Stop);
         let fail = policies.add(PolicyNode::Fail);
+        let horizon = policies.add(PolicyNode::Horizon);
         let prog = sem.prog;
         Solver {
             sem,
@@ -249,12 +277,13 @@ impl<'a, 'p> Solver<'a, 'p> {
             memo: HashMap::default(),
             expansions: HashMap::default(),
             rewards: HashMap::default(),
-            open: HashSet::default(),
+            open: HashMap::default(),
             kids: Vec::new(),
             stats: SolveStats::default(),
             depth: 0,
             stop,
             fail,
+            horizon,
             frame: Vec::new(),
             trs: Vec::new(),
             pool: Vec::new(),
@@ -317,21 +346,43 @@ impl<'a, 'p> Solver<'a, 'p> {
                 return Ok(*r);
             }
         }
-        if silent && !self.open.is_empty() && self.open.contains(&(n, s.clone(), h)) {
-            return Err(RunError::new(
-                "a loop inside `solve` takes no action, so the plan never ends",
-            )
-            .with_hint("make every loop in the body do an action, or bound it with a test"));
+        if silent && !self.open.is_empty() {
+            if let Some(&(depth, fin)) = self.open.get(&(n, s.clone(), h)) {
+                return self.cut(s, depth, fin);
+            }
         }
         self.depth += 1;
-        let r = self.expand(n, s, h);
+        let r = if self.depth % GROW_EVERY == 0 {
+            stacker::maybe_grow(RED_ZONE, SEGMENT, || self.expand(n, s, h))
+        } else {
+            self.expand(n, s, h)
+        };
         self.depth -= 1;
-        let r = r?;
-        if self.cfg.memo {
-            self.memo.insert((n, s.clone(), h), r);
-            self.stats.peak_table = self.stats.peak_table.max(self.memo.len());
+        let mut r = r?;
+        if r.low > self.depth {
+            r.low = NO_CUT;
+            if self.cfg.memo {
+                self.memo.insert((n, s.clone(), h), r);
+                self.stats.peak_table = self.stats.peak_table.max(self.memo.len());
+            }
         }
         Ok(r)
+    }
+
+    /// The value of a loop without an action back to a configuration being expanded at
+    /// `depth`: stopping there (failure when it may not stop).
+    fn cut(&mut self, s: &State, depth: u32, fin: bool) -> Result<Res, RunError> {
+        let (p, policy) = if fin {
+            (1.0, self.stop)
+        } else {
+            (0.0, self.fail)
+        };
+        Ok(Res {
+            q: self.leaf_q(s)?,
+            p,
+            policy,
+            low: depth,
+        })
     }
 
     /// The expansion of `(n, s)`, from the table when memoising, else built in a buffer
@@ -368,47 +419,52 @@ impl<'a, 'p> Solver<'a, 'p> {
 
     fn expand(&mut self, n: NodeId, s: &State, h: u32) -> Result<Res, RunError> {
         self.stats.nodes += 1;
-        if self.stats.nodes > self.cfg.budget || self.depth > MAX_DEPTH {
+        if self.stats.nodes > self.cfg.budget {
             return Err(RunError::new(format!("`solve` used up its budget of {} nodes", self.cfg.budget))
                 .with_hint("raise it with `solve (horizon: H, budget: N)`, lower the horizon, or constrain the body"));
         }
-        let ex = if h == 0 {
-            None
-        } else {
-            Some(self.expansion(n, s)?)
-        };
-        let ex = match ex {
-            Some(e) if !e.fin => e,
-            leaf => {
-                if let Some(e) = leaf {
-                    self.release(e);
-                }
-                let q = self.leaf_q(s)?;
-                return Ok(Res {
-                    q,
-                    p: 1.0,
-                    policy: self.stop,
-                });
-            }
-        };
+        if self.depth > MAX_DEPTH {
+            return Err(RunError::new(format!(
+                "`solve` nests deeper than its limit of {MAX_DEPTH} steps on one path of the plan"
+            ))
+            .with_hint("lower the horizon, or split the body into several `solve` statements"));
+        }
+        if h == 0 {
+            return self.leaf(s, self.horizon, 1.0);
+        }
+        let ex = self.expansion(n, s)?;
+        if ex.alts.is_empty() {
+            let fin = ex.fin;
+            self.release(ex);
+            return match fin {
+                true => self.leaf(s, self.stop, 1.0),
+                false => self.leaf(s, self.fail, 0.0),
+            };
+        }
         let key = ex
             .alts
             .iter()
             .any(Alt::is_silent)
             .then(|| (n, s.clone(), h));
-        let opened = key.as_ref().is_some_and(|k| self.open.insert(k.clone()));
+        let opened = match &key {
+            Some(k) => self.open.insert(k.clone(), (self.depth, ex.fin)).is_none(),
+            None => false,
+        };
         let r = self.best(n, &ex, s, h);
         self.release(ex);
         if let (true, Some(k)) = (opened, &key) {
             self.open.remove(k);
         }
-        Ok(match r? {
-            Some(r) => r,
-            None => Res {
-                q: self.leaf_q(s)?,
-                p: 0.0,
-                policy: self.fail,
-            },
+        r
+    }
+
+    /// A configuration that ends the plan with `policy` and success probability `p`.
+    fn leaf(&mut self, s: &State, policy: PolicyId, p: f64) -> Result<Res, RunError> {
+        Ok(Res {
+            q: self.leaf_q(s)?,
+            p,
+            policy,
+            low: NO_CUT,
         })
     }
 
@@ -422,17 +478,19 @@ impl<'a, 'p> Solver<'a, 'p> {
         }
     }
 
-    /// The best alternative of an expansion, with its policy node; `None` when there is no
-    /// alternative.
-    fn best(
-        &mut self,
-        n: NodeId,
-        ex: &Expansion,
-        s: &State,
-        h: u32,
-    ) -> Result<Option<Res>, RunError> {
+    /// The best alternative of an expansion (which has at least one transition), stopping
+    /// first when the configuration may stop, with its policy node.
+    fn best(&mut self, n: NodeId, ex: &Expansion, s: &State, h: u32) -> Result<Res, RunError> {
         let kids0 = self.kids.len();
-        let mut best: Option<Best> = None;
+        let mut best = match ex.fin {
+            true => Some(Best {
+                res: self.leaf(s, self.stop, 1.0)?,
+                alt: None,
+                pol: self.policies.nodes.len(),
+            }),
+            false => None,
+        };
+        let mut low = NO_CUT;
         for (i, alt) in ex.alts.iter().enumerate() {
             let pol = self.policies.nodes.len();
             let kids = self.kids.len();
@@ -443,6 +501,7 @@ impl<'a, 'p> Solver<'a, 'p> {
                     return Err(e);
                 }
             };
+            low = low.min(r.low);
             match &best {
                 Some(b) if !better(&r, &b.res) => {
                     // A loser: its children's policies go (nothing shares them without memo).
@@ -464,18 +523,23 @@ impl<'a, 'p> Solver<'a, 'p> {
                     };
                     best = Some(Best {
                         res: r,
-                        alt: i,
+                        alt: Some(i),
                         pol: start,
                     });
                 }
             }
         }
-        let Some(b) = best else {
-            return Ok(None);
+        let b = best.expect("an expansion with a transition has a best alternative");
+        let policy = match b.alt {
+            Some(i) => self.policy_node(n, ex, &ex.alts[i], kids0),
+            None => self.stop,
         };
-        let policy = self.policy_node(n, ex, &ex.alts[b.alt], kids0);
         self.kids.truncate(kids0);
-        Ok(Some(Res { policy, ..b.res }))
+        Ok(Res {
+            policy,
+            low,
+            ..b.res
+        })
     }
 
     /// Drops the policy nodes in `to..from` and moves the later ones down, renumbering the
@@ -506,7 +570,7 @@ impl<'a, 'p> Solver<'a, 'p> {
                     shift(heads);
                     shift(tails);
                 }
-                PolicyNode::Stop | PolicyNode::Fail => {}
+                PolicyNode::Stop | PolicyNode::Fail | PolicyNode::Horizon => {}
             }
         }
         self.kids[kids..].iter_mut().for_each(shift);
@@ -523,15 +587,21 @@ impl<'a, 'p> Solver<'a, 'p> {
         match alt {
             Alt::Act { outs, next, .. } => {
                 let g = self.cfg.discount;
-                let (mut q, mut p) = (0.0, 0.0);
+                let (mut q, mut p, mut low) = (0.0, 0.0, NO_CUT);
                 for (_, prob, after) in ex.outs_of(*outs) {
                     let r = self.value(*next, after, h - 1, false)?;
                     let v = self.inner_reward(after)? + r.q;
                     q += prob * g * v;
                     p += prob * r.p;
+                    low = low.min(r.low);
                     self.kids.push(r.policy);
                 }
-                Ok(Res { q, p, policy: 0 })
+                Ok(Res {
+                    q,
+                    p,
+                    policy: 0,
+                    low,
+                })
             }
             Alt::Silent(next) => {
                 let r = self.value(*next, s, h, true)?;
@@ -552,6 +622,7 @@ impl<'a, 'p> Solver<'a, 'p> {
                     q: p * a.q + (1.0 - p) * b.q,
                     p: p * a.p + (1.0 - p) * b.p,
                     policy: 0,
+                    low: a.low.min(b.low),
                 })
             }
         }
@@ -613,30 +684,9 @@ fn better(a: &Res, b: &Res) -> bool {
     }
 }
 
-/// The size of the policy at `root` as a tree: every node counted once per path that reaches
-/// it (shared subtrees, as memoisation makes them, count as often as they are used), so the
-/// same policy has the same size with and without memoisation. Saturates at `usize::MAX`.
+/// The number of distinct nodes of the policy at `root` ([`PolicyDag`]): the same policy
+/// has the same size with and without memoisation.
 #[must_use]
 pub fn policy_size(policies: &Policies, root: PolicyId) -> usize {
-    fn size(ps: &Policies, p: PolicyId, memo: &mut HashMap<PolicyId, usize>) -> usize {
-        if let Some(n) = memo.get(&p) {
-            return *n;
-        }
-        let mut n = 1usize;
-        let mut add = |c: PolicyId, memo: &mut HashMap<PolicyId, usize>| {
-            n = n.saturating_add(size(ps, c, memo));
-        };
-        match &ps.nodes[p as usize] {
-            PolicyNode::Act { branches, .. } => branches.iter().for_each(|b| add(b.next, memo)),
-            PolicyNode::Marker(c) | PolicyNode::Wait { next: c, .. } => add(*c, memo),
-            PolicyNode::Chance { heads, tails, .. } => {
-                add(*heads, memo);
-                add(*tails, memo);
-            }
-            PolicyNode::Stop | PolicyNode::Fail => {}
-        }
-        memo.insert(p, n);
-        n
-    }
-    size(policies, root, &mut HashMap::default())
+    PolicyDag::new(policies, root).len()
 }

@@ -109,6 +109,14 @@ pub enum Event {
         /// Why.
         reason: String,
     },
+    /// An executing `solve` policy reached its horizon where the body could not end: the
+    /// rest of the body is dropped.
+    Cut {
+        /// When.
+        time: f64,
+        /// The line of the `solve`.
+        line: usize,
+    },
     /// An action in flight was halted by a higher-priority branch.
     Halted {
         /// When.
@@ -211,6 +219,7 @@ impl Event {
             Event::Replan { time, line, reason } => {
                 json!({"kind": "replan", "t": time, "line": line, "reason": reason})
             }
+            Event::Cut { time, line } => json!({"kind": "cut", "t": time, "line": line}),
             Event::Halted { time, action } => {
                 json!({"kind": "halted", "t": time, "action": action})
             }
@@ -289,6 +298,10 @@ impl Event {
             Event::Replan { time, line, reason } => {
                 format!("{}  replan (line {line}): {reason}", t(time))
             }
+            Event::Cut { time, line } => format!(
+                "{}  solve (line {line}): policy done at the horizon; the rest of the body is dropped",
+                t(time)
+            ),
             Event::Halted { time, action } => format!("{}  halted {action}", t(time)),
             Event::End {
                 time,

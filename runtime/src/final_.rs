@@ -15,6 +15,7 @@ impl Semantics<'_> {
             Node::Stmt { stmt, env } => self.final_stmt(stmt, env, s),
             Node::Seq(a, b) | Node::Conc(a, b) => Ok(self.is_final(a, s)? && self.is_final(b, s)?),
             Node::PConc(a, b) => Ok((self.is_interrupt(a) || self.is_final(a, s)?)
+                && !(self.stop_rule && self.can_step(a, s)?)
                 && (self.is_interrupt(b) || self.is_final(b, s)?)),
             Node::WithCtrl { body, .. } => self.is_final(body, s),
             Node::Policy(pos) => self.policy_final(pos, s),
@@ -25,10 +26,13 @@ impl Semantics<'_> {
         }
     }
 
-    /// Whether `n` is final in `s`, and when it is not, its transitions appended to `out`
-    /// (`is_final`, then `trans`): a `while` at the head evaluates its condition once for
-    /// both.
-    pub fn final_or_trans(
+    /// Whether `solve` may stop at `n` in `s`, with every transition of `n` appended to `out`
+    /// (final or not): a `while` at the head evaluates its condition once for both.
+    ///
+    /// Stopping is ConGolog's Final, except that a `pconc` branch that can step takes
+    /// precedence over stopping as it does over the branches below it: a `pconc` whose
+    /// higher branch (an enabled `whenever` included) can step may not stop.
+    pub fn stop_or_trans(
         &mut self,
         n: NodeId,
         s: &State,
@@ -39,18 +43,39 @@ impl Semantics<'_> {
                 if !self.cond(stmt, c, env, s).map_err(|e| e.at(*loc))? {
                     return Ok(true);
                 }
-                if self.final_list(*body, 0, env, s)? {
-                    return Ok(true);
-                }
+                let fin = self.may_stop(|sem| sem.final_list(*body, 0, env, s))?;
                 self.repeat_nested(stmt, *body, env, s, out)?;
-                return Ok(false);
+                return Ok(fin);
             }
         }
-        if self.is_final(n, s)? {
-            return Ok(true);
-        }
+        let fin = self.may_stop(|sem| sem.is_final(n, s))?;
         self.trans(n, s, out)?;
-        Ok(false)
+        Ok(fin)
+    }
+
+    /// Whether `solve` may stop at `n` in `s` (see [`Semantics::stop_or_trans`]).
+    pub fn may_stop_at(&mut self, n: NodeId, s: &State) -> Result<bool, RunError> {
+        self.may_stop(|sem| sem.is_final(n, s))
+    }
+
+    /// Runs the finality test `k` under `solve`'s stopping rule.
+    fn may_stop(
+        &mut self,
+        k: impl FnOnce(&mut Self) -> Result<bool, RunError>,
+    ) -> Result<bool, RunError> {
+        let was = std::mem::replace(&mut self.stop_rule, true);
+        let r = k(self);
+        self.stop_rule = was;
+        r
+    }
+
+    /// Whether `n` has a transition in `s` (under plain ConGolog Final).
+    fn can_step(&mut self, n: NodeId, s: &State) -> Result<bool, RunError> {
+        let was = std::mem::replace(&mut self.stop_rule, false);
+        let mut out = Vec::new();
+        let r = self.trans(n, s, &mut out);
+        self.stop_rule = was;
+        r.map(|()| !out.is_empty())
     }
 
     /// Whether the node of `list` from `pos` in frame `env` is final, without interning it
@@ -129,6 +154,9 @@ impl Semantics<'_> {
                 }
                 self.final_list(*body, 0, env, s)
             }
+            // Online, a `solve` always takes a step (its policy's first, or a silent one when
+            // the policy stops at once), so the statements after it are not planned too.
+            Stmt::Solve(..) if !self.searching => Ok(false),
             Stmt::Loop(body) | Stmt::Search(_, body) | Stmt::Solve(_, body) => {
                 self.final_list(*body, 0, env, s)
             }

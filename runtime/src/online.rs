@@ -48,6 +48,9 @@ pub struct Summary {
     pub time: f64,
     /// Why it stopped: "final", or the limit reached.
     pub ended: String,
+    /// How often an executing `solve` policy reached its horizon with the rest of the body
+    /// dropped.
+    pub cuts: u64,
 }
 
 /// An online run of one program.
@@ -63,6 +66,7 @@ pub struct Runner<'p> {
     sources: &'p SourceMap,
     steps: u64,
     actions: u64,
+    cuts: u64,
     /// The transitions (and the notes made finding them) that the check for preemption
     /// computed at the configuration an action was halted in, so that the next step does
     /// not compute them again (a `solve` there would plan twice for one break).
@@ -94,6 +98,7 @@ impl<'p> Runner<'p> {
             sources,
             steps: 0,
             actions: 0,
+            cuts: 0,
             looked: None,
         }
     }
@@ -207,6 +212,13 @@ impl<'p> Runner<'p> {
                 p: *p,
                 first: *heads,
             }),
+            Step::Cut(stmt) => {
+                self.cuts += 1;
+                sink(&Event::Cut {
+                    time: self.state.time,
+                    line: line_of(self.prog().stmts[*stmt as usize].1, self.sources),
+                });
+            }
             Step::Tau | Step::Wait(..) => {}
         }
         self.node = t.next;
@@ -535,6 +547,7 @@ impl<'p> Runner<'p> {
             actions: self.actions,
             time: self.state.time,
             ended: ended.to_string(),
+            cuts: self.cuts,
         }
     }
 
@@ -649,7 +662,15 @@ impl<'p> Runner<'p> {
                 .and_then(|l| owner(l as ListId))
                 .into_iter()
                 .collect(),
-            Node::Stmt { .. } | Node::Planned { .. } | Node::Nil => Vec::new(),
+            // A statement alone (the last of its list, or a loop again): its list's procedure.
+            Node::Stmt { stmt, .. } => prog
+                .lists
+                .iter()
+                .position(|l| l.contains(&stmt))
+                .and_then(|l| owner(l as ListId))
+                .into_iter()
+                .collect(),
+            Node::Planned { .. } | Node::Nil => Vec::new(),
         };
         out.dedup();
         out

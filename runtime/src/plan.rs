@@ -75,7 +75,9 @@ impl Semantics<'_> {
                     _ => Vec::new(),
                 }
             }
-            Step::Tau | Step::Report(_) | Step::Chance { .. } => vec![(None, s.clone())],
+            Step::Tau | Step::Report(_) | Step::Cut(_) | Step::Chance { .. } => {
+                vec![(None, s.clone())]
+            }
         })
     }
 

@@ -216,6 +216,14 @@ impl Semantics<'_> {
         let pol = self.plan_policy(sid, node, s, cfg)?;
         // A new execution of the statement: its replanning budget starts afresh.
         self.replans.remove(&(sid, env));
+        if self.policies.nodes[pol as usize] == PolicyNode::Stop {
+            // The policy stops at once: the statement is done in one silent step.
+            out.push(Tr {
+                step: Step::Tau,
+                next: 0,
+            });
+            return Ok(());
+        }
         self.trans_policy(
             PolicyPos {
                 stmt: sid,
@@ -240,7 +248,7 @@ impl Semantics<'_> {
         out: &mut Vec<Tr>,
     ) -> Result<(), RunError> {
         match self.policies.nodes[pos.pol as usize].clone() {
-            PolicyNode::Stop | PolicyNode::Fail => Ok(()),
+            PolicyNode::Stop | PolicyNode::Fail | PolicyNode::Horizon => Ok(()),
             PolicyNode::Marker(next) => {
                 let mut step = Step::Tau;
                 if let Some((before, after)) = self.policies.mark(pos.pol) {
@@ -286,8 +294,25 @@ impl Semantics<'_> {
                 });
                 Ok(())
             }
+            PolicyNode::Act { branches, .. } if pos.h <= 1 => {
+                // The plan ends at its horizon: every branch leads to a `Horizon` leaf.
+                let body = branches.first().map_or(0, |b| b.node);
+                if !self.is_final(body, s)? {
+                    let end = self.at(PolicyPos {
+                        pol: branches[0].next,
+                        h: 0,
+                        after: false,
+                        ..pos
+                    });
+                    out.push(Tr {
+                        step: Step::Cut(pos.stmt),
+                        next: end,
+                    });
+                }
+                Ok(())
+            }
             PolicyNode::Act { branches, .. } => {
-                let h = pos.h.saturating_sub(1);
+                let h = pos.h - 1;
                 // The branch whose expected state is the state now; in a world whose sensed
                 // values differ from any model's (noise, motion), the branch of the outcome
                 // that happened, unless an exogenous event has changed the world since.
@@ -310,7 +335,7 @@ impl Semantics<'_> {
                     );
                 }
                 let body = branches.first().map_or(0, |b| b.node);
-                if h == 0 || self.is_final(body, s)? {
+                if self.is_final(body, s)? {
                     return Ok(());
                 }
                 let reason = "the world differs from every outcome the policy expected".into();
@@ -321,9 +346,15 @@ impl Semantics<'_> {
 
     pub(crate) fn policy_final(&mut self, pos: PolicyPos, s: &State) -> Result<bool, RunError> {
         Ok(match &self.policies.nodes[pos.pol as usize] {
-            PolicyNode::Stop => true,
+            PolicyNode::Stop | PolicyNode::Horizon => true,
             PolicyNode::Act { branches, .. } if pos.after => {
-                let h = pos.h.saturating_sub(1);
+                let body = branches.first().map_or(0, |b| b.node);
+                if pos.h <= 1 {
+                    // At the horizon: final only if the body may end here (else the cut
+                    // is a step of its own, for the trace).
+                    return self.is_final(body, s);
+                }
+                let h = pos.h - 1;
                 match branches.iter().find(|b| b.after == *s).map(|b| b.next) {
                     Some(next) => self.policy_final(
                         PolicyPos {
@@ -334,10 +365,7 @@ impl Semantics<'_> {
                         },
                         s,
                     )?,
-                    None => {
-                        let body = branches.first().map_or(0, |b| b.node);
-                        h == 0 || self.is_final(body, s)?
-                    }
+                    None => self.is_final(body, s)?,
                 }
             }
             _ => false,

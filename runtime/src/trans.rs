@@ -24,6 +24,10 @@ pub enum Step {
     Report(Arc<[Value]>),
     /// `wait_for`: block until the condition of the statement holds.
     Wait(StmtId, EnvId),
+    /// An executing `solve` policy (of the statement given) reached its horizon while the
+    /// body could not end there: the rest of the body is dropped (a silent step, for the
+    /// trace).
+    Cut(StmtId),
     /// `prob p`: `heads` is taken with probability `p`.
     Chance {
         /// The probability of heads.
@@ -110,6 +114,9 @@ pub struct Semantics<'p> {
     /// How many plans `solve` has made (each is reported once in the notes, unless it was
     /// made only to look at what could run).
     pub plans_made: u64,
+    /// While set, `is_final` answers whether `solve` may stop: a `pconc` branch that can
+    /// step takes precedence over stopping ([`Semantics::stop_or_trans`]).
+    pub(crate) stop_rule: bool,
     depth: u32,
     /// A buffer for the arguments of actions.
     args: Vec<Value>,
@@ -137,6 +144,7 @@ impl<'p> Semantics<'p> {
             exog_seen: false,
             replans: Default::default(),
             plans_made: 0,
+            stop_rule: false,
             depth: 0,
             args: Vec::new(),
             no_args: Arc::from(Vec::new()),
@@ -152,12 +160,20 @@ impl<'p> Semantics<'p> {
         self.list(body, 0, env)
     }
 
-    /// The node for a list from `pos`.
+    /// The node for a list from `pos`. Each remainder has one form: the last statement of
+    /// a list is its statement's node, and a statement followed by the rest of its list is
+    /// the list's node (see [`Semantics::trans_list`]), so a loop back to the same
+    /// configuration comes back to the same node.
     pub fn list(&mut self, list: ListId, pos: u32, env: EnvId) -> NodeId {
-        if pos as usize >= self.prog.lists[list as usize].len() {
-            return 0;
+        let stmts = &self.prog.lists[list as usize];
+        match stmts.len().checked_sub(pos as usize + 1) {
+            None => 0,
+            Some(0) => self.nodes.intern(Node::Stmt {
+                stmt: stmts[pos as usize],
+                env,
+            }),
+            Some(_) => self.nodes.intern(Node::List { list, pos, env }),
         }
-        self.nodes.intern(Node::List { list, pos, env })
     }
 
     pub(crate) fn frame(&self, env: EnvId) -> Vec<Value> {
@@ -319,11 +335,17 @@ impl<'p> Semantics<'p> {
             return self.trans(rest, s, out);
         }
         // The head statement's node is not interned: `trans` and `is_final` of it are
-        // `trans_stmt` and `final_stmt`.
+        // `trans_stmt` and `final_stmt`. A remainder that is the head statement again
+        // (a loop whose body ended) followed by the rest is this list's node.
         let rest = self.list(list, pos + 1, env);
         let start = out.len();
         self.nested(|sem| sem.trans_stmt(sid, env, s, out))?;
-        self.wrap(&mut out[start..], |ns, x| ns.seq(x, rest));
+        self.wrap(&mut out[start..], |ns, x| match ns.get(x) {
+            Node::Stmt { stmt, env: e } if rest != 0 && stmt == sid && e == env => {
+                ns.intern(Node::List { list, pos, env })
+            }
+            _ => ns.seq(x, rest),
+        });
         if rest != 0 && self.final_stmt(sid, env, s)? {
             self.trans(rest, s, out)?;
         }

@@ -50,8 +50,9 @@ fn while_inside_search_backtracks_out_of_dead_ends_without_looping() {
          action right { requires at < 5; effect { at := at + 1; } }
          proc main() { search { while at != 5 { choose { left; } or { right; } } } }",
         // From 3: left to 2, left to 1 (right to 2 again is cut: visited), back at 2 right
-        // to 3 is a new configuration (the loop, not the body entered first), then on to 5.
-        &["left", "right", "right", "right"],
+        // to 3 is cut too (the loop at 3 is the configuration the search started from: a
+        // remainder has one form), so back at 3 it goes right, right.
+        &["right", "right"],
     );
 }
 

@@ -307,12 +307,15 @@ proc body() { loop { grow(a); } }
 }
 
 #[test]
-fn a_loop_without_an_action_is_an_error_not_a_hang() {
+fn a_loop_without_an_action_fails_where_the_body_may_not_stop() {
+    // The loop comes back to itself without an action: valued as stopping there, which the
+    // body may not do (a `loop` whose body is a `test` is never final), so P = 0.
     let text = "
 fluent n: int = 0
 action a { effect { n := n + 1; } }
+reward = 1;
 proc body() { loop { test n >= 0; } }
 ";
-    let err = solve_common::plan_err(text, "body", 3);
-    assert!(err.contains("takes no action"), "{err}");
+    let p = both(text, "body", 3);
+    assert_eq!((p.value, p.success), (1.0, 0.0));
 }

@@ -9,6 +9,7 @@ mod fmt;
 mod plan;
 mod plan_continuous;
 mod plan_grid;
+mod policy;
 mod repl;
 mod run;
 mod run_world;

@@ -192,9 +192,14 @@ pub fn run(args: &RunArgs) -> ExitCode {
     }
     match result {
         Ok(s) => {
+            let cuts = match s.cuts {
+                0 => String::new(),
+                1 => ", 1 solve policy cut at its horizon".to_string(),
+                n => format!(", {n} solve policies cut at their horizon"),
+            };
             let _ = writeln!(
                 std::io::stdout(),
-                "summary: {} after {} actions, {} steps, at t = {}",
+                "summary: {} after {} actions, {} steps, at t = {}{cuts}",
                 s.ended,
                 s.actions,
                 s.steps,

@@ -1,12 +1,10 @@
 //! `readylog solve`: plan a procedure offline with decision-theoretic `solve` semantics.
 
 use clap::Args;
-use readylog_runtime::dt::{Policies, PolicyId, PolicyNode, SolveConfig, Solver, policy_size};
-use readylog_runtime::event::call_text;
-use readylog_runtime::ir::Program;
+use readylog_runtime::dt::{Policies, PolicyDag, SolveConfig, Solver};
 use readylog_runtime::trans::Semantics;
 use readylog_runtime::{act, value::real};
-use serde_json::{Value as Json, json};
+use serde_json::json;
 use std::path::PathBuf;
 use std::process::ExitCode;
 
@@ -46,8 +44,6 @@ pub(crate) fn wall_ms() -> f64 {
         * 1000.0
 }
 
-const MAX_LINES: usize = 2_000;
-
 /// Runs `readylog solve`.
 pub fn run(args: &SolveArgs) -> ExitCode {
     let (sources, _env, prog, proc) = match super::run::load_proc(&args.file, &args.proc, "solve") {
@@ -83,16 +79,17 @@ pub fn run(args: &SolveArgs) -> ExitCode {
         Ok(s) => s,
         Err(e) => return super::run::report_failure(&e, &sources, &e.backtrace),
     };
-    let size = policy_size(&policies, sol.policy);
+    let dag = PolicyDag::new(&policies, sol.policy);
     if args.json {
         let obj = json!({
             "value": sol.value,
             "success_prob": sol.success,
-            "policy": policy_json(&prog, &policies, sol.policy),
+            "policy": super::policy::json(&prog, &dag),
             "nodes": sol.stats.nodes,
             "cache_hits": sol.stats.cache_hits,
             "time_ms": time_ms,
-            "policy_size": size,
+            "policy_size": dag.len(),
+            "policy_tree_size": dag.tree_size(),
             "peak_table": sol.stats.peak_table,
             "rewards": sol.stats.rewards,
         });
@@ -102,16 +99,8 @@ pub fn run(args: &SolveArgs) -> ExitCode {
     println!("value:        {}", real(sol.value));
     println!("success prob: {}", real(sol.success));
     println!("policy:");
-    let mut lines = Vec::new();
-    policy_lines(&prog, &policies, sol.policy, 1, &mut lines);
-    for l in lines.iter().take(MAX_LINES) {
+    for l in super::policy::lines(&prog, &dag, 1, 2_000) {
         println!("{l}");
-    }
-    if lines.len() > MAX_LINES {
-        println!(
-            "  ... ({} more lines; --json prints the whole policy)",
-            lines.len() - MAX_LINES
-        );
     }
     let time = if args.timings {
         format!(", {time_ms:.3} ms")
@@ -119,95 +108,13 @@ pub fn run(args: &SolveArgs) -> ExitCode {
         String::new()
     };
     println!(
-        "stats:        {} nodes, {} cache hits, {} reward evaluations, peak table {}, policy of {size} nodes{time}",
-        sol.stats.nodes, sol.stats.cache_hits, sol.stats.rewards, sol.stats.peak_table
+        "stats:        {} nodes, {} cache hits, {} reward evaluations, peak table {}, policy of {} distinct nodes ({} as a tree){time}",
+        sol.stats.nodes,
+        sol.stats.cache_hits,
+        sol.stats.rewards,
+        sol.stats.peak_table,
+        dag.len(),
+        dag.tree_size()
     );
     ExitCode::from(super::EXIT_OK)
-}
-
-/// The policy as indented lines, as `readylog solve` prints it (also `:solve` in the REPL).
-pub(crate) fn policy_lines(
-    prog: &Program,
-    ps: &Policies,
-    p: PolicyId,
-    depth: usize,
-    out: &mut Vec<String>,
-) {
-    if out.len() > MAX_LINES {
-        return;
-    }
-    let pad = "  ".repeat(depth);
-    match &ps.nodes[p as usize] {
-        PolicyNode::Stop => out.push(format!("{pad}stop")),
-        PolicyNode::Fail => out.push(format!("{pad}fail")),
-        PolicyNode::Marker(n) => {
-            out.push(format!("{pad}test"));
-            policy_lines(prog, ps, *n, depth, out);
-        }
-        PolicyNode::Wait { next, .. } => {
-            out.push(format!("{pad}wait"));
-            policy_lines(prog, ps, *next, depth, out);
-        }
-        PolicyNode::Chance {
-            p: prob,
-            heads,
-            tails,
-        } => {
-            out.push(format!("{pad}prob {prob}:"));
-            policy_lines(prog, ps, *heads, depth + 1, out);
-            out.push(format!("{pad}else:"));
-            policy_lines(prog, ps, *tails, depth + 1, out);
-        }
-        PolicyNode::Act {
-            action,
-            args,
-            branches,
-        } => {
-            let a = &prog.actions[*action as usize];
-            out.push(format!("{pad}{}", call_text(&a.name, args, prog)));
-            if branches.len() == 1 && branches[0].outcome.is_none() {
-                policy_lines(prog, ps, branches[0].next, depth, out);
-                return;
-            }
-            for b in branches {
-                let name = b.outcome.map_or("done", |o| a.outcomes[o].name.as_str());
-                out.push(format!("{pad}  {name} ({}):", b.prob));
-                policy_lines(prog, ps, b.next, depth + 2, out);
-            }
-        }
-    }
-}
-
-fn policy_json(prog: &Program, ps: &Policies, p: PolicyId) -> Json {
-    match &ps.nodes[p as usize] {
-        PolicyNode::Stop => json!("stop"),
-        PolicyNode::Fail => json!("fail"),
-        PolicyNode::Marker(n) => json!({"test": policy_json(prog, ps, *n)}),
-        PolicyNode::Wait { next, .. } => json!({"wait": policy_json(prog, ps, *next)}),
-        PolicyNode::Chance {
-            p: prob,
-            heads,
-            tails,
-        } => {
-            json!({"prob": prob, "then": policy_json(prog, ps, *heads), "else": policy_json(prog, ps, *tails)})
-        }
-        PolicyNode::Act {
-            action,
-            args,
-            branches,
-        } => {
-            let a = &prog.actions[*action as usize];
-            let bs: Vec<Json> = branches
-                .iter()
-                .map(|b| {
-                    json!({
-                        "outcome": b.outcome.map(|o| a.outcomes[o].name.clone()),
-                        "prob": b.prob,
-                        "then": policy_json(prog, ps, b.next),
-                    })
-                })
-                .collect();
-            json!({"action": call_text(&a.name, args, prog), "branches": bs})
-        }
-    }
 }

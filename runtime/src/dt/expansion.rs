@@ -13,9 +13,10 @@ use std::sync::Arc;
 /// A configuration's finality and alternatives, in the order `trans` gives them.
 #[derive(Debug, Default)]
 pub(super) struct Expansion {
-    /// The remainder is final here: the plan stops.
+    /// The plan may stop here (the remainder is final, and no `pconc` branch that can step
+    /// takes precedence over stopping): stopping is one more alternative.
     pub fin: bool,
-    /// The alternatives (none when final).
+    /// The alternatives.
     pub alts: Vec<Alt>,
     /// The outcomes of the actions among them, each action's a range of this list: outcome
     /// index (for stochastic actions), probability, successor state.
@@ -84,10 +85,7 @@ pub(super) fn expand(
     ex.alts.clear();
     ex.outs.clear();
     trs.clear();
-    ex.fin = sem.final_or_trans(n, s, trs)?;
-    if ex.fin {
-        return Ok(());
-    }
+    ex.fin = sem.stop_or_trans(n, s, trs)?;
     let mut trs = trs.drain(..);
     while let Some(t) = trs.next() {
         match t.step {
@@ -104,7 +102,7 @@ pub(super) fn expand(
                     });
                 }
             }
-            Step::Tau | Step::Report(_) => ex.alts.push(Alt::Silent(t.next)),
+            Step::Tau | Step::Report(_) | Step::Cut(_) => ex.alts.push(Alt::Silent(t.next)),
             Step::Wait(..) => {
                 if let Some((_, after)) = sem.successors(&t, s)?.into_iter().next() {
                     ex.alts.push(Alt::Wait {

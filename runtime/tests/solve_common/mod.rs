@@ -120,12 +120,25 @@ pub fn plan_err(text: &str, proc: &str, h: u32) -> String {
 }
 
 /// Whether two policies are the same tree: the same actions with the same arguments, the
-/// same outcomes, probabilities, expected states and remainders, the same markers.
+/// same outcomes, probabilities, expected states and remainders, the same markers (an
+/// explicit stack: policies may be thousands of actions deep).
 pub fn same_policy(pa: &Policies, a: PolicyId, pb: &Policies, b: PolicyId) -> bool {
+    let mut todo = vec![(a, b)];
+    while let Some((a, b)) = todo.pop() {
+        match same_node(&pa.nodes[a as usize], &pb.nodes[b as usize]) {
+            Some(kids) => todo.extend(kids),
+            None => return false,
+        }
+    }
+    true
+}
+
+/// Whether two nodes agree, apart from their children: the pairs of children to compare.
+fn same_node(x: &PolicyNode, y: &PolicyNode) -> Option<Vec<(PolicyId, PolicyId)>> {
     use PolicyNode::*;
-    match (&pa.nodes[a as usize], &pb.nodes[b as usize]) {
-        (Stop, Stop) | (Fail, Fail) => true,
-        (Marker(x), Marker(y)) => same_policy(pa, *x, pb, *y),
+    match (x, y) {
+        (Stop, Stop) | (Fail, Fail) | (Horizon, Horizon) => Some(Vec::new()),
+        (Marker(x), Marker(y)) => Some(vec![(*x, *y)]),
         (
             Chance {
                 p: p1,
@@ -137,11 +150,7 @@ pub fn same_policy(pa: &Policies, a: PolicyId, pb: &Policies, b: PolicyId) -> bo
                 heads: h2,
                 tails: t2,
             },
-        ) => {
-            p1.to_bits() == p2.to_bits()
-                && same_policy(pa, *h1, pb, *h2)
-                && same_policy(pa, *t1, pb, *t2)
-        }
+        ) => (p1.to_bits() == p2.to_bits()).then(|| vec![(*h1, *h2), (*t1, *t2)]),
         (
             Wait {
                 step: s1,
@@ -155,7 +164,7 @@ pub fn same_policy(pa: &Policies, a: PolicyId, pb: &Policies, b: PolicyId) -> bo
                 node: n2,
                 next: x2,
             },
-        ) => s1 == s2 && a1 == a2 && n1 == n2 && same_policy(pa, *x1, pb, *x2),
+        ) => (s1 == s2 && a1 == a2 && n1 == n2).then(|| vec![(*x1, *x2)]),
         (
             Act {
                 action: c1,
@@ -168,7 +177,7 @@ pub fn same_policy(pa: &Policies, a: PolicyId, pb: &Policies, b: PolicyId) -> bo
                 branches: b2,
             },
         ) => {
-            c1 == c2
+            let same = c1 == c2
                 && g1 == g2
                 && b1.len() == b2.len()
                 && b1.iter().zip(b2).all(|(x, y)| {
@@ -176,9 +185,9 @@ pub fn same_policy(pa: &Policies, a: PolicyId, pb: &Policies, b: PolicyId) -> bo
                         && x.prob.to_bits() == y.prob.to_bits()
                         && x.after == y.after
                         && x.node == y.node
-                        && same_policy(pa, x.next, pb, y.next)
-                })
+                });
+            same.then(|| b1.iter().zip(b2).map(|(x, y)| (x.next, y.next)).collect())
         }
-        _ => false,
+        _ => None,
     }
 }

@@ -2,7 +2,7 @@
 //! `readylog solve` prints it; nothing is executed.
 
 use super::session::Session;
-use readylog_runtime::dt::{Policies, SolveConfig, Solver, policy_size};
+use readylog_runtime::dt::{Policies, PolicyDag, SolveConfig, Solver};
 use readylog_runtime::ir::ProcId;
 use readylog_runtime::trans::Semantics;
 use readylog_runtime::value::real;
@@ -43,20 +43,13 @@ pub fn print(s: &mut Session, p: ProcId, horizon: u32) {
     println!("value:        {}", real(sol.value));
     println!("success prob: {}", real(sol.success));
     println!("policy:");
-    let mut lines = Vec::new();
-    super::super::solve::policy_lines(prog, &policies, sol.policy, 1, &mut lines);
-    for l in lines.iter().take(MAX_LINES) {
+    let dag = PolicyDag::new(&policies, sol.policy);
+    for l in super::super::policy::lines(prog, &dag, 1, MAX_LINES) {
         println!("{l}");
     }
-    if lines.len() > MAX_LINES {
-        println!(
-            "  ... ({} more lines; `readylog solve --json` prints the whole policy)",
-            lines.len() - MAX_LINES
-        );
-    }
     println!(
-        "stats:        {} nodes, policy of {} nodes",
+        "stats:        {} nodes, policy of {} distinct nodes",
         sol.stats.nodes,
-        policy_size(&policies, sol.policy)
+        dag.len()
     );
 }

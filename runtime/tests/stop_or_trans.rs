@@ -1,4 +1,4 @@
-//! `final_or_trans` (what `solve` expands with) against `is_final` then `trans`, on every
+//! `stop_or_trans` (what `solve` expands with) against `may_stop_at` then `trans`, on every
 //! configuration reachable in a few steps: the same finality, transitions and errors.
 
 mod common;
@@ -27,33 +27,37 @@ proc errs() {
 proc nested() {
   while n < 4 { while n < 2 { inc; } inc; }
 }
+proc prio() {
+  pconc { whenever n == 1 { dec; } } then { star { inc; } }
+}
+proc may_end() {
+  while n < 3 { star { inc; } coin; }
+}
 ";
 
 type Seen = (bool, Vec<(Step, u32)>);
 
 fn both(sem: &mut Semantics<'_>, n: u32, s: &State) -> [Result<Seen, String>; 2] {
     let split = (|| {
-        if sem.is_final(n, s)? {
-            return Ok((true, Vec::new()));
-        }
+        let fin = sem.may_stop_at(n, s)?;
         let mut out = Vec::new();
         sem.trans(n, s, &mut out)?;
-        Ok((false, out.into_iter().map(|t| (t.step, t.next)).collect()))
+        Ok((fin, out.into_iter().map(|t| (t.step, t.next)).collect()))
     })();
     let mut out = Vec::new();
     let joint = sem
-        .final_or_trans(n, s, &mut out)
+        .stop_or_trans(n, s, &mut out)
         .map(|f| (f, out.into_iter().map(|t| (t.step, t.next)).collect()));
     let msg = |r: Result<Seen, readylog_runtime::RunError>| r.map_err(|e| e.message);
     [msg(split), msg(joint)]
 }
 
 #[test]
-fn final_or_trans_is_is_final_then_trans_on_every_reachable_configuration() {
+fn stop_or_trans_is_may_stop_then_trans_on_every_reachable_configuration() {
     let prog = common::compile_str(TEXT).prog;
     let s0 = act::initial_state(&prog).unwrap();
-    let (mut checked, mut errors, mut finals) = (0, 0, 0);
-    for name in ["loops", "finals", "errs", "nested"] {
+    let (mut checked, mut errors, mut finals, mut both_ways) = (0, 0, 0, 0);
+    for name in ["loops", "finals", "errs", "nested", "prio", "may_end"] {
         let mut sem = Semantics::new(&prog);
         let root = sem.call_node(prog.proc_named(name).unwrap(), Vec::new());
         let mut frontier = vec![(root, s0.clone())];
@@ -68,6 +72,7 @@ fn final_or_trans_is_is_final_then_trans_on_every_reachable_configuration() {
                     continue;
                 };
                 finals += usize::from(fin);
+                both_ways += usize::from(fin && !trs.is_empty());
                 let mut out = Vec::new();
                 sem.trans(n, &s, &mut out).unwrap();
                 for t in out {
@@ -82,7 +87,7 @@ fn final_or_trans_is_is_final_then_trans_on_every_reachable_configuration() {
     }
     // The walk must reach finals, errors and plenty of configurations to mean anything.
     assert!(
-        checked > 100 && errors > 0 && finals > 0,
-        "{checked} {errors} {finals}"
+        checked > 100 && errors > 0 && finals > 0 && both_ways > 0,
+        "{checked} {errors} {finals} {both_ways}"
     );
 }
