@@ -162,7 +162,7 @@ impl<'p> Semantics<'p> {
 
     /// The node for a list from `pos`. Each remainder has one form: the last statement of
     /// a list is its statement's node, and a statement followed by the rest of its list is
-    /// the list's node (see [`Semantics::trans_list`]), so a loop back to the same
+    /// the list's node (see `trans_list`), so a loop back to the same
     /// configuration comes back to the same node.
     pub fn list(&mut self, list: ListId, pos: u32, env: EnvId) -> NodeId {
         let stmts = &self.prog.lists[list as usize];
