@@ -3,12 +3,14 @@
     reason = "criterion's macros generate undocumented functions"
 )]
 //! `solve` benchmarks on the grid delivery program of LANGUAGE.md: `deliver` planned with
-//! horizons 1..12 with the transposition table and 1..8 without. Each plan starts from fresh
-//! node tables, as `readylog solve` does; the nodes expanded are printed beside each group.
+//! horizons 1..12 with the transposition table and 1..8 without, and with the table at
+//! horizons 16, 32 and 64 with the policy made a DAG (what `readylog solve` writes). Each plan
+//! starts from fresh node tables, as `readylog solve` does; the nodes expanded are printed
+//! beside each group.
 
 use criterion::{BenchmarkId, Criterion, Throughput, criterion_group, criterion_main};
 use readylog_lang::check::{check, load};
-use readylog_runtime::dt::{Policies, SolveConfig, Solver};
+use readylog_runtime::dt::{Policies, PolicyDag, SolveConfig, Solver};
 use readylog_runtime::ir::Program;
 use readylog_runtime::trans::Semantics;
 use readylog_runtime::{State, act, compile};
@@ -30,6 +32,12 @@ fn delivery() -> (Program, State) {
 
 /// Plans `deliver` with horizon `h`; returns the value and the nodes expanded.
 fn plan(prog: &Program, s0: &State, h: u32, memo: bool) -> (f64, u64) {
+    let (value, nodes, _) = plan_dag(prog, s0, h, memo, false);
+    (value, nodes)
+}
+
+/// [`plan`], and the policy's distinct nodes when `dag` asks for the DAG (else 0).
+fn plan_dag(prog: &Program, s0: &State, h: u32, memo: bool, dag: bool) -> (f64, u64, usize) {
     let mut sem = Semantics::new(prog);
     let node = sem.call_node(prog.proc_named("deliver").expect("deliver"), Vec::new());
     let cfg = SolveConfig {
@@ -44,7 +52,12 @@ fn plan(prog: &Program, s0: &State, h: u32, memo: bool) -> (f64, u64) {
     let sol = Solver::new(&mut sem, &mut policies, cfg)
         .solve(node, s0)
         .expect("solve");
-    (sol.value, sol.stats.nodes)
+    let size = if dag {
+        PolicyDag::new(&policies, sol.policy).len()
+    } else {
+        0
+    };
+    (sol.value, sol.stats.nodes, size)
 }
 
 fn group(c: &mut Criterion, name: &str, horizons: std::ops::RangeInclusive<u32>, memo: bool) {
@@ -70,5 +83,20 @@ fn no_memo(c: &mut Criterion) {
     group(c, "solve_delivery_no_memo", 1..=8, false);
 }
 
-criterion_group!(benches, memo, no_memo);
+fn memo_dag(c: &mut Criterion) {
+    let (prog, s0) = delivery();
+    let mut g = c.benchmark_group("solve_delivery_memo_dag");
+    g.sample_size(10).measurement_time(Duration::from_secs(3));
+    for h in [16, 32, 64] {
+        let (value, nodes, size) = plan_dag(&prog, &s0, h, true, true);
+        eprintln!("solve_delivery_memo_dag/{h}: {nodes} nodes, value {value}, {size} policy nodes");
+        g.throughput(Throughput::Elements(nodes));
+        g.bench_with_input(BenchmarkId::from_parameter(h), &h, |b, &h| {
+            b.iter(|| plan_dag(&prog, &s0, h, true, true));
+        });
+    }
+    g.finish();
+}
+
+criterion_group!(benches, memo, no_memo, memo_dag);
 criterion_main!(benches);
