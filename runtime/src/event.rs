@@ -127,6 +127,33 @@ pub enum Event {
     },
 }
 
+/// The last line of every complete trace: how the run ended (`docs/trace.md`). A trace
+/// without it is the record of a run that was cut short (the process was killed).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Exit {
+    /// `final`, `time limit`, `failed`, `interrupted` or `internal error`.
+    pub ended: String,
+    /// The simulated time at the end, when known (not after an internal error).
+    pub time: Option<f64>,
+    /// What went wrong, for `failed` and `internal error`.
+    pub error: Option<String>,
+}
+
+impl Exit {
+    /// The line as one JSON object (with the schema version); `t` and `error` only when known.
+    #[must_use]
+    pub fn to_json(&self) -> Json {
+        let mut j = json!({"kind": "exit", "ended": self.ended, "v": TRACE_VERSION});
+        if let Some(t) = self.time {
+            j["t"] = json!(t);
+        }
+        if let Some(e) = &self.error {
+            j["error"] = json!(e);
+        }
+        j
+    }
+}
+
 /// `name(a, b)` with values shown as in source.
 #[must_use]
 pub fn call_text(name: &str, args: &[Value], prog: &Program) -> String {
@@ -296,5 +323,32 @@ impl Event {
                 actions,
             } => format!("{}  end: {actions} actions, {steps} steps", t(time)),
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_exit_line_has_a_time_and_an_error_only_when_known() {
+        let done = Exit {
+            ended: "final".into(),
+            time: Some(2.5),
+            error: None,
+        };
+        assert_eq!(
+            done.to_json().to_string(),
+            r#"{"ended":"final","kind":"exit","t":2.5,"v":1}"#
+        );
+        let crash = Exit {
+            ended: "internal error".into(),
+            time: None,
+            error: Some("boom".into()),
+        };
+        assert_eq!(
+            crash.to_json().to_string(),
+            r#"{"ended":"internal error","error":"boom","kind":"exit","v":1}"#
+        );
     }
 }

@@ -13,6 +13,8 @@ use crate::value::{Shown, Value};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use readylog_lang::SourceMap;
+use std::sync::Arc;
+use std::sync::atomic::{AtomicBool, Ordering};
 
 pub mod debug;
 
@@ -46,7 +48,8 @@ pub struct Summary {
     pub actions: u64,
     /// Simulated time at the end.
     pub time: f64,
-    /// Why it stopped: "final", or the limit reached.
+    /// Why it stopped: "final", the limit reached ("time limit"), or "interrupted" (the
+    /// flag of [`Runner::cancel_when`] was set).
     pub ended: String,
 }
 
@@ -67,6 +70,8 @@ pub struct Runner<'p> {
     /// computed at the configuration an action was halted in, so that the next step does
     /// not compute them again (a `solve` there would plan twice for one break).
     looked: Option<Looked>,
+    /// Once set (by another thread: a signal handler), the run stops at the next step.
+    cancel: Option<Arc<AtomicBool>>,
 }
 
 /// Transitions computed at a configuration: remainder, state, transitions, notes.
@@ -95,7 +100,20 @@ impl<'p> Runner<'p> {
             steps: 0,
             actions: 0,
             looked: None,
+            cancel: None,
         }
+    }
+
+    /// Makes [`Runner::run`] stop before its next step once `flag` is set (from another
+    /// thread, such as a signal handler), returning the summary so far, ended `interrupted`.
+    pub fn cancel_when(&mut self, flag: Arc<AtomicBool>) {
+        self.cancel = Some(flag);
+    }
+
+    fn cancelled(&self) -> bool {
+        self.cancel
+            .as_ref()
+            .is_some_and(|c| c.load(Ordering::Relaxed))
     }
 
     fn prog(&self) -> &'p Program {
@@ -123,6 +141,9 @@ impl<'p> Runner<'p> {
         sink: &mut dyn FnMut(&Event),
     ) -> Result<Summary, RunError> {
         loop {
+            if self.cancelled() {
+                return Ok(self.summary("interrupted"));
+            }
             if self.steps >= self.opts.max_steps {
                 return Err(RunError::new(format!(
                     "the run used up its budget of {} steps",
