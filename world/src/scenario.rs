@@ -302,6 +302,7 @@ impl Scenario {
             seed,
             max_steps: self.max_steps,
             clock: None,
+            cancel: None,
         };
         Ok(bind::run(world, programs, self.params, limits, observer))
     }

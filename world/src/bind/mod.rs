@@ -32,11 +32,12 @@ use link::{RobotEnv, ToRobot, ToWorld, forward};
 use readylog_runtime::env::Signature;
 use readylog_runtime::ir::Native;
 use readylog_runtime::{Report, RunError, RunOptions, Runner, State, act};
+use std::sync::atomic::AtomicBool;
 use std::sync::mpsc;
 use std::sync::{Arc, Mutex};
 
 /// Limits and seed of a world run.
-#[derive(Clone, Copy, Debug)]
+#[derive(Clone, Debug)]
 pub struct RunLimits {
     /// Simulated seconds.
     pub duration: f64,
@@ -46,6 +47,9 @@ pub struct RunLimits {
     pub max_steps: u64,
     /// A wall clock to time each `solve` with (`--timings`); `None` keeps traces deterministic.
     pub clock: Option<readylog_runtime::dt::Clock>,
+    /// Once set (by the embedder: a signal handler), the run stops at the next world step as
+    /// at its end ([`Outcome::interrupted`]); the world never reads signals itself.
+    pub cancel: Option<Arc<AtomicBool>>,
 }
 
 /// Runs every robot's program in `world` until the duration, the world's end, or every
@@ -85,7 +89,7 @@ pub fn run(
         }
         drop(tx);
         let sched = sched::Sched::new(Arc::clone(&world), links, rx, params, observer);
-        Ok(sched.run(limits.duration))
+        Ok(sched.run(limits.duration, limits.cancel.as_deref()))
     })
 }
 

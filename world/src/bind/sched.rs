@@ -10,6 +10,7 @@ use crate::params::SimParams;
 use readylog_runtime::event::Event;
 use readylog_runtime::{RunError, Summary};
 use std::collections::HashMap;
+use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::mpsc::{Receiver, Sender};
 use std::sync::{Arc, Mutex, MutexGuard};
 
@@ -66,6 +67,8 @@ pub struct Outcome {
     pub metrics: Vec<(String, f64)>,
     /// The world's status line at the end.
     pub status: String,
+    /// The run was stopped by its cancel flag (`RunLimits::cancel`) before its end.
+    pub interrupted: bool,
 }
 
 /// The scheduler of one run.
@@ -116,8 +119,9 @@ impl<'o> Sched<'o> {
         }
     }
 
-    /// Runs until `duration`, the world has nothing left, or every program ended.
-    pub(crate) fn run(mut self, duration: f64) -> Outcome {
+    /// Runs until `duration`, the world has nothing left, every program ended, or `cancel`
+    /// is set (checked before every world step).
+    pub(crate) fn run(mut self, duration: f64, cancel: Option<&AtomicBool>) -> Outcome {
         for i in 0..self.slots.len() {
             self.sense(i);
             self.slots[i].queue.clear();
@@ -128,7 +132,12 @@ impl<'o> Sched<'o> {
         self.emit_frame();
         let mut k: u64 = 0;
         let mut events = Vec::new();
+        let mut interrupted = false;
         while self.now < duration - 1e-9 && !self.all_finished() && !lock(&self.world).finished() {
+            if cancel.is_some_and(|c| c.load(Ordering::Relaxed)) {
+                interrupted = true;
+                break;
+            }
             self.now = {
                 let mut w = lock(&self.world);
                 w.step(self.params.dt);
@@ -149,7 +158,7 @@ impl<'o> Sched<'o> {
                 self.emit_frame();
             }
         }
-        self.finish()
+        self.finish(interrupted)
     }
 
     fn all_finished(&self) -> bool {
@@ -356,7 +365,7 @@ impl<'o> Sched<'o> {
     }
 
     /// Stops every program still running and collects the ends.
-    fn finish(mut self) -> Outcome {
+    fn finish(mut self, interrupted: bool) -> Outcome {
         self.emit_frame();
         for s in &mut self.slots {
             if matches!(s.phase, Phase::Waiting(_)) {
@@ -382,6 +391,7 @@ impl<'o> Sched<'o> {
             time: self.now,
             metrics: w.metrics(),
             status: w.status(),
+            interrupted,
             ends: self
                 .slots
                 .into_iter()

@@ -16,8 +16,19 @@ const SCRIPT: &str = include_str!("replay.js");
 pub fn write_replay(rec: &Recording) -> String {
     let style = Style::new(&rec.scene.kind, &rec.frames);
     let recording = serde_json::to_string(rec).expect("a recording serializes to JSON");
-    let style = serde_json::to_string(&style).expect("a style serializes to JSON");
-    let title = xml(&format!("readylog replay: {}", rec.scene.kind));
+    format!(
+        "{}{}{}",
+        page_head(&rec.scene.kind),
+        json_for_script(&recording),
+        page_tail(&style)
+    )
+}
+
+/// The document up to the recording's JSON, for writers that stream a long recording: the
+/// page is [`page_head`], the recording as [`json_for_script`] gives it, then [`page_tail`].
+#[must_use]
+pub fn page_head(kind: &str) -> String {
+    let title = xml(&format!("readylog replay: {kind}"));
     format!(
         r#"<!DOCTYPE html>
 <html lang="en">
@@ -48,14 +59,22 @@ pub fn write_replay(rec: &Recording) -> String {
 </select></label>
 <input id="slider" type="range" min="0" max="0" step="any" value="0" aria-label="time">
 </footer>
-<script type="application/json" id="recording">{}</script>
+<script type="application/json" id="recording">"#
+    )
+}
+
+/// The document after the recording's JSON: the colours `style` and the viewer.
+#[must_use]
+pub fn page_tail(style: &Style) -> String {
+    let style = serde_json::to_string(style).expect("a style serializes to JSON");
+    format!(
+        r#"</script>
 <script type="application/json" id="style">{}</script>
 <script>
 {SCRIPT}</script>
 </body>
 </html>
 "#,
-        json_for_script(&recording),
         json_for_script(&style),
     )
 }

@@ -41,6 +41,17 @@ impl Style {
     /// The style of a scene of `kind` (`soccer` has a green field) whose frames are `frames`.
     #[must_use]
     pub fn new(kind: &str, frames: &[Frame]) -> Self {
+        let teams = frames
+            .iter()
+            .flat_map(|f| &f.bodies)
+            .filter_map(|b| b.team.as_deref());
+        Self::of_teams(kind, teams)
+    }
+
+    /// The style of a scene of `kind` whose bodies are in `teams` (in order of first
+    /// appearance; repeats are ignored): [`Style::new`] without keeping the frames.
+    #[must_use]
+    pub fn of_teams<'t>(kind: &str, teams: impl IntoIterator<Item = &'t str>) -> Self {
         let soccer = kind == "soccer";
         let s = |c: &str| c.to_string();
         Style {
@@ -54,7 +65,7 @@ impl Style {
             person: s("#c98b5b"),
             parcel: s("#a0703c"),
             robot: s("#555555"),
-            teams: team_colours(frames),
+            teams: team_colours(teams),
         }
     }
 
@@ -77,16 +88,12 @@ impl Style {
     }
 }
 
-/// The colour of each team met in `frames`: a colour word names its own colour
-/// (`blue`, `red`, ...), any other team takes the next spare colour.
-fn team_colours(frames: &[Frame]) -> Vec<[String; 2]> {
+/// The colour of each of `teams`: a colour word names its own colour (`blue`, `red`, ...),
+/// any other team takes the next spare colour.
+fn team_colours<'t>(teams: impl IntoIterator<Item = &'t str>) -> Vec<[String; 2]> {
     let mut out: Vec<[String; 2]> = Vec::new();
     let mut spare = 0;
-    for team in frames
-        .iter()
-        .flat_map(|f| &f.bodies)
-        .filter_map(|b| b.team.as_deref())
-    {
+    for team in teams {
         if out.iter().any(|[name, _]| name == team) {
             continue;
         }

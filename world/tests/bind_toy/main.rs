@@ -5,17 +5,29 @@ mod toy;
 
 use readylog_runtime::event::Event;
 use readylog_world::bind::{self, LoadError, Observer, RunLimits};
+use readylog_world::model::Frame;
 use readylog_world::model::WorldModel;
 use readylog_world::params::SimParams;
 use std::path::Path;
+use std::sync::Arc;
+use std::sync::atomic::{AtomicBool, Ordering};
 use toy::Toy;
 
+/// The events of a run; with a flag, sets it at the first frame at or after the time.
 #[derive(Default)]
-struct Log(Vec<String>);
+struct Log(Vec<String>, Option<(f64, Arc<AtomicBool>)>);
 
 impl Observer for Log {
     fn event(&mut self, robot: &str, e: &Event) {
         self.0.push(format!("{robot} {}", e.to_json()));
+    }
+
+    fn frame(&mut self, f: &Frame) {
+        if let Some((at, flag)) = &self.1 {
+            if f.time >= *at {
+                flag.store(true, Ordering::Relaxed);
+            }
+        }
     }
 }
 
@@ -30,6 +42,16 @@ fn run(
     n: usize,
     requests: Vec<(f64, i64, &'static str, &'static str)>,
     seed: u64,
+) -> (Vec<(i64, String)>, Log, bind::Outcome) {
+    run_until_cancelled(n, requests, seed, None)
+}
+
+/// [`run`], with the run's cancel flag set at the first frame at or after `cancel_at`.
+fn run_until_cancelled(
+    n: usize,
+    requests: Vec<(f64, i64, &'static str, &'static str)>,
+    seed: u64,
+    cancel_at: Option<f64>,
 ) -> (Vec<(i64, String)>, Log, bind::Outcome) {
     let world = Toy::new(n, requests);
     let delivered = world.delivered.clone();
@@ -55,8 +77,9 @@ fn run(
         seed,
         max_steps: 100_000,
         clock: None,
+        cancel: cancel_at.map(|_| Arc::new(AtomicBool::new(false))),
     };
-    let mut log = Log::default();
+    let mut log = Log(Vec::new(), cancel_at.zip(limits.cancel.clone()));
     let out = bind::run(
         Box::new(world),
         robots,
@@ -89,6 +112,16 @@ fn one_courier_serves_every_request_in_turn() {
     for (_, end) in &out.ends {
         assert!(end.is_ok(), "{end:?}");
     }
+}
+
+#[test]
+fn a_set_cancel_flag_stops_the_run_at_the_next_world_step() {
+    let (d, _, out) = run_until_cancelled(1, requests(), 1, Some(3.0));
+    assert!(out.interrupted);
+    assert!((3.0..3.5).contains(&out.time), "stopped at {}", out.time);
+    assert!(d.len() < 5, "not every request was served: {d:?}");
+    let (_, _, whole) = run(1, requests(), 1);
+    assert!(!whole.interrupted);
 }
 
 #[test]
