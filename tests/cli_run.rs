@@ -168,14 +168,20 @@ fn bad_programs_and_arguments_exit_two() {
             .code(),
         Some(2)
     );
+    // A folder that cannot exist: the program file stands where it would be.
+    let under_a_file = p.join("t.jsonl");
     let out = readylog(&[
         "run",
         p.to_str().unwrap(),
         "--trace",
-        "/no/such/dir/t.jsonl",
+        under_a_file.to_str().unwrap(),
     ]);
     assert_eq!(out.status.code(), Some(2));
-    assert!(s(&out.stderr).contains("cannot write the trace"));
+    let err = s(&out.stderr);
+    assert!(
+        err.contains("--trace") && err.contains("cannot write"),
+        "{err}"
+    );
 }
 
 #[test]

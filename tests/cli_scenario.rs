@@ -74,12 +74,12 @@ fn the_default_delivery_run_serves_every_request_without_collisions() {
     assert_eq!(first["kind"], "scenario");
     assert!(lines.contains("\"kind\":\"frame\""));
     assert!(lines.contains("\"robot\":\"courier2\""));
+    let ends: Vec<&str> = lines.lines().rev().take(2).collect();
+    assert!(ends[1].contains("\"kind\":\"metrics\""), "{}", ends[1]);
     assert!(
-        lines
-            .lines()
-            .last()
-            .unwrap()
-            .contains("\"kind\":\"metrics\"")
+        ends[0].contains(r#""ended":"final","kind":"exit""#),
+        "{}",
+        ends[0]
     );
     let html = std::fs::read_to_string(&replay).expect("replay written");
     assert!(html.starts_with("<!DOCTYPE html>") || html.starts_with("<!doctype html>"));

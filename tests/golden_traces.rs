@@ -1,6 +1,7 @@
 //! Golden traces: `readylog run --trace` on the classic programs must reproduce the JSON
 //! lines in `tests/golden/traces/`, bit for bit, run after run.
-//! Regenerate with `UPDATE_GOLDEN=1 cargo test --test golden_traces`.
+//! Regenerate with `UPDATE_GOLDEN=1 cargo test --test golden_traces`. Every trace ends with
+//! its `exit` line (docs/trace.md).
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -118,8 +119,13 @@ fn every_trace_line_is_versioned_json_with_a_kind() {
         assert_eq!(v["v"], 1, "{line}");
         assert!(v["kind"].is_string(), "{line}");
     }
-    assert!(text.lines().next().is_some_and(|l| l.contains("\"start\"")));
-    assert!(text.lines().last().is_some_and(|l| l.contains("\"end\"")));
+    let lines: Vec<&str> = text.lines().collect();
+    assert!(lines.first().is_some_and(|l| l.contains("\"start\"")));
+    assert!(lines[lines.len() - 2].contains("\"end\""), "{text}");
+    assert!(
+        lines[lines.len() - 1].contains(r#""ended":"final","kind":"exit""#),
+        "{text}"
+    );
 }
 
 #[test]

@@ -54,10 +54,20 @@ pub fn run(args: &EvalArgs) -> ExitCode {
             return super::bad_input("--until must be a positive number of seconds");
         }
     }
-    // Bad programs or world settings are found once, before any run.
+    // Bad programs or world settings are found once, before any run; so is a --csv path
+    // that cannot be written.
     if let Err(e) = sc.prepare(1) {
         return prepare_failed(e);
     }
+    let csv = match args
+        .csv
+        .as_deref()
+        .map(|p| super::output::create("--csv", p))
+    {
+        None => None,
+        Some(Ok(file)) => Some(file),
+        Some(Err(code)) => return code,
+    };
     let pool = match rayon::ThreadPoolBuilder::new()
         .num_threads(args.jobs.unwrap_or(0))
         .build()
@@ -84,8 +94,8 @@ pub fn run(args: &EvalArgs) -> ExitCode {
             Err(e) => return super::failed(format!("run with seed {}: {e}", i + 1)),
         }
     }
-    if let Some(path) = &args.csv {
-        if let Err(e) = write_csv(path, &rows) {
+    if let (Some(path), Some(file)) = (&args.csv, csv) {
+        if let Err(e) = write_csv(file, &rows) {
             return super::bad_input(format!("cannot write `{}`: {e}", path.display()));
         }
     }
@@ -132,6 +142,7 @@ fn one(sc: &Scenario, seed: u64, until: Option<f64>) -> RunMetrics {
         seed,
         max_steps: sc.max_steps,
         clock: None,
+        cancel: None,
     };
     let out = bind::run(world, programs, sc.params, limits, &mut ()).map_err(|e| e.message)?;
     for (robot, end) in &out.ends {
@@ -183,7 +194,7 @@ fn print_table(sc: &Scenario, runs: u64, stats: &[(String, (f64, f64, f64))]) {
     }
 }
 
-fn write_csv(path: &std::path::Path, rows: &[Vec<(String, f64)>]) -> std::io::Result<()> {
+fn write_csv(mut file: std::fs::File, rows: &[Vec<(String, f64)>]) -> std::io::Result<()> {
     let mut text = String::from("seed");
     for (k, _) in rows.first().map_or(&[][..], |r| r.as_slice()) {
         text.push(',');
@@ -197,9 +208,7 @@ fn write_csv(path: &std::path::Path, rows: &[Vec<(String, f64)>]) -> std::io::Re
         }
         text.push('\n');
     }
-    let tmp = path.with_extension("csv.tmp~");
-    std::fs::write(&tmp, text)?;
-    std::fs::rename(&tmp, path)
+    file.write_all(text.as_bytes())
 }
 
 #[cfg(test)]

@@ -6,9 +6,11 @@ mod bench_grid;
 mod check;
 mod eval;
 mod fmt;
+mod output;
 mod plan;
 mod plan_continuous;
 mod plan_grid;
+mod recorder;
 mod repl;
 mod run;
 mod run_world;
@@ -117,13 +119,20 @@ pub fn failed(msg: impl std::fmt::Display) -> ExitCode {
     ExitCode::from(EXIT_FAILED)
 }
 
-/// Makes a panic print "internal error" and exit with code 3.
+/// Makes a panic print "internal error" and exit with code 3, closing the trace being
+/// written (if any) with an `internal error` line.
 pub fn install_panic_hook() {
     std::panic::set_hook(Box::new(|info| {
         // A reader that went away (`readylog run ... | head`) is not a bug: stop quietly.
         if info.to_string().contains("Broken pipe") {
+            output::trace::close_open(&output::interrupt::exit(None));
             std::process::exit(i32::from(EXIT_OK));
         }
+        output::trace::close_open(&readylog_runtime::event::Exit {
+            ended: "internal error".into(),
+            time: None,
+            error: Some(info.to_string()),
+        });
         eprintln!("readylog: internal error: {info}");
         eprintln!("This is a bug in readylog; please report it with the input that caused it.");
         std::process::exit(i32::from(EXIT_INTERNAL));

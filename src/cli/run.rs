@@ -1,5 +1,7 @@
 //! `readylog run`: execute a program online against the symbolic environment.
 
+use super::output::interrupt;
+use super::output::trace::{self, Trace};
 use clap::Args;
 use readylog_lang::ast::{ExprKind, UnOp};
 use readylog_lang::check::{Env, Ty, check, load, read_from_disk};
@@ -143,9 +145,14 @@ pub fn run(args: &RunArgs) -> ExitCode {
     if until.is_nan() || until < 0.0 {
         return super::bad_input("--until must be a non-negative number of seconds");
     }
+    let trace = match args.trace.as_deref().map(Trace::create).transpose() {
+        Ok(t) => t,
+        Err(code) => return code,
+    };
+    let cancel = interrupt::install();
     let state = match act::initial_state(&prog) {
         Ok(s) => s,
-        Err(e) => return report_failure(&e, &sources, &[]),
+        Err(e) => return failed_before_start(trace.as_ref(), &e, &sources),
     };
     let opts = RunOptions {
         until,
@@ -156,20 +163,20 @@ pub fn run(args: &RunArgs) -> ExitCode {
         None => Box::new(Symbolic::new(state.clone(), seed, schedule)),
         Some(cmd) => match External::start(cmd, &prog) {
             Ok(e) => Box::new(e),
-            Err(e) => return report_failure(&e, &sources, &[]),
+            Err(e) => return failed_before_start(trace.as_ref(), &e, &sources),
         },
     };
     let mut runner = Runner::new(&prog, &sources, proc, state, opts);
+    runner.cancel_when(cancel);
     if args.timings {
         runner.sem.clock = Some(super::solve::wall_ms);
     }
-    let mut lines: Vec<String> = Vec::new();
     let quiet = args.quiet;
     let mut out = std::io::stdout().lock();
     let result = {
         let mut sink = |e: &Event| {
-            if args.trace.is_some() {
-                lines.push(e.to_json().to_string());
+            if let Some(t) = &trace {
+                t.line(&e.to_json().to_string());
             }
             if !quiet {
                 let _ = writeln!(out, "{}", e.text());
@@ -182,13 +189,12 @@ pub fn run(args: &RunArgs) -> ExitCode {
         runner.run(world.as_mut(), &mut sink)
     };
     drop(out);
-    if let Some(path) = &args.trace {
-        if let Err(e) = write_atomic(path, &lines) {
-            return super::bad_input(format!(
-                "cannot write the trace to `{}`: {e}",
-                path.display()
-            ));
-        }
+    let exit = match &result {
+        Ok(s) => trace::ended(&s.ended, s.time),
+        Err(e) => trace::failed(Some(runner.state.time), e.message.clone()),
+    };
+    if let Some(Err(code)) = trace.map(|t| t.close(&exit)) {
+        return code;
     }
     match result {
         Ok(s) => {
@@ -200,10 +206,21 @@ pub fn run(args: &RunArgs) -> ExitCode {
                 s.steps,
                 readylog_runtime::value::real(s.time)
             );
+            if s.ended == interrupt::INTERRUPTED {
+                return super::failed("run interrupted");
+            }
             ExitCode::from(super::EXIT_OK)
         }
         Err(e) => report_failure(&e, &sources, &e.backtrace),
     }
+}
+
+/// A failure before the first step: the trace (already created) is closed `failed`.
+fn failed_before_start(trace: Option<&Trace>, e: &RunError, sources: &SourceMap) -> ExitCode {
+    if let Some(Err(code)) = trace.map(|t| t.close(&trace::failed(Some(0.0), e.message.clone()))) {
+        return code;
+    }
+    report_failure(e, sources, &[])
 }
 
 /// Prints a run-time failure with its place and backtrace; exit code 1.
@@ -228,14 +245,6 @@ pub fn report_failure(e: &RunError, sources: &SourceMap, backtrace: &[String]) -
         eprintln!("  hint: {h}");
     }
     ExitCode::from(super::EXIT_FAILED)
-}
-
-fn write_atomic(path: &Path, lines: &[String]) -> std::io::Result<()> {
-    let tmp = path.with_extension("jsonl.tmp");
-    let mut text = lines.join("\n");
-    text.push('\n');
-    std::fs::write(&tmp, text)?;
-    std::fs::rename(&tmp, path)
 }
 
 fn read_event_file(path: &Path, prog: &Program, env: &Env) -> Result<Vec<Scheduled>, String> {

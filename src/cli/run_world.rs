@@ -1,130 +1,13 @@
 //! `readylog run SCENARIO.toml`: robots running their programs in a simulated world.
 
+use super::output::{interrupt, trace};
+use super::recorder::Recorder;
 use super::run::{RunArgs, report_failure};
-use super::status::StatusLine;
-use readylog_runtime::event::Event;
-use readylog_world::bind::{self, LoadError, Observer, RunLimits};
-use readylog_world::model::Frame;
-use readylog_world::render::{LogLine, Recording, frame_at, html, svg};
+use readylog_runtime::event::Exit;
+use readylog_world::bind::{self, LoadError, RunLimits};
 use readylog_world::scenario::{PrepareError, Scenario};
 use std::io::Write;
-use std::path::Path;
 use std::process::ExitCode;
-
-/// Collects what a run shows and writes: event lines, the trace, frames for a replay.
-struct Recorder {
-    quiet: bool,
-    trace: Option<Vec<String>>,
-    frames: Option<Vec<Frame>>,
-    log: Vec<LogLine>,
-    /// Per robot, a wait not yet written (consecutive waits are merged).
-    waits: Vec<(String, f64, f64)>,
-    status: StatusLine,
-}
-
-impl Recorder {
-    fn emit(&mut self, robot: &str, e: &Event) {
-        let json = (self.trace.is_some() || self.frames.is_some()).then(|| e.to_json());
-        if let (Some(t), Some(j)) = (&mut self.trace, &json) {
-            let mut j = j.clone();
-            if let Some(o) = j.as_object_mut() {
-                o.insert("robot".into(), robot.into());
-            }
-            t.push(j.to_string());
-        }
-        if self.quiet && self.frames.is_none() {
-            return;
-        }
-        let text = e.text();
-        if !self.quiet {
-            self.status.clear();
-            let _ = writeln!(std::io::stdout(), "{robot:>10} {text}");
-        }
-        if self.frames.is_some() {
-            let time = json
-                .as_ref()
-                .and_then(|j| j.get("t"))
-                .and_then(serde_json::Value::as_f64);
-            self.log.push(LogLine {
-                time: time.unwrap_or(0.0),
-                robot: robot.to_string(),
-                text: text.trim_start().to_string(),
-            });
-        }
-    }
-
-    fn flush_wait(&mut self, robot: &str) {
-        if let Some(i) = self.waits.iter().position(|w| w.0 == robot) {
-            let (r, from, until) = self.waits.remove(i);
-            self.emit(&r, &Event::Wait { time: from, until });
-        }
-    }
-
-    fn flush_all(&mut self) {
-        while let Some((r, _, _)) = self.waits.first().cloned() {
-            self.flush_wait(&r);
-        }
-    }
-}
-
-impl Observer for Recorder {
-    fn event(&mut self, robot: &str, e: &Event) {
-        if let Event::Wait { time, until } = e {
-            if let Some(w) = self.waits.iter_mut().find(|w| w.0 == robot) {
-                if (w.2 - time).abs() < 1e-9 {
-                    w.2 = *until;
-                    return;
-                }
-            }
-            self.flush_wait(robot);
-            self.waits.push((robot.to_string(), *time, *until));
-            return;
-        }
-        self.flush_wait(robot);
-        self.emit(robot, e);
-    }
-
-    fn frame(&mut self, f: &Frame) {
-        if let Some(t) = &mut self.trace {
-            let mut j = serde_json::to_value(f).unwrap_or_default();
-            if let Some(o) = j.as_object_mut() {
-                o.insert("kind".into(), "frame".into());
-                o.insert("v".into(), 1.into());
-            }
-            t.push(j.to_string());
-        }
-        if let Some(fs) = &mut self.frames {
-            fs.push(f.clone());
-        }
-    }
-
-    fn tick(&mut self, time: f64, status: &str) {
-        self.status.show(time, status);
-    }
-
-    fn note(&mut self, robot: &str, time: f64, text: &str) {
-        self.flush_wait(robot);
-        if let Some(t) = &mut self.trace {
-            let j = serde_json::json!({"kind": "world", "v": 1, "t": time, "robot": robot, "text": text});
-            t.push(j.to_string());
-        }
-        if !self.quiet {
-            self.status.clear();
-            let _ = writeln!(
-                std::io::stdout(),
-                "{robot:>10} {:>8}  world: {text}",
-                readylog_runtime::value::real(time)
-            );
-        }
-        if self.frames.is_some() {
-            self.log.push(LogLine {
-                time,
-                robot: robot.to_string(),
-                text: format!("world: {text}"),
-            });
-        }
-    }
-}
 
 /// Runs `readylog run SCENARIO.toml`.
 pub fn run(args: &RunArgs) -> ExitCode {
@@ -147,32 +30,23 @@ pub fn run(args: &RunArgs) -> ExitCode {
         .iter()
         .map(|p| (p.name.clone(), p.sources.clone()))
         .collect();
-    let wants_frames = args.replay.is_some() || args.svg.is_some();
-    let mut rec = Recorder {
-        quiet: args.quiet,
-        trace: args.trace.as_ref().map(|_| Vec::new()),
-        frames: wants_frames.then(Vec::new),
-        log: Vec::new(),
-        waits: Vec::new(),
-        status: StatusLine::new(),
+    let mut rec = match Recorder::create(args) {
+        Ok(r) => r,
+        Err(code) => return code,
     };
+    let cancel = interrupt::install();
     let duration = args.until.unwrap_or(sc.duration);
-    if let Some(t) = &mut rec.trace {
-        t.push(
-            serde_json::json!({
-                "kind": "scenario", "v": 1, "scenario": sc.name, "world": sc.kind(),
-                "seed": seed, "duration": duration,
-                "robots": sc.robots.iter().map(|r| r.name.clone()).collect::<Vec<_>>(),
-            })
-            .to_string(),
-        );
-        let mut j = serde_json::to_value(&scene).unwrap_or_default();
-        if let Some(o) = j.as_object_mut() {
-            o.insert("kind".into(), "scene".into());
-            o.insert("v".into(), 1.into());
-        }
-        t.push(j.to_string());
+    rec.trace_line(&serde_json::json!({
+        "kind": "scenario", "v": 1, "scenario": sc.name, "world": sc.kind(),
+        "seed": seed, "duration": duration,
+        "robots": sc.robots.iter().map(|r| r.name.clone()).collect::<Vec<_>>(),
+    }));
+    let mut j = serde_json::to_value(&scene).unwrap_or_default();
+    if let Some(o) = j.as_object_mut() {
+        o.insert("kind".into(), "scene".into());
+        o.insert("v".into(), 1.into());
     }
+    rec.trace_line(&j);
     let limits = RunLimits {
         duration,
         seed,
@@ -180,26 +54,26 @@ pub fn run(args: &RunArgs) -> ExitCode {
         clock: args
             .timings
             .then_some(super::solve::wall_ms as readylog_runtime::dt::Clock),
+        cancel: Some(cancel),
     };
     let result = bind::run(world, programs, sc.params, limits, &mut rec);
-    rec.flush_all();
-    rec.status.clear();
+    rec.end_of_run();
     let out = match result {
         Ok(o) => o,
-        Err(e) => return report_failure(&e, &readylog_lang::SourceMap::new(), &[]),
+        Err(e) => {
+            let _ = rec.finish(&scene, &trace::failed(None, e.message.clone()));
+            return report_failure(&e, &readylog_lang::SourceMap::new(), &[]);
+        }
     };
-    if let Some(t) = &mut rec.trace {
-        let metrics: serde_json::Map<String, serde_json::Value> = out
-            .metrics
-            .iter()
-            .map(|(k, v)| (k.clone(), (*v).into()))
-            .collect();
-        t.push(
-            serde_json::json!({"kind": "metrics", "v": 1, "t": out.time, "metrics": metrics})
-                .to_string(),
-        );
-    }
-    if let Err(code) = write_outputs(args, &rec, scene) {
+    let metrics: serde_json::Map<String, serde_json::Value> = out
+        .metrics
+        .iter()
+        .map(|(k, v)| (k.clone(), (*v).into()))
+        .collect();
+    rec.trace_line(
+        &serde_json::json!({"kind": "metrics", "v": 1, "t": out.time, "metrics": metrics}),
+    );
+    if let Err(code) = rec.finish(&scene, &exit_of(&out)) {
         return code;
     }
     print_summary(&sc, seed, &out);
@@ -214,60 +88,42 @@ pub fn run(args: &RunArgs) -> ExitCode {
             );
         }
     }
+    if out.interrupted {
+        return super::failed("run interrupted");
+    }
     ExitCode::from(super::EXIT_OK)
 }
 
-fn write_outputs(
-    args: &RunArgs,
-    rec: &Recorder,
-    scene: readylog_world::model::Scene,
-) -> Result<(), ExitCode> {
-    if let (Some(path), Some(lines)) = (&args.trace, &rec.trace) {
-        let mut text = lines.join("\n");
-        text.push('\n');
-        write_atomic(path, &text, "trace")?;
+/// How the run ended, for the trace's `exit` line: `interrupted`, `failed` (the first robot
+/// whose program failed), or `final`.
+fn exit_of(out: &bind::Outcome) -> Exit {
+    if out.interrupted {
+        return interrupt::exit(Some(out.time));
     }
-    let frames = rec.frames.as_deref().unwrap_or(&[]);
-    if let Some(path) = &args.svg {
-        let at = args.at.unwrap_or(f64::INFINITY);
-        let Some(f) = frame_at(frames, at).or(frames.first()) else {
-            return Err(super::failed("the run recorded no frame to draw"));
-        };
-        write_atomic(path, &svg::write_snapshot(&scene, f), "snapshot")?;
+    let failure = out.ends.iter().find_map(|(robot, end)| {
+        end.as_ref()
+            .err()
+            .map(|e| format!("robot `{robot}`: {}", e.message))
+    });
+    match failure {
+        Some(error) => trace::failed(Some(out.time), error),
+        None => trace::ended("final", out.time),
     }
-    if let Some(path) = &args.replay {
-        let recording = Recording {
-            scene,
-            frames: frames.to_vec(),
-            log: rec.log.clone(),
-        };
-        write_atomic(path, &html::write_replay(&recording), "replay")?;
-    }
-    Ok(())
-}
-
-/// Writes `text` to `path` through a temporary file, so a failure leaves nothing half-written.
-fn write_atomic(path: &Path, text: &str, what: &str) -> Result<(), ExitCode> {
-    let tmp = path.with_extension("tmp~");
-    std::fs::write(&tmp, text)
-        .and_then(|()| std::fs::rename(&tmp, path))
-        .map_err(|e| {
-            let _ = std::fs::remove_file(&tmp);
-            super::bad_input(format!(
-                "cannot write the {what} to `{}`: {e}",
-                path.display()
-            ))
-        })
 }
 
 fn print_summary(sc: &Scenario, seed: u64, out: &bind::Outcome) {
     let mut o = std::io::stdout().lock();
     let _ = writeln!(
         o,
-        "summary: {} scenario `{}`, seed {seed}, {} s simulated: {}",
+        "summary: {} scenario `{}`, seed {seed}, {} s simulated{}: {}",
         sc.kind(),
         sc.name,
         readylog_runtime::value::real(out.time),
+        if out.interrupted {
+            " (interrupted)"
+        } else {
+            ""
+        },
         out.status
     );
     for (k, v) in &out.metrics {
@@ -276,6 +132,7 @@ fn print_summary(sc: &Scenario, seed: u64, out: &bind::Outcome) {
     for (robot, end) in &out.ends {
         let how = match end {
             Ok(Some(s)) => format!("{} after {} actions", s.ended, s.actions),
+            Ok(None) if out.interrupted => "running when the run was interrupted".to_string(),
             Ok(None) => "running when the scenario ended".to_string(),
             Err(e) => format!("failed: {}", e.message),
         };
