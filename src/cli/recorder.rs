@@ -76,6 +76,14 @@ impl Recorder {
         Ok(())
     }
 
+    /// The run could not start: closes the trace with `exit`; the replay and the snapshot
+    /// stay empty (there is nothing to draw).
+    pub fn abandon(self, exit: &Exit) {
+        if let Some(t) = &self.trace {
+            let _ = t.close(exit);
+        }
+    }
+
     fn emit(&mut self, robot: &str, e: &Event) {
         let json = (self.trace.is_some() || self.replay.is_some()).then(|| e.to_json());
         if let (Some(t), Some(j)) = (&self.trace, &json) {

@@ -5,6 +5,7 @@ use super::recorder::Recorder;
 use super::run::{RunArgs, report_failure};
 use readylog_runtime::event::Exit;
 use readylog_world::bind::{self, LoadError, RunLimits};
+use readylog_world::model::Scene;
 use readylog_world::scenario::{PrepareError, Scenario};
 use std::io::Write;
 use std::process::ExitCode;
@@ -36,17 +37,7 @@ pub fn run(args: &RunArgs) -> ExitCode {
     };
     let cancel = interrupt::install();
     let duration = args.until.unwrap_or(sc.duration);
-    rec.trace_line(&serde_json::json!({
-        "kind": "scenario", "v": 1, "scenario": sc.name, "world": sc.kind(),
-        "seed": seed, "duration": duration,
-        "robots": sc.robots.iter().map(|r| r.name.clone()).collect::<Vec<_>>(),
-    }));
-    let mut j = serde_json::to_value(&scene).unwrap_or_default();
-    if let Some(o) = j.as_object_mut() {
-        o.insert("kind".into(), "scene".into());
-        o.insert("v".into(), 1.into());
-    }
-    rec.trace_line(&j);
+    trace_header(&rec, &sc, seed, duration, &scene);
     let limits = RunLimits {
         duration,
         seed,
@@ -61,7 +52,7 @@ pub fn run(args: &RunArgs) -> ExitCode {
     let out = match result {
         Ok(o) => o,
         Err(e) => {
-            let _ = rec.finish(&scene, &trace::failed(None, e.message.clone()));
+            rec.abandon(&trace::failed(None, e.message.clone()));
             return report_failure(&e, &readylog_lang::SourceMap::new(), &[]);
         }
     };
@@ -92,6 +83,21 @@ pub fn run(args: &RunArgs) -> ExitCode {
         return super::failed("run interrupted");
     }
     ExitCode::from(super::EXIT_OK)
+}
+
+/// The trace's first two lines: what runs (`scenario`) and what does not move (`scene`).
+fn trace_header(rec: &Recorder, sc: &Scenario, seed: u64, duration: f64, scene: &Scene) {
+    rec.trace_line(&serde_json::json!({
+        "kind": "scenario", "v": 1, "scenario": sc.name, "world": sc.kind(),
+        "seed": seed, "duration": duration,
+        "robots": sc.robots.iter().map(|r| r.name.clone()).collect::<Vec<_>>(),
+    }));
+    let mut j = serde_json::to_value(scene).unwrap_or_default();
+    if let Some(o) = j.as_object_mut() {
+        o.insert("kind".into(), "scene".into());
+        o.insert("v".into(), 1.into());
+    }
+    rec.trace_line(&j);
 }
 
 /// How the run ended, for the trace's `exit` line: `interrupted`, `failed` (the first robot
