@@ -22,6 +22,8 @@ pub struct Recorder {
     snapshot: Option<Snapshot>,
     /// Per robot, a wait not yet written (consecutive waits are merged).
     waits: Vec<(String, f64, f64)>,
+    /// Per robot, how often a `solve` policy was cut at its horizon.
+    cuts: Vec<(String, u64)>,
     status: StatusLine,
 }
 
@@ -43,8 +45,22 @@ impl Recorder {
             replay,
             snapshot,
             waits: Vec::new(),
+            cuts: Vec::new(),
             status: StatusLine::new(),
         })
+    }
+
+    /// How often a `solve` policy of `robot` was cut at its horizon (the rest of its body
+    /// dropped).
+    pub fn cuts(&self, robot: &str) -> u64 {
+        self.cuts.iter().find(|c| c.0 == robot).map_or(0, |c| c.1)
+    }
+
+    fn count_cut(&mut self, robot: &str) {
+        match self.cuts.iter_mut().find(|c| c.0 == robot) {
+            Some(c) => c.1 += 1,
+            None => self.cuts.push((robot.to_string(), 1)),
+        }
     }
 
     /// Appends a line to the trace, if there is one.
@@ -134,6 +150,9 @@ impl Observer for Recorder {
             self.flush_wait(robot);
             self.waits.push((robot.to_string(), *time, *until));
             return;
+        }
+        if let Event::Cut { .. } = e {
+            self.count_cut(robot);
         }
         self.flush_wait(robot);
         self.emit(robot, e);

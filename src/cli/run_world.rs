@@ -64,10 +64,11 @@ pub fn run(args: &RunArgs) -> ExitCode {
     rec.trace_line(
         &serde_json::json!({"kind": "metrics", "v": 1, "t": out.time, "metrics": metrics}),
     );
+    let cuts: Vec<u64> = out.ends.iter().map(|(r, _)| rec.cuts(r)).collect();
     if let Err(code) = rec.finish(&scene, &exit_of(&out)) {
         return code;
     }
-    print_summary(&sc, seed, &out);
+    print_summary(&sc, seed, &out, &cuts);
     for (robot, end) in &out.ends {
         if let Err(e) = end {
             eprintln!("readylog: robot `{robot}`:");
@@ -117,7 +118,9 @@ fn exit_of(out: &bind::Outcome) -> Exit {
     }
 }
 
-fn print_summary(sc: &Scenario, seed: u64, out: &bind::Outcome) {
+/// Prints the summary: the metrics, and how each robot's program ended (with `cuts[i]`, the
+/// `solve` policies of robot `i` cut at their horizon).
+fn print_summary(sc: &Scenario, seed: u64, out: &bind::Outcome, cuts: &[u64]) {
     let mut o = std::io::stdout().lock();
     let _ = writeln!(
         o,
@@ -135,14 +138,19 @@ fn print_summary(sc: &Scenario, seed: u64, out: &bind::Outcome) {
     for (k, v) in &out.metrics {
         let _ = writeln!(o, "  {k:<16} {}", readylog_runtime::value::real(*v));
     }
-    for (robot, end) in &out.ends {
+    for (i, (robot, end)) in out.ends.iter().enumerate() {
         let how = match end {
             Ok(Some(s)) => format!("{} after {} actions", s.ended, s.actions),
             Ok(None) if out.interrupted => "running when the run was interrupted".to_string(),
             Ok(None) => "running when the scenario ended".to_string(),
             Err(e) => format!("failed: {}", e.message),
         };
-        let _ = writeln!(o, "  robot {robot}: {how}");
+        let cut = match cuts.get(i).copied().unwrap_or(0) {
+            0 => String::new(),
+            1 => "; 1 solve policy cut at its horizon".to_string(),
+            n => format!("; {n} solve policies cut at their horizon"),
+        };
+        let _ = writeln!(o, "  robot {robot}: {how}{cut}");
     }
 }
 
