@@ -243,8 +243,9 @@ pub trait WorldModel: Send {
     fn metrics(&self) -> Vec<(String, f64)>;
     /// A one-line status (simulated time is added by the caller): score or requests served.
     fn status(&self) -> String;
-    /// Whether the run has nothing left to do (every request served and none to come);
-    /// the run also ends at the scenario's duration.
+    /// Whether the world has nothing left to do (every request served and none to come).
+    /// The run then ends as soon as no program can act by itself (see [`crate::bind::run`]);
+    /// it also ends at the scenario's duration.
     fn finished(&self) -> bool;
 }
 

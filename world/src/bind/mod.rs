@@ -48,8 +48,10 @@ pub struct RunLimits {
     pub clock: Option<readylog_runtime::dt::Clock>,
 }
 
-/// Runs every robot's program in `world` until the duration, the world's end, or every
-/// program's end. `robots` are in the world's robot order.
+/// Runs every robot's program in `world` until the duration, until every program's end, or
+/// until the world has nothing left to do ([`WorldModel::finished`]) while no program can act
+/// by itself (no skill or local action in flight, no wait for a time within the run).
+/// `robots` are in the world's robot order.
 pub fn run(
     world: Box<dyn WorldModel>,
     mut robots: Vec<RobotProgram>,

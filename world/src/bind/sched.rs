@@ -55,6 +55,25 @@ struct Slot {
     sensed: HashMap<String, WVal>,
 }
 
+impl Slot {
+    /// Whether this robot's program can still act before `duration` without an event from
+    /// the world: a skill or a program-local action is in flight, a report waits for it, or
+    /// it waits for a time within the run (a `wait_for` on `now`; a wait that only ends
+    /// past the run asks for a time after `duration`).
+    fn can_act(&self, duration: f64) -> bool {
+        match self.phase {
+            Phase::Finished(_) => false,
+            Phase::Running => true,
+            Phase::Waiting(until) => {
+                self.busy
+                    || self.local_until.is_some()
+                    || !self.queue.is_empty()
+                    || until.is_some_and(|u| u <= duration)
+            }
+        }
+    }
+}
+
 /// What a run produced.
 #[derive(Debug)]
 pub struct Outcome {
@@ -116,7 +135,8 @@ impl<'o> Sched<'o> {
         }
     }
 
-    /// Runs until `duration`, the world has nothing left, or every program ended.
+    /// Runs until `duration`, until every program ended, or until the world has nothing
+    /// left to do while no program can act by itself.
     pub(crate) fn run(mut self, duration: f64) -> Outcome {
         for i in 0..self.slots.len() {
             self.sense(i);
@@ -128,7 +148,7 @@ impl<'o> Sched<'o> {
         self.emit_frame();
         let mut k: u64 = 0;
         let mut events = Vec::new();
-        while self.now < duration - 1e-9 && !self.all_finished() && !lock(&self.world).finished() {
+        while self.now < duration - 1e-9 && !self.all_finished() && !self.quiet_end(duration) {
             self.now = {
                 let mut w = lock(&self.world);
                 w.step(self.params.dt);
@@ -156,6 +176,15 @@ impl<'o> Sched<'o> {
         self.slots
             .iter()
             .all(|s| matches!(s.phase, Phase::Finished(_)))
+    }
+
+    /// Whether the run is over before its duration: the world has nothing left to do and
+    /// no program can do anything more by itself (see [`Slot::can_act`]), nor is a
+    /// teammate's shared write on its way.
+    fn quiet_end(&self, duration: f64) -> bool {
+        self.pending.is_empty()
+            && !self.slots.iter().any(|s| s.can_act(duration))
+            && lock(&self.world).finished()
     }
 
     fn exog(&mut self, e: WorldEvent) {
@@ -234,10 +263,12 @@ impl<'o> Sched<'o> {
                 });
             }
         }
-        // Strictly before `now + 1e-9`: a program asks for its time limit plus 1e-9 to mean
-        // "past the end", and answering that at the limit itself (the run's last step) would
-        // hand it back its own instant forever (the run never ended).
-        if !s.queue.is_empty() || until.is_some_and(|u| u < now + 1e-9) {
+        // A deadline is answered at the first step at or after it, never before: a program
+        // answered before its time (`wait_for now > 0.5` asks for the double after 0.5)
+        // would find its condition still false and ask for the same instant again, forever.
+        // So a program asking for its time limit plus 1e-9 ("past the end") is not answered
+        // at the limit itself, the run's last step.
+        if !s.queue.is_empty() || until.is_some_and(|u| u <= now) {
             return Some(std::mem::take(&mut s.queue));
         }
         None
