@@ -297,3 +297,53 @@ fn a_robot_whose_program_fails_names_the_robot_and_exits_1() {
     assert!(err.contains("in procedure fetch"), "{err}");
     assert!(err.contains("`!` found `none`"), "{err}");
 }
+
+/// A scenario in its own folder: robot `r1` running `program` on the shipped floor, with
+/// `top` (top-level keys) added; the path of the scenario.
+fn scratch_scenario(name: &str, top: &str, program: &str) -> PathBuf {
+    let dir = temp_dir().join(name);
+    std::fs::create_dir_all(&dir).unwrap();
+    std::fs::write(dir.join("p.rlg"), program).unwrap();
+    let floor = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("programs/delivery");
+    let text = format!(
+        "world = \"office\"\nduration = 10.0\n{top}\n\n[[robots]]\nname = \"r1\"\n\
+         start = [5.0, 9.0, 0.0]\nprogram = \"p.rlg\"\n\n[office]\nmap = {:?}\nlayout = {:?}\n",
+        floor.join("office.map").display().to_string(),
+        floor.join("office_rooms.toml").display().to_string(),
+    );
+    let p = dir.join("s.toml");
+    std::fs::write(&p, text).unwrap();
+    p
+}
+
+/// Three hundred program-local actions, then a report: several hundred transitions.
+const COUNT: &str = "fluent n: int = 0\naction inc() { requires n < 300; effect { n := n + 1; } }\n\
+                     proc main() { while n < 300 { inc(); } report \"done\"; }\n";
+
+#[test]
+fn max_steps_from_the_scenario_holds_unless_the_command_line_overrides_it() {
+    let p = scratch_scenario("steps", "max_steps = 100", COUNT);
+    let p = p.to_str().unwrap();
+    for args in [vec!["run", p, "--quiet"], vec!["eval", p, "--runs", "1"]] {
+        let out = readylog(&args);
+        assert_eq!(out.status.code(), Some(1), "{args:?}: {}", s(&out.stdout));
+        let err = s(&out.stderr);
+        assert!(err.contains("budget of 100 steps"), "{args:?}: {err}");
+    }
+    let more = ["--max-steps", "100000"];
+    for mut args in [vec!["run", p, "--quiet"], vec!["eval", p, "--runs", "1"]] {
+        args.extend(more);
+        let out = readylog(&args);
+        assert_eq!(out.status.code(), Some(0), "{args:?}: {}", s(&out.stderr));
+    }
+    let out = readylog(&["run", p, "--quiet", "--max-steps", "150"]);
+    assert!(
+        s(&out.stderr).contains("budget of 150 steps"),
+        "{}",
+        s(&out.stderr)
+    );
+    for cmd in ["run", "eval"] {
+        let out = readylog(&[cmd, p, "--max-steps", "0"]);
+        assert_eq!(out.status.code(), Some(2), "{cmd}: {}", s(&out.stderr));
+    }
+}

@@ -26,6 +26,9 @@ pub struct EvalArgs {
     /// Simulated seconds per run (default: the scenario's `duration`).
     #[arg(long, value_name = "T")]
     pub until: Option<f64>,
+    /// Transitions each program may take per run (default: the scenario's `max_steps`).
+    #[arg(long, value_name = "N")]
+    pub max_steps: Option<u64>,
     /// Write every run's metrics to this CSV file (one row per seed).
     #[arg(long, value_name = "FILE")]
     pub csv: Option<PathBuf>,
@@ -49,6 +52,9 @@ pub fn run(args: &EvalArgs) -> ExitCode {
     if args.jobs == Some(0) {
         return super::bad_input("--jobs must be at least 1");
     }
+    if args.max_steps == Some(0) {
+        return super::bad_input("--max-steps must be at least 1");
+    }
     if let Some(u) = args.until {
         if !(u.is_finite() && u > 0.0) {
             return super::bad_input("--until must be a positive number of seconds");
@@ -70,7 +76,7 @@ pub fn run(args: &EvalArgs) -> ExitCode {
         (1..=args.runs)
             .into_par_iter()
             .map(|seed| {
-                let r = one(&sc, seed, args.until);
+                let r = one(&sc, sc.limits(Some(seed), args.until, args.max_steps));
                 bar.inc(1);
                 r
             })
@@ -121,18 +127,12 @@ fn progress(n: u64) -> ProgressBar {
     bar
 }
 
-/// One run with `seed`: its metrics, or the first robot's error.
-fn one(sc: &Scenario, seed: u64, until: Option<f64>) -> RunMetrics {
-    let (world, programs) = sc.prepare(seed).map_err(|e| match e {
+/// One run with `limits`: its metrics, or the first robot's error.
+fn one(sc: &Scenario, limits: RunLimits) -> RunMetrics {
+    let (world, programs) = sc.prepare(limits.seed).map_err(|e| match e {
         PrepareError::Scenario(e) => e.to_string(),
         PrepareError::Program(r, _) => format!("robot `{r}`'s program does not load"),
     })?;
-    let limits = RunLimits {
-        duration: until.unwrap_or(sc.duration),
-        seed,
-        max_steps: sc.max_steps,
-        clock: None,
-    };
     let out = bind::run(world, programs, sc.params, limits, &mut ()).map_err(|e| e.message)?;
     for (robot, end) in &out.ends {
         if let Err(e) = end {

@@ -34,9 +34,10 @@ pub struct RunArgs {
     /// Stop at this simulated time, in seconds. Default 3600, or the scenario's `duration`.
     #[arg(long, value_name = "T")]
     pub until: Option<f64>,
-    /// Stop with an error after this many transitions.
-    #[arg(long, default_value_t = 1_000_000, value_name = "N")]
-    pub max_steps: u64,
+    /// Stop with an error after this many transitions. Default 1,000,000, or the
+    /// scenario's `max_steps`.
+    #[arg(long, value_name = "N")]
+    pub max_steps: Option<u64>,
     /// An exogenous event: "TIME action(args)", for example "5.0 request(3, lab, hall)". Repeatable.
     #[arg(long, value_name = "EVENT")]
     pub exog: Vec<String>,
@@ -149,7 +150,7 @@ pub fn run(args: &RunArgs) -> ExitCode {
     };
     let opts = RunOptions {
         until,
-        max_steps: args.max_steps,
+        max_steps: args.max_steps.unwrap_or(1_000_000),
         seed,
     };
     let mut world: Box<dyn Environment> = match &args.env {

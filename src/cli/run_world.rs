@@ -137,6 +137,9 @@ pub fn run(args: &RunArgs) -> ExitCode {
             return super::bad_input("--until must be a positive number of seconds");
         }
     }
+    if args.max_steps == Some(0) {
+        return super::bad_input("--max-steps must be at least 1");
+    }
     let seed = args.seed.unwrap_or(sc.seed);
     let (world, programs) = match sc.prepare(seed) {
         Ok(x) => x,
@@ -174,12 +177,10 @@ pub fn run(args: &RunArgs) -> ExitCode {
         t.push(j.to_string());
     }
     let limits = RunLimits {
-        duration,
-        seed,
-        max_steps: args.max_steps,
         clock: args
             .timings
             .then_some(super::solve::wall_ms as readylog_runtime::dt::Clock),
+        ..sc.limits(Some(seed), Some(duration), args.max_steps)
     };
     let result = bind::run(world, programs, sc.params, limits, &mut rec);
     rec.flush_all();

@@ -287,22 +287,33 @@ impl Scenario {
         Ok((world, programs))
     }
 
+    /// The limits of a run: each value given (on the command line) overrides the
+    /// scenario's `seed`, `duration` and `max_steps`; the scenario's own holds otherwise.
+    #[must_use]
+    pub fn limits(
+        &self,
+        seed: Option<u64>,
+        duration: Option<f64>,
+        max_steps: Option<u64>,
+    ) -> RunLimits {
+        RunLimits {
+            duration: duration.unwrap_or(self.duration),
+            seed: seed.unwrap_or(self.seed),
+            max_steps: max_steps.unwrap_or(self.max_steps),
+            clock: None,
+        }
+    }
+
     /// Runs the scenario with `seed` (the scenario's own when `None`) for `duration` seconds
-    /// (the scenario's own when `None`).
+    /// (the scenario's own when `None`), with the scenario's `max_steps`.
     pub fn run(
         &self,
         seed: Option<u64>,
         duration: Option<f64>,
         observer: &mut dyn Observer,
     ) -> Result<Result<Outcome, RunError>, PrepareError> {
-        let seed = seed.unwrap_or(self.seed);
-        let (world, programs) = self.prepare(seed)?;
-        let limits = RunLimits {
-            duration: duration.unwrap_or(self.duration),
-            seed,
-            max_steps: self.max_steps,
-            clock: None,
-        };
+        let limits = self.limits(seed, duration, None);
+        let (world, programs) = self.prepare(limits.seed)?;
         Ok(bind::run(world, programs, self.params, limits, observer))
     }
 }
