@@ -24,7 +24,9 @@ pub fn run(args: &PlanArgs) -> ExitCode {
             "a world file has its own start and goal; --from and --to are for grid maps",
         );
     }
-    if std::fs::read_to_string(&args.map).is_ok_and(|t| world_dimension(&t) == 3) {
+    // A file that cannot be read is reported by `load_world` below.
+    let text = readylog_input::read_text(&args.map, readylog_input::TEXT_LIMIT);
+    if text.is_ok_and(|t| world_dimension(&t) == 3) {
         return run_3d(args);
     }
     let world = match load_world(&args.map) {

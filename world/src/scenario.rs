@@ -118,11 +118,13 @@ impl Scenario {
     /// Reads and checks the scenario at `path`.
     pub fn load(path: &Path) -> Result<Scenario, ScenarioError> {
         let file = path.display().to_string();
-        let text = std::fs::read_to_string(path).map_err(|e| ScenarioError {
-            file: file.clone(),
-            at: None,
-            message: format!("cannot read the scenario: {e}"),
-            hint: Some("check the path".into()),
+        let text = readylog_input::read_text(path, readylog_input::TEXT_LIMIT).map_err(|e| {
+            ScenarioError {
+                file: file.clone(),
+                at: None,
+                message: format!("cannot read the scenario: {e}"),
+                hint: Some("check the path".into()),
+            }
         })?;
         Self::parse(path, text)
     }
@@ -272,11 +274,15 @@ impl Scenario {
         let mut programs = Vec::new();
         for r in &self.robots {
             let path = self.program_path(r);
-            if !path.is_file() {
+            if let Err(e) = readylog_input::check_file(&path, readylog_input::TEXT_LIMIT) {
                 return Err(PrepareError::Scenario(ScenarioError {
                     file: self.path.display().to_string(),
                     at: locate(&self.text, &r.program),
-                    message: format!("robot `{}`: no program file `{}`", r.name, path.display()),
+                    message: format!(
+                        "robot `{}`: no program file `{}`: {e}",
+                        r.name,
+                        path.display()
+                    ),
                     hint: Some("`program` is a path relative to the scenario file".into()),
                 }));
             }

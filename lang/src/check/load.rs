@@ -19,15 +19,10 @@ pub struct Program {
 /// Reads a file's text; the error is a reason in the user's words.
 pub type Reader<'a> = dyn FnMut(&Path) -> Result<String, String> + 'a;
 
-/// Reads a file from disk, rejecting text that is not UTF-8.
+/// Reads a file from disk: a regular file of at most [`readylog_input::TEXT_LIMIT`] bytes
+/// of UTF-8 text (a FIFO or a device is refused before it is opened).
 pub fn read_from_disk(path: &Path) -> Result<String, String> {
-    let bytes = std::fs::read(path).map_err(|e| e.to_string())?;
-    String::from_utf8(bytes).map_err(|e| {
-        format!(
-            "the file is not UTF-8 text (invalid byte at offset {})",
-            e.utf8_error().valid_up_to()
-        )
-    })
+    readylog_input::read_text(path, readylog_input::TEXT_LIMIT).map_err(|e| e.to_string())
 }
 
 /// Parses `text` as the file at `path`, then its imports through `read`.

@@ -197,16 +197,19 @@ pub fn parse_world(text: &str, file: &str) -> Result<World2d, WorldError> {
     })
 }
 
-/// Reads and parses a world file.
-pub fn load_world(path: &Path) -> Result<World2d, WorldError> {
-    let file = path.display().to_string();
-    let text = std::fs::read_to_string(path).map_err(|e| WorldError {
-        file: file.clone(),
+/// The text of a world file: a regular file of at most [`readylog_input::TEXT_LIMIT`] bytes.
+pub(super) fn read_world_text(path: &Path) -> Result<String, WorldError> {
+    readylog_input::read_text(path, readylog_input::TEXT_LIMIT).map_err(|e| WorldError {
+        file: path.display().to_string(),
         line: 0,
         column: 0,
         message: format!("cannot read the world file: {e}"),
-    })?;
-    parse_world(&text, &file)
+    })
+}
+
+/// Reads and parses a world file.
+pub fn load_world(path: &Path) -> Result<World2d, WorldError> {
+    parse_world(&read_world_text(path)?, &path.display().to_string())
 }
 
 /// Writes a world in the file format that [`parse_world`] reads (numbers printed exactly).

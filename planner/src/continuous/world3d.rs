@@ -142,14 +142,10 @@ pub fn parse_world3d(text: &str, file: &str) -> Result<World3d, WorldError> {
 
 /// Reads and parses a 3D world file.
 pub fn load_world3d(path: &Path) -> Result<World3d, WorldError> {
-    let file = path.display().to_string();
-    let text = std::fs::read_to_string(path).map_err(|e| WorldError {
-        file: file.clone(),
-        line: 0,
-        column: 0,
-        message: format!("cannot read the world file: {e}"),
-    })?;
-    parse_world3d(&text, &file)
+    parse_world3d(
+        &super::world::read_world_text(path)?,
+        &path.display().to_string(),
+    )
 }
 
 /// Writes a 3D world in the format [`parse_world3d`] reads.

@@ -58,8 +58,10 @@ fn err(file: &str, line: usize, message: impl Into<String>) -> MapError {
     }
 }
 
+/// The text of a map or scenario file: a regular file of at most
+/// [`readylog_input::MAP_LIMIT`] bytes.
 fn read(path: &Path) -> Result<String, MapError> {
-    std::fs::read_to_string(path)
+    readylog_input::read_text(path, readylog_input::MAP_LIMIT)
         .map_err(|e| err(&path.display().to_string(), 0, format!("cannot read: {e}")))
 }
 

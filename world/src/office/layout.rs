@@ -99,8 +99,8 @@ pub fn load_layout(
     }
     let path = base_dir.join(file);
     let shown = path.display().to_string();
-    let text =
-        std::fs::read_to_string(&path).map_err(|e| format!("`office.layout`: {shown}: {e}"))?;
+    let text = readylog_input::read_text(&path, readylog_input::TEXT_LIMIT)
+        .map_err(|e| format!("`office.layout`: {shown}: {e}"))?;
     let layout: Layout = toml::from_str(&text).map_err(|e| {
         let line = e
             .span()
