@@ -149,7 +149,7 @@ fn bad_scenarios_are_errors_with_file_and_line() {
         (
             "duration",
             |t| t.replace("duration = 400.0", "duration = -5.0"),
-            "`duration` must be a positive",
+            "`duration` must be in [0.01, 1000000], not -5",
         ),
         (
             "program",

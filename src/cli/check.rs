@@ -103,8 +103,10 @@ pub fn run(args: &CheckArgs) -> ExitCode {
 
 /// The signature of a scenario's world, and its kind.
 fn world_signature(path: &std::path::Path) -> Result<(WorldSignature, &'static str), ExitCode> {
-    let sc = Scenario::load(path).map_err(super::bad_input)?;
-    let world = sc.build_world(sc.seed).map_err(super::bad_input)?;
+    let sc = Scenario::load(path).map_err(|e| super::run_world::scenario_failed(&e))?;
+    let world = sc
+        .build_world(sc.seed)
+        .map_err(|e| super::run_world::scenario_failed(&e))?;
     Ok((world.signature(), sc.kind()))
 }
 

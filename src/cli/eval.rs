@@ -44,7 +44,7 @@ type RunMetrics = Result<Vec<(String, f64)>, String>;
 pub fn run(args: &EvalArgs) -> ExitCode {
     let sc = match Scenario::load(&args.scenario) {
         Ok(s) => s,
-        Err(e) => return super::bad_input(e),
+        Err(e) => return super::run_world::scenario_failed(&e),
     };
     if args.runs == 0 {
         return super::bad_input("--runs must be at least 1");

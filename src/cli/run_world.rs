@@ -6,7 +6,7 @@ use readylog_runtime::event::Event;
 use readylog_world::bind::{self, LoadError, Observer, RunLimits};
 use readylog_world::model::Frame;
 use readylog_world::render::{LogLine, Recording, frame_at, html, svg};
-use readylog_world::scenario::{PrepareError, Scenario};
+use readylog_world::scenario::{PrepareError, Scenario, ScenarioErrors};
 use std::io::Write;
 use std::path::Path;
 use std::process::ExitCode;
@@ -130,7 +130,7 @@ impl Observer for Recorder {
 pub fn run(args: &RunArgs) -> ExitCode {
     let sc = match Scenario::load(&args.file) {
         Ok(s) => s,
-        Err(e) => return super::bad_input(e),
+        Err(e) => return scenario_failed(&e),
     };
     if let Some(u) = args.until {
         if !(u.is_finite() && u > 0.0) {
@@ -284,10 +284,18 @@ fn print_summary(sc: &Scenario, seed: u64, out: &bind::Outcome) {
     }
 }
 
+/// Prints every problem of a scenario, each as an error; exit code 2.
+pub fn scenario_failed(e: &ScenarioErrors) -> ExitCode {
+    for one in &e.0 {
+        eprintln!("readylog: error: {one}");
+    }
+    ExitCode::from(super::EXIT_BAD_INPUT)
+}
+
 /// Prints why a scenario could not start; exit code 2.
 pub fn prepare_failed(e: PrepareError) -> ExitCode {
     match e {
-        PrepareError::Scenario(e) => super::bad_input(e),
+        PrepareError::Scenario(e) => scenario_failed(&e),
         PrepareError::Program(robot, LoadError::Message(m)) => {
             super::bad_input(format!("robot `{robot}`: {m}"))
         }

@@ -1,5 +1,6 @@
 //! The simulation's parameters, in one place, every default documented.
 
+use crate::problem::Problems;
 use serde::Deserialize;
 
 /// How the simulation steps. A scenario's `[params]` table overrides any field.
@@ -55,8 +56,8 @@ impl SimParams {
         ((1.0 / (hz * self.dt)).round() as u64).max(1)
     }
 
-    /// Checks the values: every rate and the step positive and finite.
-    pub fn validate(&self) -> Result<(), String> {
+    /// Checks every value against its documented range (keys `params.dt`, ...).
+    pub fn check(&self, p: &mut Problems) {
         let fields = [
             ("dt", self.dt),
             ("cycle_hz", self.cycle_hz),
@@ -66,17 +67,18 @@ impl SimParams {
             ("frame_hz", self.frame_hz),
         ];
         for (name, v) in fields {
-            if !(v.is_finite() && v > 0.0) {
-                return Err(format!("`{name}` must be a positive number, not {v}"));
-            }
+            p.range(&format!("params.{name}"), v);
         }
-        if self.dt > 0.1 {
-            return Err(format!(
-                "`dt` = {} s is too coarse for the robot models: use at most 0.1",
-                self.dt
-            ));
-        }
-        Ok(())
+    }
+
+    /// Checks every value; see [`SimParams::check`].
+    ///
+    /// # Errors
+    /// Every value out of its range.
+    pub fn validate(&self) -> Result<(), Problems> {
+        let mut p = Problems::default();
+        self.check(&mut p);
+        p.into_result()
     }
 }
 
@@ -102,5 +104,16 @@ mod tests {
         assert!(p.validate().is_ok());
         let bad = SimParams { dt: -1.0, ..p };
         assert!(bad.validate().is_err());
+        let fast = SimParams {
+            dt: 1e-9,
+            cycle_hz: 1e9,
+            ..p
+        };
+        let e = fast.validate().unwrap_err();
+        assert_eq!(e.0.len(), 2, "{e}");
+        assert_eq!(
+            (e.0[0].key.as_str(), e.0[1].key.as_str()),
+            ("params.dt", "params.cycle_hz")
+        );
     }
 }

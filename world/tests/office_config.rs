@@ -20,7 +20,7 @@ fn docs_example() -> String {
 
 fn build(cfg: &OfficeConfig, dir: &Path) -> Result<OfficeWorld, String> {
     let robots = [robot("r1", [6.4, 10.0, 0.0])];
-    OfficeWorld::new(cfg, &robots, dir, SimParams::default(), 1)
+    OfficeWorld::new(cfg, &robots, dir, SimParams::default(), 1).map_err(|e| e.to_string())
 }
 
 fn error_of(extra: &str) -> String {
@@ -179,5 +179,56 @@ fn a_robot_in_a_wall_is_refused() {
     let e = OfficeWorld::new(&cfg, &robots, &delivery_dir(), SimParams::default(), 1)
         .err()
         .unwrap();
-    assert!(e.contains("robots[0].start"), "{e}");
+    assert!(e.to_string().contains("robots[0].start"), "{e}");
+}
+
+#[test]
+fn robots_start_inside_the_map_clear_of_walls_and_of_each_other() {
+    let cfg = config("");
+    let cases: [(&[[f64; 3]], &str); 5] = [
+        (&[[-5.0, -5.0, 0.0]], "outside the 40 x 20 m map"),
+        (&[[1e308, 3.0, 0.0]], "outside the 40 x 20 m map"),
+        (&[[f64::NAN, 3.0, 0.0]], "outside the 40 x 20 m map"),
+        (&[[24.1, 9.7, 0.0]], "in a wall or a closed door"),
+        (&[[6.4, 10.0, 0.0], [6.5, 10.0, 0.0]], "overlap robot `r0`"),
+    ];
+    for (starts, want) in cases {
+        let robots: Vec<_> = (0..starts.len())
+            .map(|i| robot(&format!("r{i}"), starts[i]))
+            .collect();
+        let e = OfficeWorld::new(&cfg, &robots, &delivery_dir(), SimParams::default(), 1)
+            .err()
+            .unwrap_or_else(|| panic!("accepted {starts:?}"));
+        let last = format!("robots[{}].start", starts.len() - 1);
+        assert_eq!(e.0.len(), 1, "{e}");
+        assert_eq!(e.0[0].key, last, "{e}");
+        assert!(e.0[0].message.contains(want), "{want}: {e}");
+    }
+    let robots = [
+        robot("a", [-5.0, -5.0, 0.0]),
+        robot("b", [6.4, 10.0, 7.0]),
+        robot("c", [24.1, 9.7, 0.0]),
+    ];
+    let e = OfficeWorld::new(&cfg, &robots, &delivery_dir(), SimParams::default(), 1)
+        .err()
+        .unwrap();
+    let keys: Vec<&str> = e.0.iter().map(|p| p.key.as_str()).collect();
+    assert_eq!(
+        keys,
+        ["robots[1].start[2]", "robots[0].start", "robots[2].start"],
+        "every robot's problem at once: {e}"
+    );
+}
+
+#[test]
+fn every_bad_value_is_reported_at_once() {
+    let cfg = config("resolution = 9.0\n[people]\ncount = 1000\nspeed = 0.0\n");
+    let e = build(&cfg, &delivery_dir()).err().unwrap();
+    for key in [
+        "office.resolution",
+        "office.people.count",
+        "office.people.speed",
+    ] {
+        assert!(e.contains(&format!("`{key}` must be in")), "{key}: {e}");
+    }
 }

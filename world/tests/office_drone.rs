@@ -174,11 +174,21 @@ fn a_cruise_height_under_the_ceiling_is_checked_and_models_are_named() {
     let cfg = config("[drone]\ncruise_height = 2.9\n");
     let robots = [drone("d1", [6.4, 10.0, 0.0])];
     let e = OfficeWorld::new(&cfg, &robots, &delivery_dir(), Default::default(), 1).err();
-    assert!(e.unwrap().contains("`office.drone`: `cruise_height`"));
+    let e = e.unwrap();
+    assert_eq!(e.0[0].key, "office.drone.cruise_height", "{e}");
+    assert!(
+        e.to_string()
+            .contains("`office.drone.cruise_height` + 0.2 m"),
+        "{e}"
+    );
     let mut bad = robot("r1", [6.4, 10.0, 0.0]);
     bad.model = "omni".into();
     let e = OfficeWorld::new(&config(""), &[bad], &delivery_dir(), Default::default(), 1).err();
-    assert!(e.unwrap().contains("`diff_drive` or `multirotor`"));
+    assert!(
+        e.unwrap()
+            .to_string()
+            .contains("`diff_drive` or `multirotor`")
+    );
 }
 
 #[test]

@@ -8,6 +8,7 @@
 //! standard deviation is `noise` times the travel, drawn from the world's seeded RNG.
 
 use crate::math::wrap_angle;
+use crate::problem::Problems;
 use rand::Rng;
 use rand_distr::{Distribution, Normal};
 use serde::Deserialize;
@@ -40,21 +41,18 @@ impl Default for DiffDriveLimits {
 }
 
 impl DiffDriveLimits {
-    /// Checks the values; the error names the field.
-    pub fn validate(&self) -> Result<(), String> {
-        for (name, v) in [
+    /// Checks every value against its documented range; `key` is the table's
+    /// (`office.robot.wheels`).
+    pub fn check(&self, key: &str, p: &mut Problems) {
+        let fields = [
             ("wheel_base", self.wheel_base),
             ("max_wheel_speed", self.max_wheel_speed),
             ("max_wheel_accel", self.max_wheel_accel),
-        ] {
-            if !(v.is_finite() && v > 0.0) {
-                return Err(format!("`{name}` must be a positive number, not {v}"));
-            }
+            ("noise", self.noise),
+        ];
+        for (name, v) in fields {
+            p.range(&format!("{key}.{name}"), v);
         }
-        if !(self.noise.is_finite() && (0.0..0.5).contains(&self.noise)) {
-            return Err(format!("`noise` must be in [0, 0.5), not {}", self.noise));
-        }
-        Ok(())
     }
 
     /// The top forward speed (m/s).

@@ -4,6 +4,7 @@
 //! imprecision) perturbs the commanded acceleration from the world's seeded RNG.
 
 use crate::math::Vector3;
+use crate::problem::Problems;
 use rand::Rng;
 use rand_distr::{Distribution, StandardNormal};
 use serde::Deserialize;
@@ -55,30 +56,20 @@ pub struct Multirotor {
 }
 
 impl MultirotorLimits {
-    /// Checks the values; the error names the field.
-    pub fn validate(&self) -> Result<(), String> {
-        for (name, v) in [
+    /// Checks every value against its documented range; `key` is the table's
+    /// (`office.drone.limits`).
+    pub fn check(&self, key: &str, p: &mut Problems) {
+        let fields = [
             ("max_speed", self.max_speed),
             ("max_accel", self.max_accel),
+            ("max_thrust", self.max_thrust),
+            ("floor", self.floor),
             ("gain", self.gain),
-        ] {
-            if !(v.is_finite() && v > 0.0) {
-                return Err(format!("`{name}` must be a positive number, not {v}"));
-            }
+            ("noise", self.noise),
+        ];
+        for (name, v) in fields {
+            p.range(&format!("{key}.{name}"), v);
         }
-        if !(self.max_thrust.is_finite() && self.max_thrust > GRAVITY) {
-            return Err(format!(
-                "`max_thrust` must exceed gravity ({GRAVITY}), not {}",
-                self.max_thrust
-            ));
-        }
-        if !(self.noise.is_finite() && self.noise >= 0.0) {
-            return Err(format!("`noise` must be at least 0, not {}", self.noise));
-        }
-        if !self.floor.is_finite() {
-            return Err(format!("`floor` must be a number, not {}", self.floor));
-        }
-        Ok(())
     }
 }
 

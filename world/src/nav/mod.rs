@@ -10,6 +10,7 @@ pub mod local;
 pub mod shapes;
 pub mod track;
 
+use crate::problem::Problems;
 use serde::Deserialize;
 
 /// Navigation parameters (`[office.nav]`), every default documented.
@@ -64,12 +65,15 @@ impl Default for NavConfig {
 }
 
 impl NavConfig {
-    /// Checks the values; the error names the field.
-    pub fn validate(&self) -> Result<(), String> {
+    /// Checks every value against its documented range; `key` is the table's
+    /// (`office.nav`).
+    pub fn check(&self, key: &str, p: &mut Problems) {
         let fields = [
             ("max_speed", self.max_speed),
             ("max_omega", self.max_omega),
             ("lookahead", self.lookahead),
+            ("wall_margin", self.wall_margin),
+            ("safety_margin", self.safety_margin),
             ("goal_tolerance", self.goal_tolerance),
             ("heading_tolerance", self.heading_tolerance),
             ("control_hz", self.control_hz),
@@ -79,18 +83,7 @@ impl NavConfig {
             ("cruise_speed", self.cruise_speed),
         ];
         for (name, v) in fields {
-            if !(v.is_finite() && v > 0.0) {
-                return Err(format!("`{name}` must be a positive number, not {v}"));
-            }
+            p.range(&format!("{key}.{name}"), v);
         }
-        for (name, v) in [
-            ("wall_margin", self.wall_margin),
-            ("safety_margin", self.safety_margin),
-        ] {
-            if !(v.is_finite() && (0.0..=2.0).contains(&v)) {
-                return Err(format!("`{name}` must be in [0, 2], not {v}"));
-            }
-        }
-        Ok(())
     }
 }

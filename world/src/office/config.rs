@@ -4,6 +4,7 @@
 use super::drone::DroneConfig;
 use crate::body::diff_drive::DiffDriveLimits;
 use crate::nav::NavConfig;
+use crate::problem::Problems;
 use crate::sensor::LaserSpec;
 use serde::Deserialize;
 
@@ -232,63 +233,78 @@ fn d_true() -> bool {
     true
 }
 
-/// Checks that a number is finite and within `[lo, hi]`; the error names the key.
-pub(crate) fn check_range(key: &str, v: f64, lo: f64, hi: f64) -> Result<(), String> {
-    if v.is_finite() && v >= lo && v <= hi {
-        Ok(())
-    } else {
-        Err(format!("`office.{key}` must be in [{lo}, {hi}], not {v}"))
+impl OfficeConfig {
+    /// Checks every plain value against its documented range (keys `office.*`); the floor,
+    /// rooms, doors (with their rates) and robots are checked when the world is built,
+    /// against the map.
+    pub fn check(&self, p: &mut Problems) {
+        let fields = [
+            ("resolution", self.resolution),
+            ("grasp_success", self.grasp_success),
+            ("open_success", self.open_success),
+            ("door_close_rate", self.door_close_rate),
+            ("door_reopen_rate", self.door_reopen_rate),
+            ("door_sense_range", self.door_sense_range),
+            ("reach", self.reach),
+        ];
+        for (name, v) in fields {
+            p.range(&format!("office.{name}"), v);
+        }
+        self.people.check(p);
+        self.requests.check(p);
+        self.robot.check(p);
+        self.nav.check("office.nav", p);
+        self.drone.check("office.drone", p);
+        self.laser.check("office.laser", p);
+    }
+
+    /// Checks the plain values; see [`OfficeConfig::check`].
+    ///
+    /// # Errors
+    /// Every value out of its range.
+    pub fn validate(&self) -> Result<(), Problems> {
+        let mut p = Problems::default();
+        self.check(&mut p);
+        p.into_result()
     }
 }
 
-impl OfficeConfig {
-    /// Checks the plain values (the floor, rooms and doors are checked when loaded).
-    pub fn validate(&self) -> Result<(), String> {
-        check_range("resolution", self.resolution, 0.01, 2.0)?;
-        check_range("grasp_success", self.grasp_success, 0.0, 1.0)?;
-        check_range("open_success", self.open_success, 0.0, 1.0)?;
-        check_range("door_close_rate", self.door_close_rate, 0.0, 10.0)?;
-        check_range("door_reopen_rate", self.door_reopen_rate, 0.0, 10.0)?;
-        check_range("door_sense_range", self.door_sense_range, 0.0, 100.0)?;
-        check_range("reach", self.reach, 0.1, 10.0)?;
-        let p = &self.people;
-        check_range("people.speed", p.speed, 0.05, 3.0)?;
-        check_range("people.radius", p.radius, 0.05, 1.0)?;
-        check_range("people.height", p.height, 0.1, 3.0)?;
-        check_range("people.dwell", p.dwell, 0.0, 1e6)?;
-        check_range("people.request_rate", p.request_rate, 0.0, 10.0)?;
-        if p.count > 100 {
-            return Err(format!(
-                "`office.people.count` must be at most 100, not {}",
-                p.count
-            ));
+impl PeopleConfig {
+    fn check(&self, p: &mut Problems) {
+        let fields = [
+            ("count", self.count as f64),
+            ("speed", self.speed),
+            ("radius", self.radius),
+            ("height", self.height),
+            ("dwell", self.dwell),
+            ("request_rate", self.request_rate),
+        ];
+        for (name, v) in fields {
+            p.range(&format!("office.people.{name}"), v);
         }
-        let r = &self.robot;
-        check_range("robot.radius", r.radius, 0.05, 2.0)?;
-        check_range("robot.height", r.height, 0.05, 3.0)?;
-        check_range("robot.pose_noise", r.pose_noise, 0.0, 1.0)?;
-        check_range("robot.heading_noise", r.heading_noise, 0.0, 1.0)?;
-        r.wheels
-            .validate()
-            .map_err(|e| format!("`office.robot.wheels`: {e}"))?;
-        self.nav
-            .validate()
-            .map_err(|e| format!("`office.nav`: {e}"))?;
-        self.drone
-            .validate()
-            .map_err(|e| format!("`office.drone`: {e}"))?;
-        self.laser
-            .validate()
-            .map_err(|e| format!("`office.laser`: {e}"))?;
-        if self.requests.max == 0 || self.requests.max > 10_000 {
-            return Err(format!(
-                "`office.requests.max` must be in [1, 10000], not {}",
-                self.requests.max
-            ));
+    }
+}
+
+impl RequestsConfig {
+    fn check(&self, p: &mut Problems) {
+        p.range("office.requests.max", f64::from(self.max));
+        for (i, s) in self.scheduled.iter().enumerate() {
+            p.range(&format!("office.requests.scheduled[{i}].at"), s.at);
         }
-        for (i, s) in self.requests.scheduled.iter().enumerate() {
-            check_range(&format!("requests.scheduled[{i}].at"), s.at, 0.0, 1e9)?;
+    }
+}
+
+impl RobotConfig {
+    fn check(&self, p: &mut Problems) {
+        let fields = [
+            ("radius", self.radius),
+            ("height", self.height),
+            ("pose_noise", self.pose_noise),
+            ("heading_noise", self.heading_noise),
+        ];
+        for (name, v) in fields {
+            p.range(&format!("office.robot.{name}"), v);
         }
-        Ok(())
+        self.wheels.check("office.robot.wheels", p);
     }
 }

@@ -6,6 +6,7 @@
 
 use crate::body::multirotor::{Multirotor, MultirotorLimits};
 use crate::math::{Vector3, wrap_angle};
+use crate::problem::Problems;
 use serde::Deserialize;
 
 /// How tall the drone's body is (m): it occupies altitudes `[z, z + THICKNESS]`.
@@ -44,33 +45,53 @@ impl Default for DroneConfig {
 }
 
 impl DroneConfig {
-    /// Checks the values; the error names the field.
-    pub fn validate(&self) -> Result<(), String> {
-        for (name, v) in [
+    /// Checks every value against its documented range, the body under the ceiling and
+    /// the speeds within the point mass's; `key` is the table's (`office.drone`).
+    pub fn check(&self, key: &str, p: &mut Problems) {
+        let fields = [
             ("cruise_height", self.cruise_height),
             ("cruise_speed", self.cruise_speed),
             ("climb_speed", self.climb_speed),
             ("yaw_rate", self.yaw_rate),
-        ] {
-            if !(v.is_finite() && v > 0.0) {
-                return Err(format!("`{name}` must be a positive number, not {v}"));
-            }
+            ("ceiling", self.ceiling),
+        ];
+        for (name, v) in fields {
+            p.range(&format!("{key}.{name}"), v);
         }
-        if !self.ceiling.is_finite() || self.cruise_height + THICKNESS > self.ceiling {
-            return Err(format!(
-                "`cruise_height` + {THICKNESS} m must be at most `ceiling` ({}), not {}",
-                self.ceiling, self.cruise_height
-            ));
+        self.limits.check(&format!("{key}.limits"), p);
+        if self.cruise_height + THICKNESS > self.ceiling {
+            p.push(
+                &format!("{key}.cruise_height"),
+                format!(
+                    "`{key}.cruise_height` + {THICKNESS} m (the body) must be at most `ceiling` \
+                     ({}), not {}",
+                    self.ceiling, self.cruise_height
+                ),
+                Some("lower `cruise_height` or raise `ceiling`".into()),
+            );
         }
         let top = self.cruise_speed.hypot(self.climb_speed);
         if top > self.limits.max_speed {
-            return Err(format!(
-                "`cruise_speed` and `climb_speed` together ({top:.2} m/s) exceed \
-                 `limits.max_speed` ({})",
-                self.limits.max_speed
-            ));
+            p.push(
+                &format!("{key}.cruise_speed"),
+                format!(
+                    "`{key}.cruise_speed` and `climb_speed` together ({top:.2} m/s) exceed \
+                     `limits.max_speed` ({})",
+                    self.limits.max_speed
+                ),
+                Some("slow the drone down or raise `limits.max_speed`".into()),
+            );
         }
-        self.limits.validate().map_err(|e| format!("`limits`: {e}"))
+    }
+
+    /// Checks every value; see [`DroneConfig::check`].
+    ///
+    /// # Errors
+    /// Every problem found, with keys under `office.drone`.
+    pub fn validate(&self) -> Result<(), Problems> {
+        let mut p = Problems::default();
+        self.check("office.drone", &mut p);
+        p.into_result()
     }
 }
 
@@ -199,6 +220,6 @@ mod tests {
             ceiling: 2.0,
             ..cfg
         };
-        assert!(low.validate().unwrap_err().contains("ceiling"));
+        assert!(low.validate().unwrap_err().to_string().contains("ceiling"));
     }
 }

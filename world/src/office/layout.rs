@@ -1,10 +1,16 @@
-//! Loading the floor: the map file (flipped so y points up), the rooms and doors from the
-//! `[office]` table or its `layout` file, each checked with an error that names the key.
+//! Loading the floor: the map file (flipped so y points up, at most [`MAX_CELLS`] cells),
+//! and the rooms and doors from the `[office]` table or its `layout` file ([`Source`]);
+//! they are checked in [`super::layout_check`].
 
 use super::config::{DoorConfig, Layout, OfficeConfig, RoomConfig};
 use crate::nav::floor::{FloorMap, Rect};
+use crate::problem::{Place, Problem, Problems};
 use readylog_planner::grid::{Cell, Grid, load_map};
 use std::path::Path;
+
+/// The most cells an office map may have (1000 x 1000; the shipped floor has 200 x 100):
+/// the floor keeps a clearance field sixteen times finer than the map.
+pub const MAX_CELLS: u64 = 1_000_000;
 
 /// A named room.
 #[derive(Clone, Debug, PartialEq)]
@@ -68,206 +74,141 @@ impl Door {
     }
 }
 
-/// Reads the map file: Moving AI format, the file's last row at y = 0.
+/// Reads the map file: Moving AI format, the file's last row at y = 0, at most
+/// [`MAX_CELLS`] cells.
 ///
 /// # Errors
-/// The file and line of what is wrong, after the key `office.map`.
-pub fn load_floor(cfg: &OfficeConfig, base_dir: &Path) -> Result<FloorMap, String> {
+/// About `office.map`: the file and line of what is wrong, or a map too large.
+pub fn load_floor(cfg: &OfficeConfig, base_dir: &Path) -> Result<FloorMap, Problems> {
     let path = base_dir.join(&cfg.map);
-    let g = load_map(&path).map_err(|e| format!("`office.map`: {e}"))?;
-    let h = g.height();
-    let flipped = Grid::from_fn(g.width(), h, |x, y| g.is_free((x, h - 1 - y)));
+    let g = load_map(&path).map_err(|e| {
+        let place = (e.line > 0).then(|| Place {
+            file: e.file.clone(),
+            line: e.line,
+            column: 0,
+        });
+        let message = match place {
+            Some(_) => format!("`office.map`: {}", e.message),
+            None => format!("`office.map`: {e}"),
+        };
+        one(
+            "office.map",
+            message,
+            Some("`map` is a Moving AI `.map` file relative to the scenario".into()),
+            place,
+        )
+    })?;
+    let (w, h) = (g.width(), g.height());
+    if u64::from(w) * u64::from(h) > MAX_CELLS {
+        return Err(one(
+            "office.map",
+            format!("`office.map`: the map has {w} x {h} cells, more than {MAX_CELLS}"),
+            Some("an office map may have at most 10^6 cells; use a coarser map".into()),
+            None,
+        ));
+    }
+    let flipped = Grid::from_fn(w, h, |x, y| g.is_free((x, h - 1 - y)));
     Ok(FloorMap::new(flipped, cfg.resolution))
 }
 
-/// The rooms and doors, from the table or its `layout` file.
+fn one(key: &str, message: String, hint: Option<String>, place: Option<Place>) -> Problems {
+    Problems(vec![Problem {
+        key: key.to_string(),
+        message,
+        hint,
+        place,
+    }])
+}
+
+/// Where the rooms and doors are written: in the `[office]` table, or in its `layout` file.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Source {
+    /// The scenario's `[office]` table.
+    Table,
+    /// A layout file: its name as shown and its text.
+    File {
+        /// The file, as shown.
+        shown: String,
+        /// Its text, to find a key's line.
+        text: String,
+    },
+}
+
+impl Source {
+    /// How `local` (`rooms[2].goal`) is named in messages: `office.rooms[2].goal` in the
+    /// table, `rooms[2].goal` in a layout file.
+    #[must_use]
+    pub fn key(&self, local: &str) -> String {
+        match self {
+            Source::Table => format!("office.{local}"),
+            Source::File { .. } => local.to_string(),
+        }
+    }
+
+    /// A problem about `local`: keyed in the scenario, or placed in the layout file.
+    #[must_use]
+    pub fn problem(&self, local: &str, message: String, hint: Option<String>) -> Problem {
+        match self {
+            Source::Table => Problem {
+                key: format!("office.{local}"),
+                message,
+                hint,
+                place: None,
+            },
+            Source::File { shown, text } => {
+                let (line, column) = crate::spans::locate_key(text, local).unwrap_or((0, 0));
+                Problem {
+                    key: "office.layout".into(),
+                    message,
+                    hint,
+                    place: Some(Place {
+                        file: shown.clone(),
+                        line,
+                        column,
+                    }),
+                }
+            }
+        }
+    }
+}
+
+/// The rooms and doors, from the table or its `layout` file, and where they came from.
 ///
 /// # Errors
-/// A key (`office.rooms[2].goal`) or file with line that is wrong.
+/// A layout file that cannot be read or parsed (its file and line), or a layout beside
+/// rooms or doors in the table.
 pub fn load_layout(
     cfg: &OfficeConfig,
     base_dir: &Path,
-) -> Result<(Vec<RoomConfig>, Vec<DoorConfig>, String), String> {
+) -> Result<(Vec<RoomConfig>, Vec<DoorConfig>, Source), Problems> {
     let Some(file) = &cfg.layout else {
-        return Ok((cfg.rooms.clone(), cfg.doors.clone(), "office".into()));
+        return Ok((cfg.rooms.clone(), cfg.doors.clone(), Source::Table));
     };
     if !cfg.rooms.is_empty() || !cfg.doors.is_empty() {
-        return Err(
+        return Err(Problems::from(
             "`office.layout` names a file, so `office.rooms` and `office.doors` must be empty"
-                .into(),
-        );
+                .to_string(),
+        ));
     }
     let path = base_dir.join(file);
     let shown = path.display().to_string();
     let text = readylog_input::read_text(&path, readylog_input::TEXT_LIMIT)
-        .map_err(|e| format!("`office.layout`: {shown}: {e}"))?;
+        .map_err(|e| Problems::from(format!("`office.layout`: {shown}: {e}")))?;
     let layout: Layout = toml::from_str(&text).map_err(|e| {
-        let line = e
+        let (line, column) = e
             .span()
-            .map_or(0, |s| text[..s.start].matches('\n').count() + 1);
-        format!("{shown}:{line}: {}", e.message())
-    })?;
-    Ok((layout.rooms, layout.doors, shown))
-}
-
-fn rect_of(v: [f64; 4]) -> Rect {
-    Rect {
-        x0: v[0],
-        y0: v[1],
-        x1: v[2],
-        y1: v[3],
-    }
-}
-
-fn check_rect(key: &str, r: [f64; 4], map: &FloorMap) -> Result<Rect, String> {
-    let ok = r.iter().all(|v| v.is_finite())
-        && r[0] < r[2]
-        && r[1] < r[3]
-        && r[0] >= 0.0
-        && r[1] >= 0.0
-        && r[2] <= map.width_m()
-        && r[3] <= map.height_m();
-    if ok {
-        Ok(rect_of(r))
-    } else {
-        Err(format!(
-            "`{key}.rect` = {r:?} must be [x0, y0, x1, y1] with x0 < x1, y0 < y1 inside the \
-             {} x {} m map",
-            map.width_m(),
-            map.height_m()
-        ))
-    }
-}
-
-fn check_name(key: &str, name: &str, seen: &[String]) -> Result<(), String> {
-    let ident = name.chars().next().is_some_and(char::is_alphabetic)
-        && name.chars().all(|c| c.is_alphanumeric() || c == '_');
-    if !ident {
-        return Err(format!("`{key}.name` = `{name}` is not an identifier"));
-    }
-    if seen.iter().any(|s| s == name) {
-        return Err(format!("`{key}.name`: `{name}` is named twice"));
-    }
-    Ok(())
-}
-
-/// Checks the rooms: names unique identifiers, rectangles in the map, goals inside their
-/// room and free for a disc of radius `clear`.
-///
-/// # Errors
-/// The key of the first bad room.
-pub fn rooms(
-    list: &[RoomConfig],
-    map: &FloorMap,
-    clear: f64,
-    table: &str,
-) -> Result<Vec<Room>, String> {
-    if list.is_empty() {
-        return Err(format!(
-            "`{table}` has no rooms: the `Room` domain needs at least one"
-        ));
-    }
-    let mut names = Vec::new();
-    let mut out = Vec::new();
-    for (i, r) in list.iter().enumerate() {
-        let key = format!("{table}.rooms[{i}]");
-        check_name(&key, &r.name, &names)?;
-        let rect = check_rect(&key, r.rect, map)?;
-        let [gx, gy] = r.goal;
-        if !rect.contains(gx, gy) {
-            return Err(format!("`{key}.goal` = {:?} lies outside its rect", r.goal));
-        }
-        if map.disc_hits(gx, gy, clear, &[]) {
-            return Err(format!(
-                "`{key}.goal` = {:?} is within {clear} m of a wall (room `{}`)",
-                r.goal, r.name
-            ));
-        }
-        names.push(r.name.clone());
-        out.push(Room {
-            name: r.name.clone(),
-            rect,
-            goal: r.goal,
-        });
-    }
-    Ok(out)
-}
-
-/// Checks the doors: names unique identifiers, rectangles covering at least one free cell;
-/// rates default to the table's.
-///
-/// # Errors
-/// The key of the first bad door.
-pub fn doors(
-    list: &[DoorConfig],
-    cfg: &OfficeConfig,
-    map: &FloorMap,
-    table: &str,
-) -> Result<Vec<Door>, String> {
-    if list.len() > 64 {
-        return Err(format!(
-            "`{table}.doors`: at most 64 doors, not {}",
-            list.len()
-        ));
-    }
-    let mut names = Vec::new();
-    let mut out = Vec::new();
-    for (i, d) in list.iter().enumerate() {
-        let key = format!("{table}.doors[{i}]");
-        check_name(&key, &d.name, &names)?;
-        let rect = check_rect(&key, d.rect, map)?;
-        let cells: Vec<Cell> = map
-            .cells_in(&rect)
-            .into_iter()
-            .filter(|&c| map.grid.is_free(c))
-            .collect();
-        let Some(first) = cells.first() else {
-            return Err(format!("`{key}.rect` covers no free map cell"));
+            .map_or((0, 0), |s| crate::spans::line_col(&text, s.start));
+        let place = Place {
+            file: shown.clone(),
+            line,
+            column,
         };
-        let mut bbox = map.cell_rect(*first);
-        for &c in &cells {
-            let r = map.cell_rect(c);
-            bbox = Rect {
-                x0: bbox.x0.min(r.x0),
-                y0: bbox.y0.min(r.y0),
-                x1: bbox.x1.max(r.x1),
-                y1: bbox.y1.max(r.y1),
-            };
-        }
-        let close_rate = d.close_rate.unwrap_or(cfg.door_close_rate);
-        let reopen_rate = d.reopen_rate.unwrap_or(cfg.door_reopen_rate);
-        for (k, v) in [("close_rate", close_rate), ("reopen_rate", reopen_rate)] {
-            if !(v.is_finite() && (0.0..=10.0).contains(&v)) {
-                return Err(format!("`{key}.{k}` must be in [0, 10], not {v}"));
-            }
-        }
-        names.push(d.name.clone());
-        out.push(Door {
-            name: d.name.clone(),
-            cells,
-            rect: bbox,
-            open: d.open && !cfg.closed.contains(&d.name),
-            close_rate,
-            reopen_rate,
-            next_flip: f64::INFINITY,
-        });
-    }
-    if let Some(bad) = cfg.closed.iter().find(|c| !names.contains(c)) {
-        return Err(format!(
-            "`office.closed`: unknown door `{bad}` (doors: {})",
-            names.join(", ")
-        ));
-    }
-    Ok(out)
-}
-
-/// The index of a room by name; the error names the key and lists the rooms.
-///
-/// # Errors
-/// An unknown name.
-pub fn room_index(rooms: &[Room], key: &str, name: &str) -> Result<usize, String> {
-    rooms.iter().position(|r| r.name == name).ok_or_else(|| {
-        let all: Vec<&str> = rooms.iter().map(|r| r.name.as_str()).collect();
-        format!("`{key}`: unknown room `{name}` (rooms: {})", all.join(", "))
-    })
+        one(
+            "office.layout",
+            e.message().trim().to_string(),
+            None,
+            Some(place),
+        )
+    })?;
+    Ok((layout.rooms, layout.doors, Source::File { shown, text }))
 }

@@ -14,6 +14,7 @@ pub mod drone;
 mod events;
 mod fly;
 pub mod layout;
+pub mod layout_check;
 mod model;
 mod motion;
 pub mod people;
@@ -21,6 +22,7 @@ mod plan;
 mod scene;
 mod sense;
 pub mod skills;
+mod start;
 mod step;
 pub mod world;
 

@@ -5,6 +5,7 @@ use super::body::Body;
 use super::config::OfficeConfig;
 use super::drone::Drone;
 use super::layout::{self, Door, Room};
+use super::layout_check;
 use super::people::{Person, random_spot};
 use super::plan::Planning;
 use super::skills::Skill;
@@ -13,6 +14,7 @@ use crate::body::diff_drive::DiffDrive;
 use crate::model::{RobotSpec, SkillDone, WorldEvent};
 use crate::nav::floor::{FloorMap, Rect};
 use crate::params::SimParams;
+use crate::problem::Problems;
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use std::path::Path;
@@ -144,15 +146,39 @@ pub(crate) fn exp_wait(rng: &mut ChaCha8Rng, rate: f64) -> f64 {
     -u.ln() / rate
 }
 
-fn room_list(rooms: &[Room], key: &str, names: &[String]) -> Result<Vec<usize>, String> {
+/// The rooms `names` (every room when empty) by index; unknown names are problems.
+fn room_list(rooms: &[Room], key: &str, names: &[String], p: &mut Problems) -> Vec<usize> {
     if names.is_empty() {
-        return Ok((0..rooms.len()).collect());
+        return (0..rooms.len()).collect();
     }
-    names
-        .iter()
-        .enumerate()
-        .map(|(i, n)| layout::room_index(rooms, &format!("{key}[{i}]"), n))
-        .collect()
+    let mut out = Vec::new();
+    for (i, n) in names.iter().enumerate() {
+        match layout_check::room_index(rooms, &format!("{key}[{i}]"), n) {
+            Ok(r) => out.push(r),
+            Err(m) => p.extend(Problems::from(m)),
+        }
+    }
+    out
+}
+
+/// The scheduled requests as (time, from, to), in time order; unknown rooms are problems.
+fn schedule(cfg: &OfficeConfig, rooms: &[Room], p: &mut Problems) -> Vec<(f64, usize, usize)> {
+    let mut out = Vec::new();
+    for (i, s) in cfg.requests.scheduled.iter().enumerate() {
+        let key = format!("office.requests.scheduled[{i}]");
+        let a = layout_check::room_index(rooms, &format!("{key}.from"), &s.from);
+        let b = layout_check::room_index(rooms, &format!("{key}.to"), &s.to);
+        match (a, b) {
+            (Ok(a), Ok(b)) => out.push((s.at, a, b)),
+            (a, b) => {
+                for m in [a.err(), b.err()].into_iter().flatten() {
+                    p.extend(Problems::from(m));
+                }
+            }
+        }
+    }
+    out.sort_by(|x, y| x.0.total_cmp(&y.0));
+    out
 }
 
 impl OfficeWorld {
@@ -160,30 +186,36 @@ impl OfficeWorld {
     /// places the robots at their starts and the people in random rooms.
     ///
     /// # Errors
-    /// A message naming the key, or the file and line, that is wrong.
+    /// Every problem found, each naming its key (or file and line): values out of range
+    /// first; then, with the map read, the rooms, doors, room names and robots.
     pub fn new(
         cfg: &OfficeConfig,
         robots: &[RobotSpec],
         base_dir: &Path,
         params: SimParams,
         seed: u64,
-    ) -> Result<OfficeWorld, String> {
-        cfg.validate()?;
-        params.validate()?;
+    ) -> Result<OfficeWorld, Problems> {
+        let mut p = Problems::default();
+        cfg.check(&mut p);
+        params.check(&mut p);
+        p.into_result()?;
         let map = layout::load_floor(cfg, base_dir)?;
-        let (room_cfg, door_cfg, table) = layout::load_layout(cfg, base_dir)?;
-        let rooms = layout::rooms(&room_cfg, &map, cfg.robot.radius, &table)?;
-        let door_list = layout::doors(&door_cfg, cfg, &map, &table)?;
-        let request_rooms = room_list(&rooms, "office.requests.rooms", &cfg.requests.rooms)?;
-        let people_rooms = room_list(&rooms, "office.people.rooms", &cfg.people.rooms)?;
-        let mut scheduled = Vec::new();
-        for (i, s) in cfg.requests.scheduled.iter().enumerate() {
-            let key = format!("office.requests.scheduled[{i}]");
-            let a = layout::room_index(&rooms, &format!("{key}.from"), &s.from)?;
-            let b = layout::room_index(&rooms, &format!("{key}.to"), &s.to)?;
-            scheduled.push((s.at, a, b));
-        }
-        scheduled.sort_by(|x, y| x.0.total_cmp(&y.0));
+        let (room_cfg, door_cfg, source) = layout::load_layout(cfg, base_dir)?;
+        let rooms = layout_check::rooms(&room_cfg, &map, cfg.robot.radius, &source);
+        let door_list = layout_check::doors(&door_cfg, cfg, &map, &source);
+        let (rooms, door_list) = match (rooms, door_list) {
+            (Ok(r), Ok(d)) => (r, d),
+            (r, d) => {
+                let mut p = r.err().unwrap_or_default();
+                p.extend(d.err().unwrap_or_default());
+                return Err(p);
+            }
+        };
+        let mut p = Problems::default();
+        let request_rooms = room_list(&rooms, "office.requests.rooms", &cfg.requests.rooms, &mut p);
+        let people_rooms = room_list(&rooms, "office.people.rooms", &cfg.people.rooms, &mut p);
+        let scheduled = schedule(cfg, &rooms, &mut p);
+        p.into_result()?;
         let mut rng = ChaCha8Rng::seed_from_u64(seed);
         let mut doors = Arena::new();
         let mut door_ids = Vec::new();
@@ -221,7 +253,10 @@ impl OfficeWorld {
         Ok(world)
     }
 
-    fn place_robots(&mut self, robots: &[RobotSpec]) -> Result<(), String> {
+    fn place_robots(&mut self, robots: &[RobotSpec]) -> Result<(), Problems> {
+        let mut p = Problems::default();
+        super::start::check_starts(self, robots, &mut p);
+        p.into_result()?;
         // Doors of `office.closed` were closed before the run: the robots believe them open
         // until they see them.
         let unknown = self.door_ids.iter().enumerate().fold(0u64, |m, (i, h)| {
@@ -232,34 +267,12 @@ impl OfficeWorld {
             if named { m | (1 << i) } else { m }
         });
         let belief = self.closed_mask() & !unknown;
-        let r = self.cfg.robot.radius;
-        for (i, spec) in robots.iter().enumerate() {
-            let key = format!("robots[{i}]");
+        for spec in robots {
             let body = match spec.model.as_str() {
-                "diff_drive" => Body::Ground(DiffDrive::new(spec.start, self.cfg.robot.wheels)),
                 "multirotor" => Body::Air(Drone::landed(spec.start)),
-                other => {
-                    return Err(format!(
-                        "`{key}.model` = `{other}`: office robots are `diff_drive` or `multirotor`"
-                    ));
-                }
+                _ => Body::Ground(DiffDrive::new(spec.start, self.cfg.robot.wheels)),
             };
-            let [x, y, th] = spec.start;
-            if !(x.is_finite() && y.is_finite() && th.is_finite())
-                || self.map.disc_hits(x, y, r, &self.closed_rects())
-            {
-                return Err(format!(
-                    "`{key}.start` = {:?}: robot `{}` would stand in a wall or outside the map",
-                    spec.start, spec.name
-                ));
-            }
-            if self
-                .robot_ids
-                .iter()
-                .any(|&h| self.robots.get(h).is_some_and(|c| c.name == spec.name))
-            {
-                return Err(format!("`{key}.name`: `{}` is named twice", spec.name));
-            }
+            let [x, y, _] = spec.start;
             let here = self.room_at(x, y).unwrap_or(0);
             let c = Courier {
                 name: spec.name.clone(),

@@ -4,6 +4,7 @@
 //! doors (rectangles) and discs (people, robots) exactly; then normal range noise.
 
 use crate::nav::floor::{FloorMap, Rect};
+use crate::problem::Problems;
 use rand::Rng;
 use rand_distr::{Distribution, Normal};
 use serde::Deserialize;
@@ -41,26 +42,20 @@ impl Default for LaserSpec {
 }
 
 impl LaserSpec {
-    /// Checks the values; the error names the field.
-    pub fn validate(&self) -> Result<(), String> {
-        if !(1..=4096).contains(&self.beams) {
-            return Err(format!("`beams` must be in [1, 4096], not {}", self.beams));
+    /// Checks every value against its documented range; `key` is the table's
+    /// (`office.laser`).
+    pub fn check(&self, key: &str, p: &mut Problems) {
+        p.range(&format!("{key}.beams"), self.beams as f64);
+        let fields = [
+            ("fov", self.fov),
+            ("range", self.range),
+            ("noise", self.noise),
+            ("near", self.near),
+            ("detect_noise", self.detect_noise),
+        ];
+        for (name, v) in fields {
+            p.range(&format!("{key}.{name}"), v);
         }
-        for (name, v, hi) in [
-            ("fov", self.fov, std::f64::consts::TAU),
-            ("range", self.range, 1000.0),
-            ("near", self.near, 1000.0),
-        ] {
-            if !(v.is_finite() && v > 0.0 && v <= hi) {
-                return Err(format!("`{name}` must be in (0, {hi}], not {v}"));
-            }
-        }
-        for (name, v) in [("noise", self.noise), ("detect_noise", self.detect_noise)] {
-            if !(v.is_finite() && v >= 0.0) {
-                return Err(format!("`{name}` must be 0 or more, not {v}"));
-            }
-        }
-        Ok(())
     }
 
     /// The bearing of beam `i` relative to the heading (rad).

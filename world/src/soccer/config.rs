@@ -2,6 +2,7 @@
 //! with a documented default (see `docs/worlds.md`, "Soccer").
 
 use crate::body::omni::OmniLimits;
+use crate::problem::Problems;
 use serde::Deserialize;
 
 /// The soccer world's parameters. Every field is optional in the scenario.
@@ -109,90 +110,71 @@ impl Default for SoccerConfig {
 }
 
 impl SoccerConfig {
-    /// Checks every value; the error names the key and the value.
-    pub fn validate(&self) -> Result<(), String> {
-        if self.opponents > 5 {
-            return Err(format!(
-                "`soccer.opponents` must be 0..=5, not {}",
-                self.opponents
-            ));
-        }
-        if !(0.0..=1.0).contains(&self.opp_skill) {
-            return Err(format!(
-                "`soccer.opp_skill` must be in [0, 1], not {}",
-                self.opp_skill
-            ));
-        }
-        if self.opp_team.is_empty() {
-            return Err("`soccer.opp_team` must not be empty".into());
-        }
-        let positive = [
+    /// Checks every value against its documented range (keys `soccer.*`) and against the
+    /// others: dribbling no faster than running, a pass slower than a shot.
+    pub fn check(&self, p: &mut Problems) {
+        let fields = [
+            ("opponents", self.opponents as f64),
+            ("opp_skill", self.opp_skill),
             ("robot_radius", self.robot_radius),
             ("max_speed", self.max_speed),
             ("max_accel", self.max_accel),
             ("max_turn_rate", self.max_turn_rate),
+            ("motion_noise", self.motion_noise),
             ("dribble_speed", self.dribble_speed),
             ("ball_decel", self.ball_decel),
             ("kick_speed", self.kick_speed),
             ("pass_arrive_speed", self.pass_arrive_speed),
-            ("catch_speed", self.catch_speed),
-            ("camera_range", self.camera_range),
-            ("camera_fov", self.camera_fov),
-            ("restart_time", self.restart_time),
-        ];
-        for (k, v) in positive {
-            if !(v.is_finite() && v > 0.0) {
-                return Err(format!("`soccer.{k}` must be a positive number, not {v}"));
-            }
-        }
-        let non_negative = [
-            ("motion_noise", self.motion_noise),
             ("kick_dir_sigma", self.kick_dir_sigma),
             ("kick_power_sigma", self.kick_power_sigma),
             ("dribble_loss_rate", self.dribble_loss_rate),
             ("tackle_rate", self.tackle_rate),
             ("tackle_range", self.tackle_range),
+            ("catch_speed", self.catch_speed),
             ("pose_sigma", self.pose_sigma),
             ("heading_sigma", self.heading_sigma),
             ("ball_sigma", self.ball_sigma),
             ("ball_sigma_per_m", self.ball_sigma_per_m),
+            ("camera_range", self.camera_range),
+            ("camera_fov", self.camera_fov),
             ("opp_sigma", self.opp_sigma),
+            ("restart_time", self.restart_time),
             ("restart_distance", self.restart_distance),
         ];
-        for (k, v) in non_negative {
-            if !(v.is_finite() && v >= 0.0) {
-                return Err(format!("`soccer.{k}` must be a number at least 0, not {v}"));
-            }
+        for (name, v) in fields {
+            p.range(&format!("soccer.{name}"), v);
         }
-        self.range_checks()
-    }
-
-    fn range_checks(&self) -> Result<(), String> {
-        if self.robot_radius > 0.6 {
-            return Err(format!(
-                "`soccer.robot_radius` = {} m is too large for the field: use at most 0.6",
-                self.robot_radius
-            ));
+        if self.opp_team.is_empty() {
+            p.push(
+                "soccer.opp_team",
+                "`soccer.opp_team` must not be empty",
+                None,
+            );
         }
         if self.dribble_speed > self.max_speed {
-            return Err(format!(
+            let message = format!(
                 "`soccer.dribble_speed` = {} must not exceed `soccer.max_speed` = {}",
                 self.dribble_speed, self.max_speed
-            ));
-        }
-        if self.camera_fov > std::f64::consts::TAU + 1e-9 {
-            return Err(format!(
-                "`soccer.camera_fov` must be at most 6.2832 (a full turn), not {}",
-                self.camera_fov
-            ));
+            );
+            p.push("soccer.dribble_speed", message, None);
         }
         if self.pass_arrive_speed >= self.kick_speed {
-            return Err(format!(
+            let message = format!(
                 "`soccer.pass_arrive_speed` = {} must be below `soccer.kick_speed` = {}",
                 self.pass_arrive_speed, self.kick_speed
-            ));
+            );
+            p.push("soccer.pass_arrive_speed", message, None);
         }
-        Ok(())
+    }
+
+    /// Checks every value; see [`SoccerConfig::check`].
+    ///
+    /// # Errors
+    /// Every problem found.
+    pub fn validate(&self) -> Result<(), Problems> {
+        let mut p = Problems::default();
+        self.check(&mut p);
+        p.into_result()
     }
 
     /// The robots' physical limits (both teams).
@@ -219,12 +201,22 @@ mod tests {
             ball_decel: -1.0,
             ..SoccerConfig::default()
         };
-        assert!(c.validate().unwrap_err().contains("soccer.ball_decel"));
+        assert!(
+            c.validate()
+                .unwrap_err()
+                .to_string()
+                .contains("soccer.ball_decel")
+        );
         let c = SoccerConfig {
             opponents: 9,
             ..SoccerConfig::default()
         };
-        assert!(c.validate().unwrap_err().contains("soccer.opponents"));
+        assert!(
+            c.validate()
+                .unwrap_err()
+                .to_string()
+                .contains("soccer.opponents")
+        );
     }
 
     #[test]

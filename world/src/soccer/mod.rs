@@ -19,6 +19,7 @@ mod script;
 mod sense;
 mod shot;
 pub mod skill;
+mod start;
 
 pub use config::SoccerConfig;
 
@@ -26,6 +27,7 @@ use crate::body::omni::OmniLimits;
 use crate::math::Vector2;
 use crate::model::{RobotSpec, WorldEvent};
 use crate::params::SimParams;
+use crate::problem::Problems;
 use ball::Ball;
 use player::{Player, Side, formation};
 use rand::SeedableRng;
@@ -82,24 +84,29 @@ pub struct SoccerWorld {
 
 impl SoccerWorld {
     /// A match about to kick off: our robots at their start poses, the opponents in their
-    /// formation, the ball on the centre spot, our kick-off. Errors name the bad key.
+    /// formation, the ball on the centre spot, our kick-off.
+    ///
+    /// # Errors
+    /// Every problem found, each naming its key.
     pub fn new(
         cfg: &SoccerConfig,
         robots: &[RobotSpec],
         params: SimParams,
         seed: u64,
-    ) -> Result<SoccerWorld, String> {
-        cfg.validate()?;
-        params.validate()?;
-        let mut players = our_players(cfg, robots)?;
+    ) -> Result<SoccerWorld, Problems> {
+        let mut p = Problems::default();
+        cfg.check(&mut p);
+        params.check(&mut p);
+        p.into_result()?;
+        let mut p = Problems::default();
+        start::check_ours(cfg, robots, &mut p);
+        p.into_result()?;
+        let mut players = our_players(cfg, robots);
         for (k, home) in formation(cfg.opponents, Side::Theirs)
             .into_iter()
             .enumerate()
         {
             let name = format!("opp{}", k + 1);
-            if players.iter().any(|p| p.name == name) {
-                return Err(format!("robot name `{name}` is taken by the opponents"));
-            }
             let mut p = Player::new(&name, Side::Theirs, home, true);
             p.goalie = k == 0;
             players.push(p);
@@ -248,43 +255,14 @@ impl SoccerWorld {
     }
 }
 
-fn our_players(cfg: &SoccerConfig, robots: &[RobotSpec]) -> Result<Vec<Player>, String> {
-    if robots.is_empty() || robots.len() > 5 {
-        return Err(format!("soccer needs 1 to 5 robots, not {}", robots.len()));
-    }
+/// Our players at their starts (checked by [`start::check_ours`]).
+fn our_players(cfg: &SoccerConfig, robots: &[RobotSpec]) -> Vec<Player> {
     let mut out: Vec<Player> = Vec::new();
     for (k, r) in robots.iter().enumerate() {
-        if r.model != "omni" {
-            return Err(format!(
-                "robot `{}`: `model` = \"{}\" cannot play soccer: use \"omni\"",
-                r.name, r.model
-            ));
-        }
-        if r.team != robots[0].team {
-            return Err(format!(
-                "robot `{}`: `team` = \"{}\" differs from \"{}\": our robots are one team",
-                r.name, r.team, robots[0].team
-            ));
-        }
-        if r.team == cfg.opp_team {
-            return Err(format!(
-                "robot `{}`: `team` = \"{}\" is the opponents' (`soccer.opp_team`)",
-                r.name, r.team
-            ));
-        }
         let pos = Vector2::new(r.start[0], r.start[1]);
-        if !r.start.iter().all(|v| v.is_finite()) || !field::in_scene(pos, cfg.robot_radius) {
-            return Err(format!(
-                "robot `{}`: `start` = {:?} is off the field (x in [0, 20], y in [0, 14])",
-                r.name, r.start
-            ));
-        }
-        if out.iter().any(|p| p.name == r.name) {
-            return Err(format!("robot name `{}` appears twice", r.name));
-        }
         let mut p = Player::new(&r.name, Side::Ours, (pos, r.start[2]), cfg.scripted_ours);
         p.goalie = k == 0;
         out.push(p);
     }
-    Ok(out)
+    out
 }

@@ -1,0 +1,193 @@
+//! The `[soccer]` table.
+
+use super::{KeyRange, key};
+
+const SD: (f64, f64) = (0.0, 1.0);
+const SD_WHY: &str = "0 for perfect sensing; an error of a metre (or radian) is no sensor";
+const SPEED: (f64, f64) = (0.1, 10.0);
+const SPEED_WHY: &str = "a crawl to faster than any soccer robot";
+
+pub(super) const KEYS: &[KeyRange] = &[
+    key(
+        "soccer.opponents",
+        "scripted opponents; the first is their goalie",
+        "3",
+        (0.0, 5.0),
+        "the field holds five a side",
+    ),
+    key(
+        "soccer.opp_skill",
+        "the opponents' skill",
+        "0.5",
+        (0.0, 1.0),
+        "0 is clumsy, 1 is sharp",
+    ),
+    key(
+        "soccer.robot_radius",
+        "robot radius (m)",
+        "0.25",
+        (0.05, 0.6),
+        "larger robots fill the 2 m goal mouth",
+    ),
+    key(
+        "soccer.max_speed",
+        "top speed (m/s)",
+        "2.5",
+        SPEED,
+        SPEED_WHY,
+    ),
+    key(
+        "soccer.max_accel",
+        "top acceleration (m/s^2)",
+        "3",
+        (0.1, 50.0),
+        "a crawl to five g",
+    ),
+    key(
+        "soccer.max_turn_rate",
+        "top turn rate (rad/s)",
+        "6",
+        (0.1, 50.0),
+        "a crawl to a spin",
+    ),
+    key(
+        "soccer.motion_noise",
+        "motion noise, a fraction of the commanded speed",
+        "0.03",
+        (0.0, 0.5),
+        "0 for a perfect base; at 0.5 a robot goes where it likes",
+    ),
+    key(
+        "soccer.dribble_speed",
+        "top speed while dribbling (m/s)",
+        "1.5",
+        SPEED,
+        "and at most `max_speed`",
+    ),
+    key(
+        "soccer.ball_decel",
+        "the ball's rolling friction (m/s^2)",
+        "0.5",
+        (0.01, 10.0),
+        "ice to sand",
+    ),
+    key(
+        "soccer.kick_speed",
+        "shot speed (m/s)",
+        "8",
+        (0.5, 30.0),
+        "a tap to a professional's shot",
+    ),
+    key(
+        "soccer.pass_arrive_speed",
+        "a pass's speed at the receiver (m/s)",
+        "2",
+        (0.1, 30.0),
+        "and below `kick_speed`",
+    ),
+    key(
+        "soccer.kick_dir_sigma",
+        "sd of a kick's direction (rad)",
+        "0.05",
+        SD,
+        SD_WHY,
+    ),
+    key(
+        "soccer.kick_power_sigma",
+        "sd of a kick's speed, a fraction",
+        "0.08",
+        SD,
+        SD_WHY,
+    ),
+    key(
+        "soccer.dribble_loss_rate",
+        "rate a dribbler loses the ball unchallenged (1/s)",
+        "0.05",
+        (0.0, 10.0),
+        "0 never; 10 at once",
+    ),
+    key(
+        "soccer.tackle_rate",
+        "extra loss rate with an opponent near (1/s)",
+        "2",
+        (0.0, 100.0),
+        "0 never; 100 at once",
+    ),
+    key(
+        "soccer.tackle_range",
+        "how close an opponent challenges (m, ball centre to surface)",
+        "0.3",
+        (0.0, 2.0),
+        "touching to two metres",
+    ),
+    key(
+        "soccer.catch_speed",
+        "the fastest ball a robot can catch (m/s)",
+        "5",
+        (0.1, 30.0),
+        "a rolling ball to a shot",
+    ),
+    key(
+        "soccer.pose_sigma",
+        "sd of the pose estimate's position (m)",
+        "0.02",
+        SD,
+        SD_WHY,
+    ),
+    key(
+        "soccer.heading_sigma",
+        "sd of the pose estimate's heading (rad)",
+        "0.01",
+        SD,
+        SD_WHY,
+    ),
+    key(
+        "soccer.ball_sigma",
+        "sd of a ball observation (m)",
+        "0.03",
+        SD,
+        SD_WHY,
+    ),
+    key(
+        "soccer.ball_sigma_per_m",
+        "its growth with distance (m per m)",
+        "0.01",
+        SD,
+        SD_WHY,
+    ),
+    key(
+        "soccer.camera_range",
+        "the camera's range (m)",
+        "8",
+        (0.1, 100.0),
+        "a bumper to across the field",
+    ),
+    key(
+        "soccer.camera_fov",
+        "the camera's field of view (rad)",
+        "6.2832 (a full turn)",
+        (0.01, super::FULL_TURN),
+        "at most a full turn (an omni camera)",
+    ),
+    key(
+        "soccer.opp_sigma",
+        "sd of an opponent's estimated position (m)",
+        "0.05",
+        SD,
+        SD_WHY,
+    ),
+    key(
+        "soccer.restart_time",
+        "how long a restart waits for the team that has it (s)",
+        "5",
+        (0.1, 60.0),
+        "a tenth of a second to a minute",
+    ),
+    key(
+        "soccer.restart_distance",
+        "how far the other team keeps from the ball at a restart (m)",
+        "2",
+        (0.0, 5.0),
+        "touching to beyond the centre circle",
+    ),
+];
