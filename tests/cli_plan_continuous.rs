@@ -217,3 +217,45 @@ fn plan_a_3d_city_world_with_the_multirotor_roadmap() {
     assert_eq!(out.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&out.stderr).contains("--algo multirotor"));
 }
+
+#[test]
+fn huge_bounds_are_bad_input_before_any_planning() {
+    // prm, lazyprm and rrtconnect once ran forever here: squared distances overflowed.
+    let w = temp(
+        "huge.toml",
+        "[world]\nmin = [0, 0]\nmax = [1e160, 1e160]\nstart = [1, 1]\ngoal = [9, 9]\n\n\
+         [[polygon]]\npoints = [[4, -1], [6, -1], [6, 20], [4, 20]]\n",
+    );
+    let w = w.to_str().unwrap();
+    let algos = [
+        "prm",
+        "lazyprm",
+        "rrtconnect",
+        "rrt",
+        "rrtstar",
+        "visgraph",
+        "apf",
+        "harmonic",
+        "kinorrt",
+    ];
+    for algo in algos {
+        let out = readylog(&["plan", w, "--algo", algo]);
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{algo}: {err}");
+        assert!(
+            err.contains("huge.toml:3:7: max must be finite numbers in [-1e6, 1e6]"),
+            "{algo}: {err}"
+        );
+        assert!(
+            err.contains("hint: world files hold coordinates"),
+            "{algo}: {err}"
+        );
+    }
+    let out = readylog(&["bench", "continuous", w, "--algo", "prm", "--runs", "1"]);
+    assert_eq!(
+        out.status.code(),
+        Some(2),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+}

@@ -34,6 +34,9 @@ pub enum PlanError {
         /// What ran out, in the user's words ("10000 iterations").
         budget: String,
     },
+    /// The workspace has numbers no planner can compute with (non-finite, so large that
+    /// squared distances overflow, empty bounds, a motion check too fine): what is wrong.
+    BadWorkspace(String),
 }
 
 impl PlanError {
@@ -43,7 +46,7 @@ impl PlanError {
     pub fn is_bad_input(&self) -> bool {
         matches!(
             self,
-            PlanError::OutsideBounds(_) | PlanError::InCollision(_)
+            PlanError::OutsideBounds(_) | PlanError::InCollision(_) | PlanError::BadWorkspace(_)
         )
     }
 }
@@ -54,6 +57,7 @@ impl fmt::Display for PlanError {
             PlanError::OutsideBounds(e) => write!(f, "the {e} lies outside the map"),
             PlanError::InCollision(e) => write!(f, "the {e} is blocked (in an obstacle)"),
             PlanError::NoPath => f.write_str("no path connects the start and the goal"),
+            PlanError::BadWorkspace(why) => write!(f, "the workspace cannot be planned in: {why}"),
             PlanError::BudgetExhausted { budget } => {
                 write!(
                     f,

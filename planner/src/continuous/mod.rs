@@ -15,6 +15,7 @@ pub mod rrt;
 pub mod rrt_connect;
 pub mod rrt_star;
 pub mod sampling;
+pub mod sanity;
 pub mod smoothing;
 pub mod visgraph;
 pub mod workspace2d;

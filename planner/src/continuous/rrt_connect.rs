@@ -29,6 +29,22 @@ fn extend(tree: &mut Tree, q: &Point2, range: f64, ck: &Checker) -> Grow {
     }
 }
 
+/// The most extensions of one connect attempt: two states in the bounds are at most a
+/// diagonal apart and each extension covers `range` of it, but at most [`CONNECT_LIMIT`],
+/// so that a tiny `range` (or distances that are not finite) cannot grow a tree without
+/// end within one iteration.
+fn connect_limit(ws: &Workspace2d, range: f64) -> u64 {
+    let across = (ws.max - ws.min).norm() / range;
+    if across.is_finite() {
+        (across.ceil() + 1.0).min(CONNECT_LIMIT as f64) as u64
+    } else {
+        CONNECT_LIMIT
+    }
+}
+
+/// The most extensions of one connect attempt (the default range needs at most six).
+const CONNECT_LIMIT: u64 = 10_000;
+
 /// Grows trees from `start` and `goal` until they meet; budget in iterations (samples).
 pub fn plan_rrt_connect(
     ws: &Workspace2d,
@@ -52,6 +68,7 @@ pub fn plan_rrt_connect(
             stats,
         });
     }
+    let limit = connect_limit(ws, range);
     let mut a = 0usize;
     for it in 1..=params.budget {
         let q = sample_uniform(ws, &mut rng);
@@ -62,7 +79,7 @@ pub fn plan_rrt_connect(
         if let Some(ia) = grown {
             let target = trees[a].point(ia);
             let b = 1 - a;
-            loop {
+            for _ in 0..limit {
                 match extend(&mut trees[b], &target, range, &ck) {
                     Grow::Advanced(_) => continue,
                     Grow::Trapped => break,
@@ -89,4 +106,19 @@ pub fn plan_rrt_connect(
     Err(PlanError::BudgetExhausted {
         budget: format!("{} iterations", params.budget),
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_connect_attempt_is_bounded_whatever_the_range() {
+        let ws = Workspace2d::new(Point2::new(0.0, 0.0), Point2::new(30.0, 40.0), 0.0);
+        assert_eq!(connect_limit(&ws, 10.0), 6);
+        assert_eq!(connect_limit(&ws, 1e-300), CONNECT_LIMIT);
+        assert_eq!(connect_limit(&ws, 0.0), CONNECT_LIMIT);
+        let huge = Workspace2d::new(Point2::new(0.0, 0.0), Point2::new(1e300, 1e300), 0.0);
+        assert_eq!(connect_limit(&huge, 1.0), CONNECT_LIMIT);
+    }
 }

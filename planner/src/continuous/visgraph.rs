@@ -135,10 +135,9 @@ fn inflate(ws: &Workspace2d, p: &VisGraphParams) -> Vec<Hull> {
         for (i, corner) in v.iter().enumerate() {
             let (n1, n2) = (normal((i + n - 1) % n), normal(i));
             let th1 = n1.y.atan2(n1.x);
-            let mut turn = n2.y.atan2(n2.x) - th1;
-            while turn <= 0.0 {
-                turn += TAU;
-            }
+            // The turn in (0, 2 pi]: computed, not looped to, so no number can keep it going.
+            let turn = (n2.y.atan2(n2.x) - th1).rem_euclid(TAU);
+            let turn = if turn > 0.0 { turn } else { TAU };
             let m = (turn / step).ceil().max(1.0) as usize;
             let delta = turn / m as f64;
             let reach = r / (delta / 2.0).cos();

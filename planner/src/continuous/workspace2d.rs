@@ -242,8 +242,10 @@ impl Workspace2d {
         })
     }
 
-    /// Checks the start and goal of a query: inside the bounds, then free of obstacles.
+    /// Checks the workspace's numbers ([`super::sanity::check_2d`]), then the start and
+    /// goal of a query: inside the bounds, then free of obstacles.
     pub fn check_endpoints(&self, start: &Point2, goal: &Point2) -> Result<(), PlanError> {
+        super::sanity::check_2d(self)?;
         for (p, e) in [(start, Endpoint::Start), (goal, Endpoint::Goal)] {
             if !p.x.is_finite() || !p.y.is_finite() || !self.in_bounds(p) {
                 return Err(PlanError::OutsideBounds(e));

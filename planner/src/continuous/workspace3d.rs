@@ -184,8 +184,10 @@ impl Workspace3d {
         true
     }
 
-    /// Checks the start and goal of a query.
+    /// Checks the workspace's numbers ([`super::sanity::check_3d`]), then the start and
+    /// goal of a query.
     pub fn check_endpoints(&self, start: &Point3, goal: &Point3) -> Result<(), PlanError> {
+        super::sanity::check_3d(self)?;
         for (p, e) in [(start, Endpoint::Start), (goal, Endpoint::Goal)] {
             if !(0..3).all(|i| p[i].is_finite()) || !self.in_bounds(p) {
                 return Err(PlanError::OutsideBounds(e));

@@ -34,21 +34,31 @@ pub struct WorldError {
     pub column: usize,
     /// What is wrong, in the file's words.
     pub message: String,
+    /// How to fix it, when there is more to say.
+    pub hint: Option<String>,
 }
 
 impl fmt::Display for WorldError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         if self.line == 0 {
-            write!(f, "{}: {}", self.file, self.message)
+            write!(f, "{}: {}", self.file, self.message)?;
         } else {
             write!(
                 f,
                 "{}:{}:{}: {}",
                 self.file, self.line, self.column, self.message
-            )
+            )?;
         }
+        if let Some(h) = &self.hint {
+            write!(f, "\n  hint: {h}")?;
+        }
+        Ok(())
     }
 }
+
+/// The hint of a number out of a world file's range.
+const RANGE_HINT: &str = "world files hold coordinates, radii and sizes within a million units \
+                          (docs/planning-continuous.md, \"World files\")";
 
 impl std::error::Error for WorldError {}
 
@@ -105,13 +115,22 @@ impl Ctx<'_> {
             line,
             column,
             message: message.into(),
+            hint: None,
+        }
+    }
+
+    /// [`Ctx::err`] with the hint of a number out of range.
+    pub(super) fn range_err(&self, span: Range<usize>, message: impl Into<String>) -> WorldError {
+        WorldError {
+            hint: Some(RANGE_HINT.into()),
+            ..self.err(span, message)
         }
     }
 
     fn point(&self, v: &Spanned<Vec<f64>>, what: &str) -> Result<Point2, WorldError> {
         match v.get_ref().as_slice() {
-            [x, y] if x.is_finite() && y.is_finite() => Ok(Point2::new(*x, *y)),
-            [_, _] => Err(self.err(v.span(), format!("{what} must be finite numbers"))),
+            [x, y] if in_range(*x) && in_range(*y) => Ok(Point2::new(*x, *y)),
+            [_, _] => Err(self.range_err(v.span(), out_of_range(what))),
             other => Err(self.err(
                 v.span(),
                 format!(
@@ -130,8 +149,10 @@ impl Ctx<'_> {
     ) -> Result<f64, WorldError> {
         let x = *v.get_ref();
         let ok = x.is_finite() && (x > 0.0 || (allow_zero && x == 0.0));
-        if ok {
+        if ok && x <= COORD_RANGE {
             Ok(x)
+        } else if ok {
+            Err(self.range_err(v.span(), format!("{what} must be at most 1e6, found {x:e}")))
         } else {
             let need = if allow_zero {
                 "zero or positive"
@@ -141,6 +162,19 @@ impl Ctx<'_> {
             Err(self.err(v.span(), format!("{what} must be {need}, found {x}")))
         }
     }
+}
+
+/// The largest magnitude of a coordinate, radius or size in a world file: a million units
+/// (1000 km in metres) holds rooms to cities, and keeps every squared distance exact to far
+/// below a unit and far from overflowing (see [`super::sanity`]).
+pub const COORD_RANGE: f64 = 1e6;
+
+pub(super) fn in_range(x: f64) -> bool {
+    x.is_finite() && x.abs() <= COORD_RANGE
+}
+
+pub(super) fn out_of_range(what: &str) -> String {
+    format!("{what} must be finite numbers in [-1e6, 1e6]")
 }
 
 /// Parses a world file's text; `file` names it in error messages.
@@ -162,9 +196,16 @@ pub fn parse_world(text: &str, file: &str) -> Result<World2d, WorldError> {
     };
     let mut ws = Workspace2d::new(min, max, radius);
     if let Some(res) = &w.resolution {
-        ws.motion = MotionCheck::Discrete {
-            resolution: cx.positive(res, "resolution", false)?,
-        };
+        let resolution = cx.positive(res, "resolution", false)?;
+        let diagonal = (max - min).norm();
+        if resolution < diagonal / super::sanity::MAX_STATES_ACROSS {
+            let message = format!(
+                "resolution must be at least the diagonal ({diagonal}) / 10^6, found {resolution}: \
+                 a motion across the world would test more than a million states"
+            );
+            return Err(cx.range_err(res.span(), message));
+        }
+        ws.motion = MotionCheck::Discrete { resolution };
     }
     for c in &raw.circle {
         let c = c.get_ref();
@@ -204,6 +245,7 @@ pub(super) fn read_world_text(path: &Path) -> Result<String, WorldError> {
         line: 0,
         column: 0,
         message: format!("cannot read the world file: {e}"),
+        hint: Some("check the path".into()),
     })
 }
 

@@ -68,8 +68,10 @@ struct RawCylinder {
 
 fn point3(cx: &Ctx, v: &Spanned<Vec<f64>>, what: &str) -> Result<Point3, WorldError> {
     match v.get_ref().as_slice() {
-        [x, y, z] if x.is_finite() && y.is_finite() && z.is_finite() => Ok(Point3::new(*x, *y, *z)),
-        [_, _, _] => Err(cx.err(v.span(), format!("{what} must be finite numbers"))),
+        [x, y, z] if [x, y, z].iter().all(|c| super::world::in_range(**c)) => {
+            Ok(Point3::new(*x, *y, *z))
+        }
+        [_, _, _] => Err(cx.range_err(v.span(), super::world::out_of_range(what))),
         other => Err(cx.err(
             v.span(),
             format!(
