@@ -259,3 +259,51 @@ fn huge_bounds_are_bad_input_before_any_planning() {
         String::from_utf8_lossy(&out.stderr)
     );
 }
+
+#[test]
+fn bench_continuous_exits_1_when_no_run_succeeds_and_refuses_zero_runs() {
+    // Both once exited 0: a table of NaN for --runs 0, and for runs that all failed.
+    let walled = temp(
+        "walled.toml",
+        "[world]\nmin = [0, 0]\nmax = [10, 10]\nstart = [1, 1]\ngoal = [9, 9]\n\n\
+         [[polygon]]\npoints = [[4, -1], [6, -1], [6, 11], [4, 11]]\n",
+    );
+    let w = walled.to_str().unwrap();
+    let out = readylog(&[
+        "bench",
+        "continuous",
+        w,
+        "--algo",
+        "rrtconnect",
+        "--runs",
+        "3",
+        "--budget",
+        "200",
+    ]);
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(1), "{err}");
+    assert!(
+        err.contains("rrtconnect: none of the 3 runs found a path"),
+        "{err}"
+    );
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert!(
+        text.contains("0 of 3 runs solved") && !text.contains("NaN"),
+        "{text}"
+    );
+    let b = bench_world();
+    for (args, want) in [
+        (vec!["--runs", "0"], "--runs must be at least 1"),
+        (
+            vec!["--seed", "18446744073709551615", "--runs", "2"],
+            "below 2^64",
+        ),
+    ] {
+        let mut all = vec!["bench", "continuous", b.as_str(), "--algo", "prm"];
+        all.extend(args);
+        let out = readylog(&all);
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{all:?}: {err}");
+        assert!(err.contains(want), "{err}");
+    }
+}

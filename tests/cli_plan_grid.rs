@@ -373,3 +373,28 @@ fn bench_grid_text_output_lists_the_figures() {
     }
     assert!(text.contains("queries:         3"));
 }
+
+#[test]
+fn bench_grid_with_no_queries_is_bad_input() {
+    // `--last 0` once printed a table of zeros and exited 0.
+    let (map, scen) = (data("arena2.map"), data("arena2.map.scen"));
+    let o = readylog(&[
+        "bench", "grid", "--map", &map, "--scen", &scen, "--algo", "astar", "--last", "0",
+    ]);
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+    assert!(
+        stderr(&o).contains("--last must be at least 1"),
+        "{}",
+        stderr(&o)
+    );
+    let empty = temp_file("empty.scen", "version 1\n");
+    let o = readylog(&[
+        "bench", "grid", "--map", &map, "--scen", &empty, "--algo", "astar",
+    ]);
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+    assert!(
+        stderr(&o).contains("the scenario has no queries"),
+        "{}",
+        stderr(&o)
+    );
+}

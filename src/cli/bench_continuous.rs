@@ -66,8 +66,15 @@ fn percentile(v: &[f64], q: f64) -> f64 {
     s[((s.len() - 1) as f64 * q).round() as usize]
 }
 
-/// Runs `readylog bench continuous`.
+/// Runs `readylog bench continuous`: exit code 1 when no run found a path or a path failed
+/// its re-check, 2 for bad input (`--runs 0`, seeds past 2^64).
 pub fn run(args: &BenchContinuousArgs) -> ExitCode {
+    if args.runs == 0 {
+        return super::bad_input("--runs must be at least 1");
+    }
+    let Some(end) = args.seed.checked_add(args.runs) else {
+        return super::bad_input("--seed + --runs must stay below 2^64");
+    };
     let world = match load_world(&args.world) {
         Ok(w) => w,
         Err(e) => return super::bad_input(e),
@@ -81,7 +88,7 @@ pub fn run(args: &BenchContinuousArgs) -> ExitCode {
     let anytime = algo == Algorithm::RrtStar && args.budget.is_none();
     let optimum = if anytime { optimum(&world) } else { f64::NAN };
     let mut f = Figures::default();
-    for seed in args.seed..args.seed + args.runs {
+    for seed in args.seed..end {
         let t0 = Instant::now();
         let (result, first) = if anytime {
             run_anytime(&world, seed, optimum, &mut f.anytime)
@@ -104,6 +111,13 @@ pub fn run(args: &BenchContinuousArgs) -> ExitCode {
         f.smoothed.push(length_polyline2(&cut.path));
     }
     report(args, algo, &f, optimum, (world.goal - world.start).norm());
+    if f.successes == 0 {
+        return super::failed(format!(
+            "{}: none of the {} runs found a path",
+            algo.name(),
+            args.runs
+        ));
+    }
     if f.invalid > 0 {
         return super::failed(format!(
             "{} of {} paths failed the validity re-check",
@@ -193,6 +207,9 @@ fn report(args: &BenchContinuousArgs, algo: Algorithm, f: &Figures, optimum: f64
         f.successes,
         args.runs
     );
+    if f.successes == 0 {
+        return;
+    }
     println!(
         "  time to first solution: median {:.4} ms, p10 {:.4} ms, p90 {:.4} ms",
         m(&f.first_ms),

@@ -7,6 +7,7 @@
 //! longer than the optimum, and the mean length ratio and success rate are reported too.
 //! Exit code 1 when a path is illegal, or when an exact planner or theta mismatches or
 //! fails a query; fmm and aco are approximate, so their mismatches are reported only.
+//! Exit code 2 for `--last 0` or a scenario without queries.
 //! With several planners (`--algo astar,jps,pathfinding`) each query is run by each in
 //! turn, each planner's figures are printed (JSON: one object a line, with an `algo` key)
 //! and the text adds each one's speedup over the first.
@@ -139,6 +140,9 @@ fn name_of(planner: Planner) -> &'static str {
 
 /// Runs `readylog bench grid`.
 pub fn run(args: &BenchGridArgs) -> ExitCode {
+    if args.last == Some(0) {
+        return super::bad_input("--last must be at least 1 (it counts the queries to run)");
+    }
     let mut planners = Vec::new();
     for name in args.algo.split(',').map(str::trim) {
         match parse_planner(name) {
@@ -172,6 +176,12 @@ pub fn run(args: &BenchGridArgs) -> ExitCode {
             args.map.display(),
             g.width(),
             g.height()
+        ));
+    }
+    if queries.is_empty() {
+        return super::bad_input(format!(
+            "{}: the scenario has no queries",
+            args.scen.display()
         ));
     }
     if let Some(n) = args.last {
