@@ -347,3 +347,32 @@ fn max_steps_from_the_scenario_holds_unless_the_command_line_overrides_it() {
         assert_eq!(out.status.code(), Some(2), "{cmd}: {}", s(&out.stderr));
     }
 }
+
+#[test]
+fn a_run_longer_than_the_step_limit_is_bad_input() {
+    // --until 1e300 once started a run of 10^302 steps.
+    for args in [
+        vec!["run", DELIVERY, "--until", "1e300"],
+        vec!["eval", DELIVERY, "--runs", "1", "--until", "1e300"],
+    ] {
+        let out = readylog(&args);
+        let err = s(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{args:?}: {err}");
+        assert!(
+            err.contains("`--until` must be in [0.01, 1000000], not 1e300"),
+            "{err}"
+        );
+    }
+    let p = scratch_scenario("many_steps", "\n[params]\ndt = 0.0001", COUNT);
+    let text = std::fs::read_to_string(&p)
+        .unwrap()
+        .replace("duration = 10.0", "duration = 20000.0");
+    std::fs::write(&p, text).unwrap();
+    let out = readylog(&["run", p.to_str().unwrap()]);
+    let err = s(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "{err}");
+    assert!(
+        err.contains("`duration` = 20000 s is 2e8 steps of 0.0001 s, more than 1e8"),
+        "{err}"
+    );
+}

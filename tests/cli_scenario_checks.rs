@@ -91,7 +91,7 @@ fn every_value_out_of_range_is_an_error_at_its_line_and_column() {
     let out = readylog(&["run", p.to_str().unwrap()]);
     let err = String::from_utf8_lossy(&out.stderr);
     assert!(
-        err.contains("`params.dt` must be in [0.0001, 0.1], not 0.000000001"),
+        err.contains("`params.dt` must be in [0.0001, 0.1], not 1e-9"),
         "{err}"
     );
     assert!(err.contains("hint: the physics step (s):"), "{err}");
@@ -203,11 +203,7 @@ fn layout_errors_are_at_their_line_in_the_layout_file() {
         (4, 1, "`rooms[0].goal` = [99.0, 10.0] lies outside its rect"),
         (7, 1, "`rooms[1].name`: `a` is named twice"),
         (13, 1, "`doors[0].rect` covers no free map cell"),
-        (
-            14,
-            1,
-            "`doors[0].close_rate` must be in [0, 10], not 1000000000",
-        ),
+        (14, 1, "`doors[0].close_rate` must be in [0, 10], not 1e9"),
     ];
     assert_eq!(errs.len(), want.len(), "{errs:#?}");
     let mut errs = errs;

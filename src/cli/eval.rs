@@ -56,8 +56,8 @@ pub fn run(args: &EvalArgs) -> ExitCode {
         return super::bad_input("--max-steps must be at least 1");
     }
     if let Some(u) = args.until {
-        if !(u.is_finite() && u > 0.0) {
-            return super::bad_input("--until must be a positive number of seconds");
+        if let Err(m) = sc.check_until(u) {
+            return super::bad_input(m);
         }
     }
     // Bad programs or world settings are found once, before any run.

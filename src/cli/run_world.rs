@@ -133,8 +133,8 @@ pub fn run(args: &RunArgs) -> ExitCode {
         Err(e) => return scenario_failed(&e),
     };
     if let Some(u) = args.until {
-        if !(u.is_finite() && u > 0.0) {
-            return super::bad_input("--until must be a positive number of seconds");
+        if let Err(m) = sc.check_until(u) {
+            return super::bad_input(m);
         }
     }
     if args.max_steps == Some(0) {

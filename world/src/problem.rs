@@ -87,7 +87,7 @@ impl Problems {
     pub fn between(&mut self, key: &str, v: f64, (lo, hi): (f64, f64), hint: &str) {
         if !(v.is_finite() && v >= lo && v <= hi) {
             let range = format!("[{}, {}]", ranges::number(lo), ranges::number(hi));
-            let message = format!("`{key}` must be in {range}, not {v}");
+            let message = format!("`{key}` must be in {range}, not {}", value(v));
             self.push(key, message, Some(hint.to_string()));
         }
     }
@@ -137,6 +137,16 @@ impl From<String> for Problems {
             hint: None,
             place: None,
         }])
+    }
+}
+
+/// A value as a person reads it: `0.5`, `10000`, `1e9`, `1e-9`.
+fn value(v: f64) -> String {
+    let tiny = v != 0.0 && v.abs() < 1e-4;
+    if v.is_finite() && (tiny || v.abs() >= 1e7) {
+        format!("{v:e}")
+    } else {
+        format!("{v}")
     }
 }
 
@@ -190,7 +200,7 @@ mod tests {
         assert_eq!(p.0[0].key, "params.dt");
         assert_eq!(
             p.0[0].message,
-            "`params.dt` must be in [0.0001, 0.1], not 0.000000001"
+            "`params.dt` must be in [0.0001, 0.1], not 1e-9"
         );
         assert!(
             p.0[0]

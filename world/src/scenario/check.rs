@@ -5,9 +5,36 @@ use super::{Raw, WorldConfig};
 use crate::office::OfficeConfig;
 use crate::problem::{Problems, check_robots};
 
+/// The most physics steps a run may take (10^6 s at the default 10 ms step).
+pub const MAX_RUN_STEPS: f64 = 1e8;
+
+/// Checks a run's length: `duration` (the scenario's, or `--until`) in its range and at most
+/// [`MAX_RUN_STEPS`] steps of `dt`.
+pub(super) fn duration(key: &str, duration: f64, dt: f64, p: &mut Problems) {
+    let before = p.0.len();
+    p.range("duration", duration);
+    if let Some(q) = p.0.get_mut(before) {
+        q.key = key.to_string();
+        q.message = q.message.replacen("`duration`", &format!("`{key}`"), 1);
+        return;
+    }
+    let mut step = Problems::default();
+    step.range("params.dt", dt);
+    // A step out of its own range is reported as such, not as too many steps.
+    let steps = duration / dt;
+    if step.is_empty() && steps > MAX_RUN_STEPS {
+        let message = format!(
+            "`{key}` = {duration} s is {steps:e} steps of {dt} s, more than {MAX_RUN_STEPS:e}"
+        );
+        let hint = "a run takes at most 10^8 physics steps (days of computing); shorten it or \
+                    use a coarser `params.dt`";
+        p.push(key, message, Some(hint.into()));
+    }
+}
+
 /// Checks `raw`; its world and configuration when its world and table make sense.
 pub(super) fn raw(raw: &Raw, p: &mut Problems) -> Option<WorldConfig> {
-    p.range("duration", raw.duration);
+    duration("duration", raw.duration, raw.params.dt, p);
     p.range("max_steps", raw.max_steps as f64);
     raw.params.check(p);
     check_robots(&raw.robots, p);

@@ -232,6 +232,17 @@ impl Scenario {
         Ok((world, programs))
     }
 
+    /// Checks a run length given on the command line (`--until`) as the scenario's
+    /// `duration` is checked: in its range, and at most 10^8 steps of the scenario's `dt`.
+    ///
+    /// # Errors
+    /// What is wrong, with a hint.
+    pub fn check_until(&self, until: f64) -> Result<(), String> {
+        let mut p = Problems::default();
+        check::duration("--until", until, self.params.dt, &mut p);
+        p.into_result().map_err(|p| p.to_string())
+    }
+
     /// The limits of a run: each value given (on the command line) overrides the
     /// scenario's `seed`, `duration` and `max_steps`; the scenario's own holds otherwise.
     #[must_use]
