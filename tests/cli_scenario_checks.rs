@@ -242,3 +242,23 @@ fn soccer_keys_and_starts_are_checked() {
         &[(17, 1, "soccer.kick_speed"), (18, 1, "soccer.opponents")],
     );
 }
+
+#[test]
+fn the_example_error_in_the_docs_is_what_readylog_prints() {
+    let docs = Path::new(env!("CARGO_MANIFEST_DIR")).join("docs/scenarios.md");
+    let text = std::fs::read_to_string(docs).unwrap();
+    let checking = &text[text.find("## Checking").unwrap()..];
+    let start = checking.find("```text\n").unwrap() + 8;
+    let example = &checking[start..start + checking[start..].find("```").unwrap()];
+    let p = scenario(
+        "docs_example",
+        &format!("{HEAD}\n[params]\ndt = 1e-9\n{ONE}{OFFICE}"),
+    );
+    let out = Command::new(env!("CARGO_BIN_EXE_readylog"))
+        .args(["run", "s.toml"])
+        .current_dir(p.parent().unwrap())
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    assert_eq!(String::from_utf8_lossy(&out.stderr), example);
+}
