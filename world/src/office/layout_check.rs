@@ -132,6 +132,21 @@ fn door_cells(map: &FloorMap, rect: &Rect) -> Option<(Vec<Cell>, Rect)> {
     Some((cells, bbox))
 }
 
+/// Checks door `i`'s own rates (`office.doors[].close_rate`, `reopen_rate`), named as
+/// written in its source.
+fn check_rates(i: usize, d: &DoorConfig, src: &Source, p: &mut Problems) {
+    for (k, v) in [("close_rate", d.close_rate), ("reopen_rate", d.reopen_rate)] {
+        let Some(v) = v else { continue };
+        let mut one = Problems::default();
+        one.range(&format!("office.doors[{i}].{k}"), v);
+        for q in one.0 {
+            let local = format!("doors[{i}].{k}");
+            let message = q.message.replace(&q.key, &src.key(&local));
+            p.0.push(src.problem(&local, message, q.hint));
+        }
+    }
+}
+
 /// Checks the doors: at most [`MAX_DOORS`], names unique identifiers, rectangles covering at
 /// least one free cell, rates in range (by default the table's).
 ///
@@ -158,18 +173,7 @@ pub fn doors(
         let local = format!("doors[{i}]");
         check_name(&local, &d.name, &names, src, &mut p);
         names.push(d.name.clone());
-        let close_rate = d.close_rate.unwrap_or(cfg.door_close_rate);
-        let reopen_rate = d.reopen_rate.unwrap_or(cfg.door_reopen_rate);
-        for (k, v) in [("close_rate", d.close_rate), ("reopen_rate", d.reopen_rate)] {
-            let Some(v) = v else { continue };
-            let mut one = Problems::default();
-            one.range(&format!("office.doors[{i}].{k}"), v);
-            for q in one.0 {
-                let local_key = format!("{local}.{k}");
-                let message = q.message.replace(&q.key, &src.key(&local_key));
-                p.0.push(src.problem(&local_key, message, q.hint));
-            }
-        }
+        check_rates(i, d, src, &mut p);
         let Some(rect) = check_rect(&local, d.rect, map, src, &mut p) else {
             continue;
         };
@@ -187,8 +191,8 @@ pub fn doors(
             cells,
             rect: bbox,
             open: d.open && !cfg.closed.contains(&d.name),
-            close_rate,
-            reopen_rate,
+            close_rate: d.close_rate.unwrap_or(cfg.door_close_rate),
+            reopen_rate: d.reopen_rate.unwrap_or(cfg.door_reopen_rate),
             next_flip: f64::INFINITY,
         });
     }
