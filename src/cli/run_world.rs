@@ -6,7 +6,7 @@ use super::run::{RunArgs, report_failure};
 use readylog_runtime::event::Exit;
 use readylog_world::bind::{self, LoadError, RunLimits};
 use readylog_world::model::Scene;
-use readylog_world::scenario::{PrepareError, Scenario};
+use readylog_world::scenario::{PrepareError, Scenario, ScenarioErrors};
 use std::io::Write;
 use std::process::ExitCode;
 
@@ -14,12 +14,15 @@ use std::process::ExitCode;
 pub fn run(args: &RunArgs) -> ExitCode {
     let sc = match Scenario::load(&args.file) {
         Ok(s) => s,
-        Err(e) => return super::bad_input(e),
+        Err(e) => return scenario_failed(&e),
     };
     if let Some(u) = args.until {
-        if !(u.is_finite() && u > 0.0) {
-            return super::bad_input("--until must be a positive number of seconds");
+        if let Err(m) = sc.check_until(u) {
+            return super::bad_input(m);
         }
+    }
+    if args.max_steps == Some(0) {
+        return super::bad_input("--max-steps must be at least 1");
     }
     let seed = args.seed.unwrap_or(sc.seed);
     let (world, programs) = match sc.prepare(seed) {
@@ -39,13 +42,11 @@ pub fn run(args: &RunArgs) -> ExitCode {
     let duration = args.until.unwrap_or(sc.duration);
     trace_header(&rec, &sc, seed, duration, &scene);
     let limits = RunLimits {
-        duration,
-        seed,
-        max_steps: args.max_steps,
         clock: args
             .timings
             .then_some(super::solve::wall_ms as readylog_runtime::dt::Clock),
         cancel: Some(cancel),
+        ..sc.limits(Some(seed), Some(duration), args.max_steps)
     };
     let result = bind::run(world, programs, sc.params, limits, &mut rec);
     rec.end_of_run();
@@ -154,10 +155,18 @@ fn print_summary(sc: &Scenario, seed: u64, out: &bind::Outcome, cuts: &[u64]) {
     }
 }
 
+/// Prints every problem of a scenario, each as an error; exit code 2.
+pub fn scenario_failed(e: &ScenarioErrors) -> ExitCode {
+    for one in &e.0 {
+        eprintln!("readylog: error: {one}");
+    }
+    ExitCode::from(super::EXIT_BAD_INPUT)
+}
+
 /// Prints why a scenario could not start; exit code 2.
 pub fn prepare_failed(e: PrepareError) -> ExitCode {
     match e {
-        PrepareError::Scenario(e) => super::bad_input(e),
+        PrepareError::Scenario(e) => scenario_failed(&e),
         PrepareError::Program(robot, LoadError::Message(m)) => {
             super::bad_input(format!("robot `{robot}`: {m}"))
         }

@@ -68,8 +68,10 @@ struct RawCylinder {
 
 fn point3(cx: &Ctx, v: &Spanned<Vec<f64>>, what: &str) -> Result<Point3, WorldError> {
     match v.get_ref().as_slice() {
-        [x, y, z] if x.is_finite() && y.is_finite() && z.is_finite() => Ok(Point3::new(*x, *y, *z)),
-        [_, _, _] => Err(cx.err(v.span(), format!("{what} must be finite numbers"))),
+        [x, y, z] if [x, y, z].iter().all(|c| super::world::in_range(**c)) => {
+            Ok(Point3::new(*x, *y, *z))
+        }
+        [_, _, _] => Err(cx.range_err(v.span(), super::world::out_of_range(what))),
         other => Err(cx.err(
             v.span(),
             format!(
@@ -142,14 +144,10 @@ pub fn parse_world3d(text: &str, file: &str) -> Result<World3d, WorldError> {
 
 /// Reads and parses a 3D world file.
 pub fn load_world3d(path: &Path) -> Result<World3d, WorldError> {
-    let file = path.display().to_string();
-    let text = std::fs::read_to_string(path).map_err(|e| WorldError {
-        file: file.clone(),
-        line: 0,
-        column: 0,
-        message: format!("cannot read the world file: {e}"),
-    })?;
-    parse_world3d(&text, &file)
+    parse_world3d(
+        &super::world::read_world_text(path)?,
+        &path.display().to_string(),
+    )
 }
 
 /// Writes a 3D world in the format [`parse_world3d`] reads.
