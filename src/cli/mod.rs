@@ -4,6 +4,7 @@ mod bench;
 mod bench_continuous;
 mod bench_grid;
 mod check;
+mod env_process;
 mod eval;
 mod fmt;
 mod output;

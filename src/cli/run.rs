@@ -7,16 +7,18 @@ use readylog_lang::ast::{ExprKind, UnOp};
 use readylog_lang::check::{Env, Ty, check, load, read_from_disk};
 use readylog_lang::{SourceMap, parse_expr};
 use readylog_runtime::event::Event;
-use readylog_runtime::external::External;
+use readylog_runtime::external::{External, Hello, Wire};
 use readylog_runtime::ir::{Named, ProcId, Program};
 use readylog_runtime::symbolic::{Scheduled, Symbolic};
 use readylog_runtime::{
-    ActionCall, Environment, RunError, RunOptions, Runner, Value, act, compile,
+    ActionCall, Binding, Environment, RunError, RunOptions, Runner, Value, act, compile_bound,
 };
 use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 use std::sync::Arc;
+
+use super::env_process::{Limits, Process, Silence, parse_silence};
 
 /// The seed used when `--seed` is not given.
 pub const DEFAULT_SEED: u64 = 1;
@@ -50,9 +52,15 @@ pub struct RunArgs {
     pub trace: Option<PathBuf>,
     /// Run against an external environment: a command that speaks the JSON-lines protocol
     /// of docs/protocol.md on its stdin/stdout (a robot, a simulator), instead of the
-    /// symbolic environment.
-    #[arg(long, value_name = "CMD")]
+    /// symbolic environment. The environment raises the exogenous events, so `--exog` and
+    /// `--exog-file` do not go with it.
+    #[arg(long, value_name = "CMD", conflicts_with_all = ["exog", "exog_file"])]
     pub env: Option<String>,
+    /// With `--env`: how long the environment may stay silent, in seconds (`inf`: forever);
+    /// by default 10 s for the answer to the handshake and 30 s while an `advance` is
+    /// pending (a `time` message is a keep-alive). Silence past it ends the run (exit 1).
+    #[arg(long, value_name = "SECONDS", requires = "env", value_parser = parse_silence)]
+    pub env_timeout: Option<Silence>,
     /// Print only the summary.
     #[arg(long)]
     pub quiet: bool,
@@ -81,10 +89,15 @@ pub fn load_checked(path: &Path) -> Option<(SourceMap, Env, Program)> {
         }
         return None;
     }
+    compile_file(path, &Binding::default())
+}
+
+/// Loads, checks and compiles a program known to check clean, bound to `binding`.
+fn compile_file(path: &Path, binding: &Binding) -> Option<(SourceMap, Env, Program)> {
     let text = read_from_disk(path).ok()?;
     let (loaded, _) = load(&path.display().to_string(), text, &mut read_from_disk);
     let (env, _) = check(&loaded);
-    let prog = compile(&loaded, &env);
+    let prog = compile_bound(&loaded, &env, binding);
     Some((loaded.sources, env, prog))
 }
 
@@ -125,7 +138,7 @@ pub fn run(args: &RunArgs) -> ExitCode {
     }
     let seed = args.seed.unwrap_or(DEFAULT_SEED);
     let until = args.until.unwrap_or(3600.0);
-    let (sources, env, prog, proc) = match load_proc(&args.file, &args.proc, "run") {
+    let (sources, env, mut prog, proc) = match load_proc(&args.file, &args.proc, "run") {
         Ok(loaded) => loaded,
         Err(code) => return code,
     };
@@ -150,6 +163,13 @@ pub fn run(args: &RunArgs) -> ExitCode {
         Err(code) => return code,
     };
     let cancel = interrupt::install();
+    let external = match &args.env {
+        None => None,
+        Some(cmd) => match connect(args, cmd, &env, &mut prog, &sources, trace.as_ref()) {
+            Ok(e) => Some(e),
+            Err(code) => return code,
+        },
+    };
     let state = match act::initial_state(&prog) {
         Ok(s) => s,
         Err(e) => return failed_before_start(trace.as_ref(), &e, &sources),
@@ -159,12 +179,9 @@ pub fn run(args: &RunArgs) -> ExitCode {
         max_steps: args.max_steps,
         seed,
     };
-    let mut world: Box<dyn Environment> = match &args.env {
+    let mut world: Box<dyn Environment> = match external {
         None => Box::new(Symbolic::new(state.clone(), seed, schedule)),
-        Some(cmd) => match External::start(cmd, &prog) {
-            Ok(e) => Box::new(e),
-            Err(e) => return failed_before_start(trace.as_ref(), &e, &sources),
-        },
+        Some(e) => Box::new(e),
     };
     let mut runner = Runner::new(&prog, &sources, proc, state, opts);
     runner.cancel_when(cancel);
@@ -226,6 +243,35 @@ fn failed_before_start(trace: Option<&Trace>, e: &RunError, sources: &SourceMap)
         return code;
     }
     report_failure(e, sources, &[])
+}
+
+/// Starts the `--env` process and does the handshake (a command that cannot be started is
+/// bad input); when the environment declares the members of `extern domain`s, the program
+/// is compiled again with them. A failure closes the trace `failed`.
+fn connect(
+    args: &RunArgs,
+    cmd: &str,
+    env: &Env,
+    prog: &mut Program,
+    sources: &SourceMap,
+    trace: Option<&Trace>,
+) -> Result<External, ExitCode> {
+    let failed = |e: RunError| failed_before_start(trace, &e, sources);
+    let process = Process::spawn(cmd, Limits::new(args.env_timeout)).map_err(|msg| {
+        if let Some(t) = trace {
+            let _ = t.close(&trace::failed(Some(0.0), msg.clone()));
+        }
+        super::bad_input(msg)
+    })?;
+    let mut wire = Wire::new(Box::new(process));
+    let hello = Hello::exchange(&mut wire).map_err(failed)?;
+    let binding = hello.binding(env).map_err(failed)?;
+    if !binding.domains.is_empty() {
+        let (_, _, bound) = compile_file(&args.file, &binding)
+            .ok_or_else(|| super::bad_input(format!("cannot read `{}`", args.file.display())))?;
+        *prog = bound;
+    }
+    External::new(wire, hello, prog, env).map_err(failed)
 }
 
 /// Prints a run-time failure with its place and backtrace; exit code 1.
