@@ -1,266 +1,9 @@
-//! `readylog run --env`: an external environment process over the JSON-lines protocol.
-//! The fake environment `tests/fixtures/fake_env.py` plays a whole version 1 run; the
-//! conformance cases, one per rule of docs/protocol.md (at least), run
-//! `tests/fixtures/protocol.rlg` against the scripted `tests/fixtures/script_env.py`.
+//! The conformance cases, at least one per rule of docs/protocol.md, by section.
 
+use crate::harness::*;
 use serde_json::{Value as Json, json};
-use std::collections::BTreeSet;
-use std::process::{Command, Output};
 
-const ROOT: &str = env!("CARGO_MANIFEST_DIR");
-
-fn run_with(mode: &str) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_readylog"))
-        .current_dir(ROOT)
-        .args(["run", "tests/fixtures/courier_ext.rlg", "--env"])
-        .arg(format!("python3 tests/fixtures/fake_env.py {mode}"))
-        .output()
-        .expect("runs")
-}
-
-fn has_python() -> bool {
-    let found = Command::new("python3")
-        .arg("--version")
-        .output()
-        .is_ok_and(|o| o.status.success());
-    if !found {
-        eprintln!("python3 not found: skipping the external environment test");
-    }
-    found
-}
-
-#[test]
-fn outcomes_sensing_and_events_come_from_the_process() {
-    if !has_python() {
-        return;
-    }
-    let out = run_with("normal");
-    let text = String::from_utf8_lossy(&out.stdout);
-    assert_eq!(
-        out.status.code(),
-        Some(0),
-        "{text}{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let lines: Vec<&str> = text.lines().map(str::trim).collect();
-    assert!(
-        lines.contains(&"2.0  goto(lab) -> blocked (from 0.0)"),
-        "{text}"
-    );
-    assert!(lines.contains(&"3.0  exogenous alarm"), "{text}");
-    assert!(
-        lines.contains(&"4.0  goto(lab) -> arrived (from 2.0)"),
-        "{text}"
-    );
-    assert!(lines.contains(&"6.0  report: alarm was true"), "{text}");
-}
-
-#[test]
-fn a_dying_lying_or_outdated_process_is_a_clear_error() {
-    if !has_python() {
-        return;
-    }
-    // A dying process is seen either when reading (it closed its output) or, if the
-    // runner writes first, when writing (it stopped reading): which one depends on timing.
-    for (mode, needles) in [
-        ("die", &["closed its output", "stopped reading"][..]),
-        ("garbage", &["the line is not JSON", "this is not json"][..]),
-        ("old", &["protocol version 0"][..]),
-        ("backwards", &["time went backwards"][..]),
-    ] {
-        let out = run_with(mode);
-        let err = String::from_utf8_lossy(&out.stderr);
-        assert_eq!(out.status.code(), Some(1), "{mode}: {err}");
-        assert!(
-            needles.iter().any(|n| err.contains(n)) && !err.contains("internal error"),
-            "{mode}: {err}"
-        );
-    }
-}
-
-/// One conformance case: `proc` of protocol.rlg against a script of answers.
-struct Case {
-    rule: &'static str,
-    proc: &'static str,
-    version: u64,
-    answers: Vec<Json>,
-    after: &'static str,
-    flags: Vec<&'static str>,
-    code: i32,
-    has: Vec<&'static str>,
-    lacks: Vec<&'static str>,
-}
-
-/// A case the run must fail (exit 1) with every needle in its output, naming `rule`.
-fn fails(rule: &'static str, proc: &'static str, answers: Vec<Json>, has: &[&'static str]) -> Case {
-    Case {
-        rule,
-        proc,
-        version: 1,
-        answers,
-        after: "silent",
-        flags: Vec::new(),
-        code: 1,
-        has: has.to_vec(),
-        lacks: Vec::new(),
-    }
-}
-
-/// A case the run must pass (exit 0) with every needle in its output.
-fn passes(
-    rule: &'static str,
-    proc: &'static str,
-    answers: Vec<Json>,
-    has: &[&'static str],
-) -> Case {
-    Case {
-        code: 0,
-        ..fails(rule, proc, answers, has)
-    }
-}
-
-impl Case {
-    fn v2(mut self) -> Self {
-        self.version = 2;
-        self
-    }
-
-    fn after(mut self, after: &'static str) -> Self {
-        self.after = after;
-        self
-    }
-
-    fn flags(mut self, flags: &[&'static str]) -> Self {
-        self.flags = flags.to_vec();
-        self
-    }
-
-    fn lacks(mut self, lacks: &[&'static str]) -> Self {
-        self.lacks = lacks.to_vec();
-        self
-    }
-
-    /// Runs the case; the output is standard output then standard error.
-    fn run(&self, name: &str) -> (Option<i32>, String, String) {
-        let script = json!({"answers": self.answers, "after": self.after});
-        let path =
-            std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join(format!("protocol-{name}.json"));
-        std::fs::write(&path, script.to_string()).expect("writes the script");
-        let out = Command::new(env!("CARGO_BIN_EXE_readylog"))
-            .current_dir(ROOT)
-            .args(["run", "tests/fixtures/protocol.rlg", "--proc", self.proc])
-            .args(&self.flags)
-            .arg("--env")
-            .arg(format!(
-                "python3 tests/fixtures/script_env.py {}",
-                path.display()
-            ))
-            .output()
-            .expect("runs");
-        let stdout = String::from_utf8_lossy(&out.stdout).to_string();
-        let stderr = String::from_utf8_lossy(&out.stderr).to_string();
-        (out.status.code(), stdout, stderr)
-    }
-
-    /// Runs the case and says what is wrong with its result, if anything.
-    fn check(&self, name: &str) -> Option<String> {
-        let (code, stdout, stderr) = self.run(name);
-        let all = format!("{stdout}{stderr}");
-        let mut wrong = Vec::new();
-        if code != Some(self.code) {
-            wrong.push(format!("exit {code:?}, not {}", self.code));
-        }
-        let rule = format!("rule {}", self.rule);
-        if self.code == 1 && !["T4", "T6"].contains(&self.rule) && !all.contains(&rule) {
-            wrong.push(format!("no `{rule}`"));
-        }
-        wrong.extend(
-            self.has
-                .iter()
-                .filter(|n| !all.contains(*n))
-                .map(|n| format!("no `{n}`")),
-        );
-        wrong.extend(
-            self.lacks
-                .iter()
-                .filter(|n| all.contains(*n))
-                .map(|n| format!("has `{n}`")),
-        );
-        if all.contains("internal error") {
-            wrong.push("an internal error".into());
-        }
-        (!wrong.is_empty()).then(|| format!("{name}: {}\n{all}", wrong.join("; ")))
-    }
-}
-
-/// Runs cases, each under its rule's name, and fails with every case that went wrong.
-fn check_all(cases: &[Case]) {
-    if !has_python() {
-        return;
-    }
-    let failures: Vec<String> = cases
-        .iter()
-        .enumerate()
-        .filter_map(|(i, c)| c.check(&format!("{}-{i}", c.rule)))
-        .collect();
-    assert!(failures.is_empty(), "{}", failures.join("\n\n"));
-}
-
-/// The environment's `hello` for protocol.rlg: everything but `flag` declared.
-fn hello(version: u64) -> Json {
-    let s = |name: &str, ty: &str| json!({"name": name, "params": [], "type": ty});
-    json!({
-        "type": "hello",
-        "version": version,
-        "actions": [
-            {"name": "goto", "params": ["Room"]},
-            {"name": "look", "params": ["Dir"]},
-            {"name": "wait", "params": ["real"]},
-        ],
-        "sensed": [
-            s("here", "Room"), s("n", "int"), s("level", "real"), s("note", "text"),
-            s("spot", "vec2"), s("point", "vec3"), s("place", "pose"), s("storey", "Floor"),
-            s("ints", "list<int>"), s("maybe", "Room?"),
-            {"name": "light", "params": ["Dir"], "type": "bool"},
-        ],
-        "functions": [],
-    })
-}
-
-/// `hello` with `key` set to `value`.
-fn hello_with(version: u64, key: &str, value: Json) -> Json {
-    let mut h = hello(version);
-    h[key] = value;
-    h
-}
-
-/// A block of answers: the handshake, one line.
-fn hi() -> Json {
-    json!([hello(1)])
-}
-
-fn sensed(fluent: &str, args: Json, value: Json) -> Json {
-    json!({"type": "sensed", "t": 1.0, "fluent": fluent, "args": args, "value": value})
-}
-
-fn done() -> Json {
-    json!({"type": "done", "t": 2.0, "outcome": "arrived"})
-}
-
-fn exog(args: Json) -> Json {
-    json!({"type": "exog", "t": 1.0, "action": "alarm", "args": args})
-}
-
-/// A version 2 message: with `re` (and `start` for `done`) filled in by the script.
-fn v2(mut msg: Json) -> Json {
-    msg["re"] = json!("$re");
-    if msg["type"] == "done" {
-        msg["start"] = json!("$start");
-    }
-    msg
-}
-
-fn transport_cases() -> Vec<Case> {
+pub fn transport_cases() -> Vec<Case> {
     vec![
         fails("T1", "main", vec![hi(), json!([{"$long": 1_048_577}, {"$sleep": 60}])], &["longer than 1048576 bytes"]),
         fails("T1", "main", vec![hi(), json!([{"$hex": "fffe0a"}])], &["not UTF-8"]),
@@ -299,7 +42,7 @@ fn keep_alive() -> Vec<Json> {
     blocks
 }
 
-fn handshake_cases() -> Vec<Case> {
+pub fn handshake_cases() -> Vec<Case> {
     let goto_only = json!([{"name": "goto", "params": ["Dir"]}, {"name": "look", "params": ["Dir"]}, {"name": "wait", "params": ["real"]}]);
     let mut sensed_dir = hello(1);
     sensed_dir["sensed"][0]["type"] = json!("Dir");
@@ -394,12 +137,12 @@ fn handshake_cases() -> Vec<Case> {
                 )]),
                 json!([sensed("here", json!([]), json!("kitchen")), done()]),
             ],
-            &["report: here kitchen"],
+            &["report: here kitchen", "rooms 3"],
         ),
     ]
 }
 
-fn engine_cases() -> Vec<Case> {
+pub fn engine_cases() -> Vec<Case> {
     let local = vec![
         hi(),
         json!([{"type": "time", "t": 2.0}]),
@@ -428,7 +171,7 @@ fn engine_cases() -> Vec<Case> {
     ]
 }
 
-fn answer_cases() -> Vec<Case> {
+pub fn answer_cases() -> Vec<Case> {
     let answer = |msg: Json| vec![hi(), json!([msg])];
     let done_with = |sensed: Json| json!({"type": "done", "t": 2.0, "sensed": sensed});
     vec![
@@ -527,7 +270,7 @@ fn answer_cases() -> Vec<Case> {
             "M6",
             "main",
             vec![hi(), json!([exog(json!([2]))]), json!([done()])],
-            &["1.0  exogenous alarm(2)", "report: alarms 2"],
+            &["1.0  exogenous alarm(2)", "report: alarms 2 rooms 2"],
         ),
         fails(
             "V1",
@@ -588,7 +331,7 @@ fn answer_cases() -> Vec<Case> {
     ]
 }
 
-fn value_cases() -> Vec<Case> {
+pub fn value_cases() -> Vec<Case> {
     let all = json!([
         sensed("here", json!([]), json!("lab")),
         sensed("n", json!([]), json!(-7)),
@@ -648,7 +391,7 @@ fn value_cases() -> Vec<Case> {
     ]
 }
 
-fn version2_cases() -> Vec<Case> {
+pub fn version2_cases() -> Vec<Case> {
     let hi2 = || json!([hello(2)]);
     let alarm = v2(json!({"type": "exog", "t": 1.0, "action": "alarm", "args": [1]}));
     let stale_done =
@@ -691,7 +434,7 @@ fn version2_cases() -> Vec<Case> {
     ]
 }
 
-fn exit_cases() -> Vec<Case> {
+pub fn exit_cases() -> Vec<Case> {
     let code2 = |flags: &[&'static str], has: &[&'static str]| Case {
         code: 2,
         ..fails("X1", "main", vec![hi()], has).flags(flags)
@@ -704,121 +447,4 @@ fn exit_cases() -> Vec<Case> {
         code2(&["--env-timeout", "0"], &["the timeout must be positive"]),
         code2(&["--exog", "1.0 alarm(1)"], &["cannot be used with"]),
     ]
-}
-
-#[test]
-fn transport_rules() {
-    check_all(&transport_cases());
-}
-
-#[test]
-fn handshake_rules() {
-    check_all(&handshake_cases());
-}
-
-#[test]
-fn engine_rules() {
-    check_all(&engine_cases());
-}
-
-#[test]
-fn answer_rules() {
-    check_all(&answer_cases());
-}
-
-#[test]
-fn value_rules() {
-    check_all(&value_cases());
-}
-
-#[test]
-fn version2_rules() {
-    check_all(&version2_cases());
-}
-
-#[test]
-fn exit_code_rules() {
-    check_all(&exit_cases());
-}
-
-/// The rules docs/protocol.md lists: `- **T1**` and so on.
-fn documented_rules() -> BTreeSet<String> {
-    let doc = std::fs::read_to_string(format!("{ROOT}/docs/protocol.md")).expect("reads");
-    doc.lines()
-        .filter_map(|l| l.strip_prefix("- **"))
-        .filter_map(|l| l.split_once("**").map(|(id, _)| id.to_string()))
-        .collect()
-}
-
-#[test]
-fn every_documented_rule_has_a_conformance_case() {
-    let cases = [
-        transport_cases(),
-        handshake_cases(),
-        engine_cases(),
-        answer_cases(),
-        value_cases(),
-        version2_cases(),
-        exit_cases(),
-    ];
-    let tested: BTreeSet<String> = cases.iter().flatten().map(|c| c.rule.to_string()).collect();
-    let documented = documented_rules();
-    assert!(documented.len() > 20, "{documented:?}");
-    assert_eq!(documented, tested);
-}
-
-#[test]
-fn the_error_shown_in_docs_protocol_md_is_what_the_engine_prints() {
-    if !has_python() {
-        return;
-    }
-    let doc = std::fs::read_to_string(format!("{ROOT}/docs/protocol.md")).expect("reads");
-    let start = doc
-        .find("```text\nreadylog: run failed")
-        .expect("the example")
-        + 8;
-    let shown = &doc[start..start + doc[start..].find("```").expect("its end")];
-    let line = r#"{"type":"sensed","t":1.0,"fluent":"here","value":42}"#;
-    let case = fails("V1", "main", vec![hi(), json!([line])], &[]);
-    let (code, _, stderr) = case.run("doc-example");
-    assert_eq!(code, Some(1));
-    let printed: String = stderr
-        .lines()
-        .filter(|l| !l.starts_with("env got: "))
-        .map(|l| format!("{l}\n"))
-        .collect();
-    assert_eq!(printed, shown);
-}
-
-#[test]
-fn a_missing_command_is_bad_input() {
-    for cmd in ["/no/such/simulator", "", "   "] {
-        let out = Command::new(env!("CARGO_BIN_EXE_readylog"))
-            .current_dir(ROOT)
-            .args(["run", "tests/fixtures/courier_ext.rlg", "--env", cmd])
-            .output()
-            .expect("runs");
-        let err = String::from_utf8_lossy(&out.stderr);
-        assert_eq!(out.status.code(), Some(2), "`{cmd}`: {err}");
-        assert!(
-            err.contains("cannot start the environment") || err.contains("--env needs a command"),
-            "`{cmd}`: {err}"
-        );
-    }
-}
-
-#[test]
-fn an_env_timeout_needs_an_env() {
-    let out = Command::new(env!("CARGO_BIN_EXE_readylog"))
-        .current_dir(ROOT)
-        .args([
-            "run",
-            "tests/fixtures/courier_ext.rlg",
-            "--env-timeout",
-            "5",
-        ])
-        .output()
-        .expect("runs");
-    assert_eq!(out.status.code(), Some(2));
-    assert!(String::from_utf8_lossy(&out.stderr).contains("--env <CMD>"));
 }
