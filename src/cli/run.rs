@@ -129,6 +129,11 @@ pub fn load_proc(
 /// Runs `readylog run`.
 pub fn run(args: &RunArgs) -> ExitCode {
     if args.file.extension().is_some_and(|e| e == "toml") {
+        if args.env.is_some() {
+            return super::bad_input(
+                "--env runs a program (.rlg) against a process; a scenario brings its own world",
+            );
+        }
         return super::run_world::run(args);
     }
     if args.replay.is_some() || args.svg.is_some() {

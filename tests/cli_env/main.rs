@@ -206,6 +206,17 @@ fn a_missing_command_is_bad_input() {
 }
 
 #[test]
+fn an_env_does_not_go_with_a_scenario() {
+    let out = Command::new(env!("CARGO_BIN_EXE_readylog"))
+        .current_dir(ROOT)
+        .args(["run", "programs/delivery/delivery.toml", "--env", "python3"])
+        .output()
+        .expect("runs");
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("a scenario brings its own world"));
+}
+
+#[test]
 fn an_env_timeout_needs_an_env() {
     let out = Command::new(env!("CARGO_BIN_EXE_readylog"))
         .current_dir(ROOT)

@@ -7,7 +7,7 @@ use super::message::{Kind, Msg, Violation, broken, short};
 use super::{External, Flight, MAX_SENSED, Pending, STALL_LIMIT};
 use crate::env::{ActionCall, Report};
 use crate::error::RunError;
-use crate::ir::{Named, Program};
+use crate::ir::{Action, Named, Program};
 use crate::value::{Value, real};
 use readylog_lang::ast::FluentKind;
 use readylog_lang::check::Ty;
@@ -84,8 +84,9 @@ impl External {
             }
             Kind::Done => self.done(prog, msg)?,
             Kind::Exog => self.exog(prog, msg)?,
-            Kind::Hello | Kind::Time => {
-                self.time_passed(p)?.into_iter().for_each(|r| out.push(r));
+            // (A `hello` was refused above.)
+            Kind::Time | Kind::Hello => {
+                out.extend(self.time_passed(p)?);
                 return Ok(true);
             }
         };
@@ -203,53 +204,35 @@ impl External {
         };
         self.check_start(msg, id)?;
         let a = &prog.actions[action as usize];
-        let outcome = msg.opt_str("outcome", "M4")?;
-        if let Some(o) = outcome {
-            if !a.outcomes.iter().any(|x| x.name == o) {
-                let names: Vec<String> =
-                    a.outcomes.iter().map(|x| format!("`{}`", x.name)).collect();
-                let has = if names.is_empty() {
-                    "none".to_string()
-                } else {
-                    names.join(", ")
-                };
-                return Err(broken(
-                    "M4",
-                    format!("`{}` has no outcome `{o}` (its outcomes: {has})", a.name),
-                ));
-            }
-        }
-        let sensed = match (&a.senses, msg.raw("sensed")) {
-            (None, None | Some(Json::Null)) => None,
-            (None, Some(_)) => {
-                return Err(broken(
-                    "M5",
-                    format!(
-                        "`done` carries `sensed`, but `{}` is no sensing action",
-                        a.name
-                    ),
-                ));
-            }
-            (Some(_), None) => {
-                return Err(broken(
-                    "M5",
-                    format!(
-                        "`done` for the sensing action `{}` carries no `sensed` value",
-                        a.name
-                    ),
-                ));
-            }
+        let outcome = outcome(a, msg)?;
+        let sensed = self.sensed_by(prog, a, msg)?;
+        self.flight = None;
+        Ok(Report::Done { outcome, sensed })
+    }
+
+    /// The value a `done` carries for a sensing action (rule M5).
+    fn sensed_by(&self, prog: &Program, a: &Action, msg: &Msg) -> Result<Option<Value>, Violation> {
+        match (&a.senses, msg.raw("sensed")) {
+            (None, None | Some(Json::Null)) => Ok(None),
+            (None, Some(_)) => Err(broken(
+                "M5",
+                format!(
+                    "`done` carries `sensed`, but `{}` is no sensing action",
+                    a.name
+                ),
+            )),
+            (Some(_), None) => Err(broken(
+                "M5",
+                format!(
+                    "`done` for the sensing action `{}` carries no `sensed` value",
+                    a.name
+                ),
+            )),
             (Some((f, _)), Some(j)) => {
                 let ty = &self.fluents[*f as usize].ty;
-                let what = format!("the value sensed by `{}`", a.name);
-                Some(value(prog, ty, j, &what)?)
+                value(prog, ty, j, &format!("the value sensed by `{}`", a.name)).map(Some)
             }
-        };
-        self.flight = None;
-        Ok(Report::Done {
-            outcome: outcome.map(String::from),
-            sensed,
-        })
+        }
     }
 
     /// Version 2: `done` completes the `start` in flight (rule I3).
@@ -291,6 +274,26 @@ impl External {
             args: args.into(),
         }))
     }
+}
+
+/// The outcome a `done` names, one the action declares (rule M4).
+fn outcome(a: &Action, msg: &Msg) -> Result<Option<String>, Violation> {
+    let Some(o) = msg.opt_str("outcome", "M4")? else {
+        return Ok(None);
+    };
+    if a.outcomes.iter().any(|x| x.name == o) {
+        return Ok(Some(o.to_string()));
+    }
+    let names: Vec<String> = a.outcomes.iter().map(|x| format!("`{}`", x.name)).collect();
+    let has = if names.is_empty() {
+        "none".to_string()
+    } else {
+        names.join(", ")
+    };
+    Err(broken(
+        "M4",
+        format!("`{}` has no outcome `{o}` (its outcomes: {has})", a.name),
+    ))
 }
 
 /// The `args` of a message, decoded by the parameters' types.
