@@ -8,6 +8,7 @@
 
 use readylog_runtime::external::link::{ADVANCE_SILENCE_S, HELLO_SILENCE_S, read_line};
 use readylog_runtime::external::{Awaiting, Link, LinkError, MAX_LINE_BYTES};
+use std::collections::VecDeque;
 use std::io::{BufReader, Write};
 use std::process::{Child, ChildStdin, ChildStdout, Command, Stdio};
 use std::sync::mpsc::{self, Receiver, RecvTimeoutError, Sender, SyncSender};
@@ -18,8 +19,16 @@ use std::time::{Duration, Instant};
 /// How long a child that was told `bye` may take to exit before it is killed.
 const EXIT_GRACE: Duration = Duration::from_secs(1);
 
-/// Lines read ahead of the engine (the reader waits while this many are unread).
-const READ_AHEAD: usize = 64;
+/// Batches of lines read ahead of the engine (the reader waits while this many are unread).
+const READ_AHEAD: usize = 8;
+
+/// A batch of lines ends when it holds this many bytes, or when no whole line is buffered.
+/// With [`READ_AHEAD`] and the 1 MiB line limit, at most about 9 MiB are read ahead.
+const BATCH_BYTES: usize = 64 * 1024;
+
+/// Lines as the reader thread hands them over: a batch, so that a stream of short lines
+/// does not wake the engine's thread once per line.
+type Batch = Vec<Result<String, LinkError>>;
 
 /// A limit on silence, from `--env-timeout SECONDS` (`inf`: none).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -71,7 +80,9 @@ pub struct Process {
     writer: Option<Sender<String>>,
     /// Why writing failed, once it did.
     write_error: Arc<Mutex<Option<String>>>,
-    lines: Receiver<Result<String, LinkError>>,
+    lines: Receiver<Batch>,
+    /// Lines received and not yet taken, first first.
+    pending: VecDeque<Result<String, LinkError>>,
     limits: Limits,
 }
 
@@ -100,6 +111,7 @@ impl Process {
             writer: Some(writer(stdin, Arc::clone(&write_error))),
             write_error,
             lines: reader(stdout),
+            pending: VecDeque::new(),
             limits,
         })
     }
@@ -129,25 +141,43 @@ fn writer(mut stdin: ChildStdin, failed: Arc<Mutex<Option<String>>>) -> Sender<S
     tx
 }
 
-/// The thread reading the child's lines, each at most [`MAX_LINE_BYTES`]; it ends at the
-/// end of the output or the first bad line.
-fn reader(stdout: ChildStdout) -> Receiver<Result<String, LinkError>> {
-    let (tx, rx): (SyncSender<_>, _) = mpsc::sync_channel(READ_AHEAD);
+/// The thread reading the child's lines, each at most [`MAX_LINE_BYTES`], in batches of the
+/// lines already buffered; it ends at the end of the output or the first bad line.
+fn reader(stdout: ChildStdout) -> Receiver<Batch> {
+    let (tx, rx): (SyncSender<Batch>, _) = mpsc::sync_channel(READ_AHEAD);
     thread::spawn(move || {
-        let mut r = BufReader::new(stdout);
+        let mut r = BufReader::with_capacity(BATCH_BYTES, stdout);
         loop {
-            let item = match read_line(&mut r, MAX_LINE_BYTES) {
-                Ok(Some(line)) => Ok(line),
-                Ok(None) => Err(LinkError::Closed(String::new())),
-                Err(e) => Err(e),
-            };
-            let last = item.is_err();
-            if tx.send(item).is_err() || last {
+            let (batch, last) = batch(&mut r);
+            if tx.send(batch).is_err() || last {
                 return;
             }
         }
     });
     rx
+}
+
+/// Reads one line, then more while whole lines are buffered (so it blocks only for the
+/// first); true when the batch ends with the end of the output or an error.
+fn batch(r: &mut BufReader<ChildStdout>) -> (Batch, bool) {
+    let mut out = Vec::new();
+    let mut bytes = 0;
+    loop {
+        match read_line(r, MAX_LINE_BYTES) {
+            Ok(Some(line)) => {
+                bytes += line.len() + 1;
+                out.push(Ok(line));
+            }
+            Ok(None) => out.push(Err(LinkError::Closed(String::new()))),
+            Err(e) => out.push(Err(e)),
+        }
+        if out.last().is_some_and(Result::is_err) {
+            return (out, true);
+        }
+        if bytes >= BATCH_BYTES || !r.buffer().contains(&b'\n') {
+            return (out, false);
+        }
+    }
 }
 
 impl Link for Process {
@@ -167,22 +197,28 @@ impl Link for Process {
             Awaiting::Hello => self.limits.hello,
             Awaiting::Advance => self.limits.advance,
         };
-        let got = match limit {
-            None => self
-                .lines
-                .recv()
-                .map_err(|_| RecvTimeoutError::Disconnected),
-            Some(d) => self.lines.recv_timeout(d),
-        };
-        match got {
-            Ok(Ok(line)) => Ok(line),
-            Ok(Err(LinkError::Closed(_))) | Err(RecvTimeoutError::Disconnected) => {
-                Err(LinkError::Closed(self.status()))
+        if self.pending.is_empty() {
+            let got = match limit {
+                None => self
+                    .lines
+                    .recv()
+                    .map_err(|_| RecvTimeoutError::Disconnected),
+                Some(d) => self.lines.recv_timeout(d),
+            };
+            match got {
+                Ok(batch) => self.pending.extend(batch),
+                Err(RecvTimeoutError::Disconnected) => {
+                    return Err(LinkError::Closed(self.status()));
+                }
+                Err(RecvTimeoutError::Timeout) => {
+                    return Err(LinkError::Silent(limit.map_or(0.0, |d| d.as_secs_f64())));
+                }
             }
-            Ok(Err(e)) => Err(e),
-            Err(RecvTimeoutError::Timeout) => {
-                Err(LinkError::Silent(limit.map_or(0.0, |d| d.as_secs_f64())))
-            }
+        }
+        match self.pending.pop_front() {
+            Some(Ok(line)) => Ok(line),
+            Some(Err(LinkError::Closed(_))) | None => Err(LinkError::Closed(self.status())),
+            Some(Err(e)) => Err(e),
         }
     }
 }
