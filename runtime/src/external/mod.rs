@@ -11,6 +11,8 @@ mod hello;
 pub mod link;
 mod message;
 mod offers;
+#[cfg(test)]
+mod tests;
 mod wire;
 
 pub use hello::{Hello, PROTOCOL_VERSION, VERSIONS};
