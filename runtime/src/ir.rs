@@ -307,8 +307,8 @@ pub enum Stmt {
     WaitFor(Ex),
     /// `prob p { } else { }`
     Prob(Ex, ListId, Option<ListId>),
-    /// `search (budget: N) { }`
-    Search(Option<Ex>, ListId),
+    /// `search (budget: N, shortest: b) { }`: options and body.
+    Search(SearchOpts, ListId),
     /// `solve (...) { }`: options and body.
     Solve(SolveOpts, ListId),
     /// `let x = e`
@@ -334,6 +334,15 @@ pub struct SolveOpts {
     pub budget: Option<Ex>,
     /// How often a broken policy may be planned again.
     pub replans: Option<Ex>,
+}
+
+/// The options of a `search` statement.
+#[derive(Clone, Debug, Default)]
+pub struct SearchOpts {
+    /// The node budget.
+    pub budget: Option<Ex>,
+    /// Whether to find a plan with the fewest actions.
+    pub shortest: Option<Ex>,
 }
 
 /// What a name means, for tools that take names (`--proc`, `--exog`).

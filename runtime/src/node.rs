@@ -116,10 +116,15 @@ impl Nodes {
 
     /// The id of a frame.
     pub fn env(&mut self, values: Vec<Value>) -> EnvId {
-        let values: Arc<[Value]> = Arc::from(values);
-        if let Some(id) = self.env_ids.get(&values) {
+        self.env_of(&values)
+    }
+
+    /// The id of a frame, from its values (copied only when the frame is new).
+    pub fn env_of(&mut self, values: &[Value]) -> EnvId {
+        if let Some(id) = self.env_ids.get(values) {
             return *id;
         }
+        let values: Arc<[Value]> = Arc::from(values);
         let id = self.envs.len() as EnvId;
         self.envs.push(values.clone());
         self.env_ids.insert(values, id);

@@ -1,15 +1,46 @@
-//! `search`: depth-first search to a final configuration, then execution with monitoring.
+//! `search`: look-ahead over the configurations of a body to a final one (depth-first, or
+//! fewest actions first by iterative deepening), then execution of the plan with monitoring.
+//!
+//! The configurations already expanded are kept as 64-bit fingerprints, not as
+//! configurations ([`visited`]); a plan is checked against what it relies on: every fluent,
+//! and the clock only when the body reads the time (`plan/monitor.rs`, `plan/timed.rs`).
+
+mod dfs;
+mod monitor;
+pub(crate) mod never_final;
+mod timed;
+pub mod visited;
 
 use crate::error::RunError;
-use crate::eval::Ctx;
 use crate::ir::*;
-use crate::node::{EnvId, Node, NodeId};
+use crate::node::NodeId;
 use crate::state::State;
-use crate::trans::{Note, Semantics, Step, Tr};
-use rustc_hash::FxHashSet as HashSet;
+use crate::trans::{Semantics, Step, Tr};
 
-/// The default node budget of `search`.
-pub const DEFAULT_SEARCH_BUDGET: u64 = 1_000_000;
+/// The default node budget of `search`: 10 M expansions. The visited table then holds at most
+/// 10 M fingerprints, about 160 to 320 MB (8 bytes a slot, a table at most half empty after it
+/// grows, and twice that while it grows); the search's other memory is proportional to its
+/// depth, not to the configurations it visited.
+pub const DEFAULT_SEARCH_BUDGET: u64 = 10_000_000;
+
+/// How a `search` looks for its plan.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct SearchConfig {
+    /// The most configurations it may expand.
+    pub budget: u64,
+    /// Whether the plan must have the fewest actions (iterative deepening on the number of
+    /// actions) rather than be the first found depth-first.
+    pub shortest: bool,
+}
+
+impl Default for SearchConfig {
+    fn default() -> Self {
+        SearchConfig {
+            budget: DEFAULT_SEARCH_BUDGET,
+            shortest: false,
+        }
+    }
+}
 
 /// One step of a plan and what the world should look like after it.
 #[derive(Clone, Debug)]
@@ -31,15 +62,22 @@ pub struct Plan {
     pub start: State,
     /// The steps.
     pub steps: Vec<PlanStep>,
-    /// Nodes expanded to find it.
-    pub nodes: u64,
+    /// What finding it cost.
+    pub stats: SearchStats,
+    /// Whether the plan depends on the time (the body reads `now` or a continuous fluent, or
+    /// waits): then executing it checks the clock too, not only the fluents.
+    pub timed: bool,
 }
 
 /// Statistics of one search.
-#[derive(Clone, Copy, Debug, Default)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct SearchStats {
-    /// Configurations expanded.
+    /// Configurations expanded (over all rounds of iterative deepening).
     pub nodes: u64,
+    /// Rounds of iterative deepening (1 for depth-first search).
+    pub rounds: u32,
+    /// The largest the visited table grew, in bytes.
+    pub table_bytes: usize,
 }
 
 impl Semantics<'_> {
@@ -49,218 +87,108 @@ impl Semantics<'_> {
         t: &Tr,
         s: &State,
     ) -> Result<Vec<(Option<usize>, State)>, RunError> {
-        Ok(match &t.step {
+        let mut v = Vec::new();
+        self.each_successor(t, s, |o, after| v.push((o, after)))?;
+        Ok(v)
+    }
+
+    /// Gives `k` each state a transition can lead to in the model, with the outcome taken.
+    pub(crate) fn each_successor(
+        &mut self,
+        t: &Tr,
+        s: &State,
+        mut k: impl FnMut(Option<usize>, State),
+    ) -> Result<(), RunError> {
+        match &t.step {
+            Step::Action(a, args) if self.prog.actions[*a as usize].outcomes.is_empty() => {
+                k(None, crate::act::apply(self.prog, s, *a, args, None)?);
+            }
             Step::Action(a, args) => {
-                if self.prog.actions[*a as usize].outcomes.is_empty() {
-                    vec![(None, crate::act::apply(self.prog, s, *a, args, None)?)]
-                } else {
-                    let mut v = Vec::new();
-                    for (i, _) in crate::act::outcomes(self.prog, s, *a, args)? {
-                        v.push((Some(i), crate::act::apply(self.prog, s, *a, args, Some(i))?));
-                    }
-                    v
+                for (i, _) in crate::act::outcomes(self.prog, s, *a, args)? {
+                    k(Some(i), crate::act::apply(self.prog, s, *a, args, Some(i))?);
                 }
             }
             Step::Wait(stmt, env) => {
-                let Stmt::WaitFor(c) = &self.prog.stmts[*stmt as usize].0 else {
-                    return Ok(Vec::new());
-                };
-                let frame = self.frame(*env);
-                match crate::wait::earliest(self.prog, s, c, &frame, self.time_limit)? {
-                    Some(t) if t > s.time => {
-                        let mut next = s.clone();
-                        next.time = t;
-                        vec![(None, next)]
-                    }
-                    _ => Vec::new(),
+                if let Some(next) = self.waited(*stmt, *env, s)? {
+                    k(None, next);
                 }
             }
-            Step::Tau | Step::Report(_) | Step::Cut(_) | Step::Chance { .. } => {
-                vec![(None, s.clone())]
-            }
-        })
+            Step::Tau | Step::Report(_) | Step::Cut(_) | Step::Chance { .. } => k(None, s.clone()),
+        }
+        Ok(())
     }
 
-    /// Depth-first search from `(start, s)` to a final configuration, never expanding the
-    /// same configuration twice, within `budget` expansions.
+    /// The state at the earliest time after `s` at which `wait_for` statement `stmt` holds.
+    fn waited(&self, stmt: StmtId, env: u32, s: &State) -> Result<Option<State>, RunError> {
+        let Stmt::WaitFor(c) = &self.prog.stmts[stmt as usize].0 else {
+            return Ok(None);
+        };
+        let frame = self.frame(env);
+        Ok(
+            match crate::wait::earliest(self.prog, s, c, &frame, self.time_limit)? {
+                Some(t) if t > s.time => {
+                    let mut next = s.clone();
+                    next.time = t;
+                    Some(next)
+                }
+                _ => None,
+            },
+        )
+    }
+
+    /// Searches from `(start, s)` for a final configuration, never expanding the same
+    /// configuration twice (for `shortest`, twice with as many actions), within the budget.
     pub fn search(
         &mut self,
         start: NodeId,
         s: &State,
-        budget: u64,
+        cfg: SearchConfig,
     ) -> Result<Option<Plan>, RunError> {
         let was = std::mem::replace(&mut self.searching, true);
-        let r = self.dfs(start, s, budget);
+        let r = if cfg.shortest {
+            self.search_shortest(start, s, cfg.budget)
+        } else {
+            self.search_dfs(start, s, cfg.budget)
+        };
         self.searching = was;
         r
     }
 
-    fn dfs(&mut self, start: NodeId, s: &State, budget: u64) -> Result<Option<Plan>, RunError> {
-        let mut visited: HashSet<(NodeId, State)> = HashSet::default();
-        let mut path: Vec<PlanStep> = Vec::new();
-        let mut stack: Vec<(Vec<PlanStep>, usize)> = Vec::new();
-        let mut nodes = 0u64;
-        let mut cur = (start, s.clone());
-        loop {
-            if self.is_final(cur.0, &cur.1)? {
-                return Ok(Some(Plan {
-                    start: s.clone(),
-                    steps: path,
-                    nodes,
-                }));
-            }
-            let mut children = Vec::new();
-            if visited.insert(cur.clone()) {
-                nodes += 1;
-                if nodes > budget {
-                    return Err(RunError::new(format!(
-                        "`search` used up its budget of {budget} nodes"
-                    ))
-                    .with_hint(
-                        "raise it with `search (budget: N) { ... }`, or constrain the body",
-                    ));
-                }
-                let mut trs = Vec::new();
-                self.trans(cur.0, &cur.1, &mut trs)?;
-                for t in trs {
-                    for (outcome, after) in self.successors(&t, &cur.1)? {
-                        children.push(PlanStep {
-                            step: t.step.clone(),
-                            outcome,
-                            next: t.next,
-                            after,
-                        });
-                    }
-                }
-            }
-            stack.push((children, 0));
-            // Take the next untried child, backtracking over exhausted frames.
-            loop {
-                let Some((children, i)) = stack.last_mut() else {
-                    return Ok(None);
-                };
-                if *i < children.len() {
-                    let child = children[*i].clone();
-                    *i += 1;
-                    cur = (child.next, child.after.clone());
-                    path.push(child);
-                    break;
-                }
-                stack.pop();
-                if path.pop().is_none() {
-                    return Ok(None);
-                }
-            }
+    /// The configuration of `search` statement `sid` in frame `env`: its options evaluated
+    /// in `s`, or the defaults.
+    fn search_config(&self, sid: StmtId, env: u32, s: &State) -> Result<SearchConfig, RunError> {
+        let Stmt::Search(opts, _) = &self.prog.stmts[sid as usize].0 else {
+            return Ok(SearchConfig::default());
+        };
+        let ctx = crate::eval::Ctx::new(self.prog, s);
+        let mut cfg = SearchConfig::default();
+        if let Some(b) = &opts.budget {
+            cfg.budget = ctx.eval(b, &mut self.frame(env))?.as_f64().unwrap_or(0.0) as u64;
         }
-    }
-
-    /// The node budget of a `search`: its `budget` option, or the default.
-    fn search_budget(&self, budget: Option<&Ex>, env: EnvId, s: &State) -> Result<u64, RunError> {
-        match budget {
-            Some(b) => Ok(Ctx::new(self.prog, s)
-                .eval(b, &mut self.frame(env))?
-                .as_f64()
-                .unwrap_or(0.0) as u64),
-            None => Ok(DEFAULT_SEARCH_BUDGET),
+        if let Some(b) = &opts.shortest {
+            cfg.shortest = ctx.truth(b, &mut self.frame(env))?;
         }
+        Ok(cfg)
     }
 
     pub(crate) fn trans_search(
         &mut self,
         sid: StmtId,
-        budget: Option<&Ex>,
         body: ListId,
-        env: EnvId,
+        env: u32,
         s: &State,
         out: &mut Vec<Tr>,
     ) -> Result<(), RunError> {
-        let loc = self.prog.stmts[sid as usize].1;
         let body_node = self.list(body, 0, env);
         if self.searching {
             return self.trans(body_node, s, out);
         }
-        let budget = self.search_budget(budget, env, s).map_err(|e| e.at(loc))?;
-        self.plan_from(sid, env, body_node, s, budget, out)
+        self.plan_from(sid, env, body_node, s, out)
     }
+}
 
-    fn plan_from(
-        &mut self,
-        sid: StmtId,
-        env: EnvId,
-        body: NodeId,
-        s: &State,
-        budget: u64,
-        out: &mut Vec<Tr>,
-    ) -> Result<(), RunError> {
-        let loc = self.prog.stmts[sid as usize].1;
-        let Some(plan) = self.search(body, s, budget).map_err(|e| e.at(loc))? else {
-            return Ok(());
-        };
-        self.notes.push(Note::Planned {
-            loc,
-            steps: plan.steps.len(),
-            nodes: plan.nodes,
-        });
-        if plan.steps.is_empty() {
-            return Ok(());
-        }
-        let step = plan.steps[0].step.clone();
-        self.plans.push(plan);
-        let id = (self.plans.len() - 1) as u32;
-        let next = self.nodes.intern(Node::Planned {
-            stmt: sid,
-            env,
-            plan: id,
-            pos: 1,
-        });
-        out.push(Tr { step, next });
-        Ok(())
-    }
-
-    pub(crate) fn trans_planned(
-        &mut self,
-        sid: StmtId,
-        env: EnvId,
-        plan: u32,
-        pos: u32,
-        s: &State,
-        out: &mut Vec<Tr>,
-    ) -> Result<(), RunError> {
-        let p = &self.plans[plan as usize];
-        let prev = &p.steps[pos as usize - 1];
-        if pos as usize >= p.steps.len() && prev.after == *s {
-            return Ok(());
-        }
-        if prev.after == *s {
-            let step = p.steps[pos as usize].step.clone();
-            let next = self.nodes.intern(Node::Planned {
-                stmt: sid,
-                env,
-                plan,
-                pos: pos + 1,
-            });
-            out.push(Tr { step, next });
-            return Ok(());
-        }
-        let body = prev.next;
-        let reason =
-            if prev.after.time.to_bits() != s.time.to_bits() && prev.after.digest() == s.digest() {
-                "time differs from the plan".to_string()
-            } else {
-                format!("the world differs from what the plan expected after step {pos}")
-            };
-        let loc = self.prog.stmts[sid as usize].1;
-        self.notes.push(Note::Replan { loc, reason });
-        let prog = self.prog;
-        let budget = match &prog.stmts[sid as usize].0 {
-            Stmt::Search(b, _) => self
-                .search_budget(b.as_ref(), env, s)
-                .map_err(|e| e.at(loc))?,
-            _ => DEFAULT_SEARCH_BUDGET,
-        };
-        if self.is_final(body, s)? {
-            return Ok(());
-        }
-        self.plan_from(sid, env, body, s, budget, out)
-    }
+/// The error for a search that used up its budget.
+fn budget_error(budget: u64) -> RunError {
+    RunError::new(format!("`search` used up its budget of {budget} nodes"))
+        .with_hint("raise it with `search (budget: N) { ... }`, or constrain the body")
 }

@@ -66,6 +66,12 @@ impl State {
         Some(fl.base + idx)
     }
 
+    /// The dense values, slot by slot.
+    #[must_use]
+    pub fn dense_values(&self) -> &[Value] {
+        &self.dense
+    }
+
     /// The value in dense slot `i`.
     #[inline]
     pub(crate) fn dense_slot(&self, i: usize) -> &Value {
@@ -134,6 +140,13 @@ impl State {
         self.sparse_list()
             .iter()
             .map(|(f, a, v)| (*f, a.as_ref(), v))
+    }
+
+    /// Whether `self` and `other` hold the same value for every fluent (the time aside).
+    #[must_use]
+    pub fn same_fluents(&self, other: &State) -> bool {
+        (Arc::ptr_eq(&self.dense, &other.dense) || self.dense == other.dense)
+            && self.sparse_list() == other.sparse_list()
     }
 
     /// A cheap 64-bit digest of the state, for memo tables and golden digests.

@@ -118,6 +118,8 @@ pub struct Semantics<'p> {
     /// step takes precedence over stopping ([`Semantics::stop_or_trans`]).
     pub(crate) stop_rule: bool,
     depth: u32,
+    /// Which remainders can never be final (so Final need not be asked of them).
+    never_final: crate::plan::never_final::NeverFinal,
     /// A buffer for the arguments of actions.
     args: Vec<Value>,
     /// The arguments of actions without any, shared.
@@ -146,6 +148,7 @@ impl<'p> Semantics<'p> {
             plans_made: 0,
             stop_rule: false,
             depth: 0,
+            never_final: Default::default(),
             args: Vec::new(),
             no_args: Arc::from(Vec::new()),
         }
@@ -199,6 +202,11 @@ impl<'p> Semantics<'p> {
             Some(Some(c)) => self.with_env(env, |f| ctx.run_cond(c, f)),
             _ => self.with_env(env, |f| ctx.truth(e, f)),
         }
+    }
+
+    /// Whether remainder `n` is final in no state (its structure rules it out).
+    pub(crate) fn never_final(&mut self, n: NodeId) -> bool {
+        self.never_final.never(self.prog, &self.nodes, n)
     }
 
     fn loc(&self, stmt: StmtId) -> Loc {
@@ -264,7 +272,7 @@ impl<'p> Semantics<'p> {
                 let start = out.len();
                 self.trans(a, s, out)?;
                 self.wrap(&mut out[start..], |ns, x| ns.seq(x, b));
-                if self.is_final(a, s)? {
+                if !self.never_final(a) && self.is_final(a, s)? {
                     self.trans(b, s, out)?;
                 }
                 Ok(())
@@ -346,7 +354,7 @@ impl<'p> Semantics<'p> {
             }
             _ => ns.seq(x, rest),
         });
-        if rest != 0 && self.final_stmt(sid, env, s)? {
+        if rest != 0 && !self.never_final.stmt(self.prog, sid) && self.final_stmt(sid, env, s)? {
             self.trans(rest, s, out)?;
         }
         Ok(())
@@ -491,9 +499,7 @@ impl<'p> Semantics<'p> {
                 });
                 Ok(())
             }
-            Stmt::Search(budget, body) => {
-                self.trans_search(sid, budget.as_ref(), *body, env, s, out)
-            }
+            Stmt::Search(_, body) => self.trans_search(sid, *body, env, s, out),
             Stmt::Solve(_, body) => self.trans_solve(sid, *body, env, s, out),
             Stmt::Report(es) => {
                 let vals = Ctx::new(prog, s)
@@ -617,14 +623,17 @@ impl<'p> Semantics<'p> {
         }
         let items = ctx.range(range, &mut frame)?;
         let mut envs = Vec::new();
+        // The filter runs on a copy (it may write slots of its own), one buffer for all values.
+        let mut scratch = Vec::new();
         for v in items {
             frame[slot as usize] = v;
             if let Some(c) = cond {
-                if !ctx.truth(c, &mut frame.clone())? {
+                scratch.clone_from(&frame);
+                if !ctx.truth(c, &mut scratch)? {
                     continue;
                 }
             }
-            envs.push(self.nodes.env(frame.clone()));
+            envs.push(self.nodes.env_of(&frame));
         }
         Ok(envs)
     }

@@ -211,3 +211,104 @@ fn blocks_world_from_the_reference_reaches_its_goal() {
         "{trace:?}"
     );
 }
+
+/// Counts the events of a run that match `f`.
+fn count(events: &[Event], f: impl Fn(&Event) -> bool) -> usize {
+    events.iter().filter(|e| f(e)).count()
+}
+
+#[test]
+fn the_guarded_smart_elevator_plans_24_actions_for_lights_at_2_5_and_9_from_floor_3() {
+    let c = compile_str(include_str!("../../programs/classic/reiter_elevator.rlg"));
+    let (events, r) = run_with(&c, "main", 1, vec![]);
+    r.unwrap_or_else(|e| panic!("{}: {events:#?}", e.message));
+    let serve = |n: &str| ["open".to_string(), "close".into(), format!("off({n})")];
+    let mut plan: Vec<String> = vec!["up".into(); 2];
+    plan.extend(serve("5"));
+    plan.extend(vec!["up".into(); 4]);
+    plan.extend(serve("9"));
+    plan.extend(vec!["down".into(); 7]);
+    plan.extend(serve("2"));
+    plan.extend(["down".into(), "open".into()]);
+    assert_eq!(plan.len(), 24);
+    assert_eq!(trace_of(&events), plan);
+    assert_eq!(count(&events, |e| matches!(e, Event::Plan { .. })), 1);
+}
+
+/// From 3 to 5 on a line of five cells, trying `left` first (in a procedure, so the loop
+/// back at 3 is not the configuration the search started from).
+const WANDER: &str = "domain Cell = 1..5
+fluent at: Cell = 3
+action left { requires at > 1; effect { at := at - 1; } }
+action right { requires at < 5; effect { at := at + 1; } }
+proc wander() { while at != 5 { choose { left; } or { right; } } }
+proc main() { search OPTS { wander(); } }";
+
+#[test]
+fn shortest_finds_fewer_actions_than_depth_first() {
+    // Depth-first takes `left` first and finds a plan of four actions.
+    assert_trace(
+        &WANDER.replace("OPTS", ""),
+        &["left", "right", "right", "right"],
+    );
+    assert_trace(
+        &WANDER.replace("OPTS", "(shortest: true)"),
+        &["right", "right"],
+    );
+    // `shortest: false` is depth-first.
+    assert_trace(
+        &WANDER.replace("OPTS", "(shortest: false)"),
+        &["left", "right", "right", "right"],
+    );
+}
+
+#[test]
+fn shortest_counts_actions_not_silent_steps() {
+    // The first branch reaches the goal with one action and three tests, the second with two
+    // actions and no test: fewest actions is the first.
+    assert_trace(
+        "fluent n: int = 0
+         action inc { effect { n := n + 1; } }
+         action add2 { effect { n := n + 2; } }
+         proc main() {
+           search (shortest: true) {
+             choose { inc; inc; } or { test true; test true; test true; add2; }
+             test n == 2;
+           }
+         }",
+        &["add2"],
+    );
+}
+
+#[test]
+fn shortest_without_a_plan_ends_when_nothing_was_cut() {
+    let msg = run_err(
+        "fluent n: int = 0
+         action inc { requires n < 3; effect { n := n + 1; } }
+         proc main() { search (shortest: true) { star { inc; } test n == 7; } }",
+    );
+    assert!(msg.starts_with("no legal execution"), "{msg}");
+}
+
+#[test]
+fn shortest_spends_one_budget_over_all_its_rounds() {
+    // Each round alone expands fewer than 40 configurations; together they need more.
+    let p = "fluent n: int = 0
+             action inc { effect { n := n + 1; } }
+             proc main() { search (budget: 40, shortest: true) { while n < 12 { inc; } } }";
+    let msg = run_err(p);
+    assert!(msg.contains("budget of 40"), "{msg}");
+    assert_trace(&p.replace("40", "200"), &["inc"; 12]);
+}
+
+#[test]
+fn shortest_explores_stochastic_outcomes_and_prob_as_choices() {
+    assert_trace(
+        "fluent ok: bool = false
+         fluent tries: int = 0
+         action coin { outcome heads prob 0.5 { ok := true; } outcome tails prob 0.5 { } }
+         action fix { effect { ok := true; tries := tries + 1; } }
+         proc main() { search (shortest: true) { star { fix; } test tries >= 0; coin; test ok; } }",
+        &["coin"],
+    );
+}

@@ -3,6 +3,7 @@
 mod bench;
 mod bench_continuous;
 mod bench_grid;
+mod bench_search;
 mod check;
 mod eval;
 mod fmt;

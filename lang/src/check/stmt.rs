@@ -155,7 +155,7 @@ impl Checker {
         let allowed: &[&str] = if is_solve {
             &["horizon", "reward", "discount", "budget", "replans"]
         } else {
-            &["budget"]
+            &["budget", "shortest"]
         };
         let stmt = if is_solve { "solve" } else { "search" };
         let mut seen: Vec<&str> = Vec::new();
@@ -200,6 +200,7 @@ impl Checker {
             "reward" => {
                 self.expect_numeric(value, "the reward");
             }
+            "shortest" => self.expect_bool(value, "the `shortest` option of `search`"),
             "discount" => {
                 self.expect_numeric(value, "the discount");
                 if let Some(v) = fold(value).map(Num::as_f64) {

@@ -85,11 +85,15 @@ impl Compiler<'_> {
                 )
             }
             StmtKind::Search { opts, body, .. } => {
-                let budget = opts
-                    .iter()
-                    .find(|o| o.key.node == "budget")
-                    .map(|o| self.expr(&o.value));
-                Stmt::Search(budget, self.block(body))
+                let mut so = SearchOpts::default();
+                for o in opts {
+                    let v = Some(self.expr(&o.value));
+                    match o.key.node.as_str() {
+                        "shortest" => so.shortest = v,
+                        _ => so.budget = v,
+                    }
+                }
+                Stmt::Search(so, self.block(body))
             }
             StmtKind::Solve { opts, body } => {
                 let mut so = SolveOpts::default();
