@@ -253,35 +253,27 @@ fn a_builtin_called_with_its_own_arity_beside_a_declaration_of_its_name() {
     );
 }
 
-/// The `readylog` block of `docs/language.md` that contains `marker`, and the `text` block
-/// right after it.
-fn doc_example(marker: &str) -> (String, String) {
+/// The `readylog` block of `docs/language.md` that contains `marker`.
+fn doc_example(marker: &str) -> String {
     let doc = std::fs::read_to_string(
         std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("docs/language.md"),
     )
     .expect("docs/language.md");
-    let blocks: Vec<&str> = doc.split("```").collect();
-    let i = blocks
-        .iter()
-        .position(|b| b.starts_with("readylog\n") && b.contains(marker))
+    let block = doc
+        .split("```")
+        .find(|b| b.starts_with("readylog\n") && b.contains(marker))
         .expect("the example");
-    let output = blocks[i + 2].strip_prefix("text\n").expect("its output");
-    (
-        blocks[i]["readylog\n".len()..].to_string(),
-        output.to_string(),
-    )
+    block["readylog\n".len()..].to_string()
 }
 
 #[test]
-fn the_shortest_search_example_of_the_reference_prints_what_it_shows() {
-    let (program, shown) = doc_example("search (shortest: true)");
-    let p = temp("shortest.rlg", &program);
-    let out = readylog(&["run", p.to_str().unwrap()]);
-    assert_eq!(out.status.code(), Some(0), "{}", s(&out.stderr));
-    assert_eq!(s(&out.stdout), shown);
-    // Depth-first, as the text says, finds `left` and three `right`s.
+fn the_shortest_search_example_of_the_reference_is_shorter_than_depth_first() {
+    // docs_examples.rs checks what the example prints; this checks what the text says of
+    // the same program without the option.
+    let program = doc_example("search (shortest: true)");
     let p = temp("depth_first.rlg", &program.replace(" (shortest: true)", ""));
     let out = readylog(&["run", p.to_str().unwrap()]);
+    assert_eq!(out.status.code(), Some(0), "{}", s(&out.stderr));
     let text = s(&out.stdout);
     assert!(text.contains("  left\n"), "{text}");
     assert_eq!(text.matches("  right\n").count(), 3, "{text}");
