@@ -252,3 +252,30 @@ fn a_builtin_called_with_its_own_arity_beside_a_declaration_of_its_name() {
         s(&out.stdout)
     );
 }
+
+/// The `readylog` block of `docs/language.md` that contains `marker`.
+fn doc_example(marker: &str) -> String {
+    let doc = std::fs::read_to_string(
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("docs/language.md"),
+    )
+    .expect("docs/language.md");
+    let block = doc
+        .split("```")
+        .find(|b| b.starts_with("readylog\n") && b.contains(marker))
+        .expect("the example");
+    block["readylog\n".len()..].to_string()
+}
+
+#[test]
+fn the_shortest_search_example_of_the_reference_is_shorter_than_depth_first() {
+    // docs_examples.rs checks what the example prints; this checks what the text says of
+    // the same program without the option.
+    let program = doc_example("search (shortest: true)");
+    let p = temp("depth_first.rlg", &program.replace(" (shortest: true)", ""));
+    let out = readylog(&["run", p.to_str().unwrap()]);
+    assert_eq!(out.status.code(), Some(0), "{}", s(&out.stderr));
+    let text = s(&out.stdout);
+    assert!(text.contains("  left\n"), "{text}");
+    assert_eq!(text.matches("  right\n").count(), 3, "{text}");
+    assert!(text.contains("end: 4 actions"), "{text}");
+}
