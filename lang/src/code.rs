@@ -5,7 +5,7 @@
 pub enum Code {
     /// E0001: the text does not follow the grammar.
     Syntax,
-    /// E0002: a literal that cannot be represented (an integer too large).
+    /// E0002: a literal that cannot be represented (an integer or a real too large).
     BadLiteral,
     /// E0003: a file that cannot be read or is not UTF-8.
     Unreadable,
@@ -57,11 +57,15 @@ pub enum Code {
     RecursiveFn,
     /// E0123: an `extern` declaration that the scenario's world does not offer, or offers differently.
     WorldMismatch,
+    /// E0124: a procedure that can call itself again before taking any step.
+    StepFreeRecursion,
+    /// E0125: a program nested deeper than the limits (blocks, brackets, expressions).
+    TooDeep,
 }
 
 impl Code {
     /// Every code, in numeric order.
-    pub const ALL: [Code; 27] = [
+    pub const ALL: [Code; 29] = [
         Code::Syntax,
         Code::BadLiteral,
         Code::Unreadable,
@@ -89,6 +93,8 @@ impl Code {
         Code::ActionShape,
         Code::RecursiveFn,
         Code::WorldMismatch,
+        Code::StepFreeRecursion,
+        Code::TooDeep,
     ];
 
     /// The code as printed, such as `E0103`.
@@ -122,6 +128,8 @@ impl Code {
             Code::ActionShape => "E0121",
             Code::RecursiveFn => "E0122",
             Code::WorldMismatch => "E0123",
+            Code::StepFreeRecursion => "E0124",
+            Code::TooDeep => "E0125",
         }
     }
 }

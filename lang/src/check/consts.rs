@@ -23,22 +23,53 @@ impl Num {
 }
 
 /// The value of `e` when it is built from number literals and `+ - * /` alone.
+///
+/// The tree is walked with an explicit stack (a chain of ten thousand `+` is as flat as it
+/// looks); any other operand, an overflow or a division by zero gives `None` at once.
 #[must_use]
 pub fn fold(e: &Expr) -> Option<Num> {
-    match &e.node {
-        ExprKind::Int(i) => Some(Num::Int(*i)),
-        ExprKind::Real(r) => Some(Num::Real(*r)),
-        ExprKind::Paren(inner) => fold(inner),
-        ExprKind::Unary {
-            op: UnOp::Neg,
-            expr,
-        } => match fold(expr)? {
-            Num::Int(i) => i.checked_neg().map(Num::Int),
-            Num::Real(r) => Some(Num::Real(-r)),
-        },
-        ExprKind::Binary { op, lhs, rhs } => binary(*op, fold(lhs)?, fold(rhs)?),
-        _ => None,
+    enum Step<'a> {
+        Visit(&'a Expr),
+        Neg,
+        Apply(BinOp),
     }
+    let mut steps = vec![Step::Visit(e)];
+    let mut values: Vec<Num> = Vec::new();
+    while let Some(step) = steps.pop() {
+        let value = match step {
+            Step::Visit(e) => match &e.node {
+                ExprKind::Int(i) => Num::Int(*i),
+                ExprKind::Real(r) => Num::Real(*r),
+                ExprKind::Paren(inner) => {
+                    steps.push(Step::Visit(inner));
+                    continue;
+                }
+                ExprKind::Unary {
+                    op: UnOp::Neg,
+                    expr,
+                } => {
+                    steps.extend([Step::Neg, Step::Visit(expr)]);
+                    continue;
+                }
+                ExprKind::Binary { op, lhs, rhs } => {
+                    steps.extend([Step::Apply(*op), Step::Visit(rhs), Step::Visit(lhs)]);
+                    continue;
+                }
+                _ => return None,
+            },
+            Step::Neg => match values.pop()? {
+                Num::Int(i) => Num::Int(i.checked_neg()?),
+                Num::Real(r) => Num::Real(-r),
+            },
+            Step::Apply(op) => {
+                let b = values.pop()?;
+                let a = values.pop()?;
+                binary(op, a, b)?
+            }
+        };
+        values.push(value);
+    }
+    values.pop()
 }
 
 fn binary(op: BinOp, a: Num, b: Num) -> Option<Num> {
@@ -75,5 +106,14 @@ mod tests {
         assert_eq!(fold(&e), Some(Num::Int(-7)));
         let e = crate::parser::parse_expr(0, "1 - x").unwrap();
         assert_eq!(fold(&e), None);
+        let e = crate::parser::parse_expr(0, "9223372036854775807 + 1").unwrap();
+        assert_eq!(fold(&e), None);
+    }
+
+    #[test]
+    fn folds_a_long_chain_without_recursion() {
+        let text = vec!["1"; 10_001].join(" + ");
+        let e = crate::parser::parse_expr(0, &text).unwrap();
+        assert_eq!(fold(&e), Some(Num::Int(10_001)));
     }
 }

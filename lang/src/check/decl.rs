@@ -1,7 +1,7 @@
 //! Fluent, function and `init` declarations, and cycles among functions.
 
-use super::Checker;
 use super::env::NameKind;
+use super::{Checker, scc};
 use crate::ast::{Decl, DeclKind, Expr, ExprKind, FluentDecl, FluentKind, FnDecl, InitDecl};
 use crate::code::Code;
 use crate::source::FileId;
@@ -98,99 +98,80 @@ impl Checker {
     }
 
     /// Functions are macros over the state: one that calls itself, directly or not, never ends.
+    /// Each cycle is reported once, at the first-declared function on it.
     pub(crate) fn fn_cycles(&mut self, decls: &[(FileId, &Decl)]) {
-        let fns: HashMap<&str, (FileId, &FnDecl)> = decls
+        let fns: Vec<(FileId, &FnDecl)> = decls
             .iter()
             .filter_map(|(file, d)| match &d.node {
-                DeclKind::Fn(f) => Some((f.name.node.as_str(), (*file, f))),
+                DeclKind::Fn(f) => Some((*file, f)),
                 _ => None,
             })
             .collect();
-        let mut reported: Vec<&str> = Vec::new();
-        let mut names: Vec<&str> = fns.keys().copied().collect();
-        names.sort_unstable();
-        for name in names {
-            let mut path = vec![name];
-            if let Some(cycle) = find_cycle(&fns, &mut path) {
-                if cycle.iter().any(|c| reported.contains(c)) {
-                    continue;
+        let index: HashMap<&str, usize> = fns
+            .iter()
+            .enumerate()
+            .rev()
+            .map(|(i, (_, f))| (f.name.node.as_str(), i))
+            .collect();
+        let succ: Vec<Vec<usize>> = fns
+            .iter()
+            .map(|(_, f)| {
+                let mut out = Vec::new();
+                if let Some(b) = &f.body {
+                    calls(b, &mut out);
                 }
-                reported.extend(cycle.iter().copied());
-                let (file, f) = fns[cycle[0]];
-                self.file = file;
-                let chain = cycle
-                    .iter()
-                    .chain(std::iter::once(&cycle[0]))
-                    .copied()
-                    .collect::<Vec<_>>()
-                    .join(" -> ");
-                self.error(Code::RecursiveFn, f.name.span, format!("functions call each other in a cycle: {chain}"))
-                    .hint("a `fn` is expanded where it is used, so it cannot recurse; use a `proc`, or a quantifier over a domain");
-            }
+                out.iter().filter_map(|c| index.get(c).copied()).collect()
+            })
+            .collect();
+        let mut in_comp = vec![false; fns.len()];
+        for comp in scc::components(&succ) {
+            let Some(&first) = comp.iter().min() else {
+                continue;
+            };
+            comp.iter().for_each(|&v| in_comp[v] = true);
+            let cycle = scc::cycle_through(&succ, &in_comp, first, true);
+            comp.iter().for_each(|&v| in_comp[v] = false);
+            let Some(cycle) = cycle else { continue };
+            let (file, f) = fns[first];
+            self.file = file;
+            let chain = cycle
+                .iter()
+                .chain(std::iter::once(&first))
+                .map(|&v| fns[v].1.name.node.as_str())
+                .collect::<Vec<_>>()
+                .join(" -> ");
+            self.error(Code::RecursiveFn, f.name.span, format!("functions call each other in a cycle: {chain}"))
+                .hint("a `fn` is expanded where it is used, so it cannot recurse; use a `proc`, or a quantifier over a domain");
         }
     }
 }
 
-fn find_cycle<'a>(
-    fns: &HashMap<&'a str, (FileId, &'a FnDecl)>,
-    path: &mut Vec<&'a str>,
-) -> Option<Vec<&'a str>> {
-    let last = *path.last()?;
-    let (_, f) = fns.get(last)?;
-    let mut callees = Vec::new();
-    if let Some(b) = &f.body {
-        calls(b, &mut callees);
-    }
-    for c in callees {
-        let Some((&key, _)) = fns.get_key_value(c) else {
-            continue;
-        };
-        if let Some(pos) = path.iter().position(|p| *p == key) {
-            return (pos == 0).then(|| path.clone());
-        }
-        path.push(key);
-        if let Some(found) = find_cycle(fns, path) {
-            return Some(found);
-        }
-        path.pop();
-    }
-    None
-}
-
-/// The names called (or used bare) in an expression.
+/// The names called (or used bare) in an expression, walked with an explicit stack.
 fn calls<'a>(e: &'a Expr, out: &mut Vec<&'a str>) {
-    match &e.node {
-        ExprKind::Call { name, args } => {
-            out.push(&name.node);
-            args.iter().for_each(|a| calls(a, out));
+    let mut todo = vec![e];
+    while let Some(e) = todo.pop() {
+        match &e.node {
+            ExprKind::Call { name, args } => {
+                out.push(&name.node);
+                todo.extend(args.iter().rev());
+            }
+            ExprKind::Name(n) => out.push(n),
+            ExprKind::Field { base, .. } | ExprKind::Unwrap(base) | ExprKind::Paren(base) => {
+                todo.push(base)
+            }
+            ExprKind::Unary { expr, .. } => todo.push(expr),
+            ExprKind::Index { base: a, index: b }
+            | ExprKind::Binary { lhs: a, rhs: b, .. }
+            | ExprKind::Quant {
+                domain: a, body: b, ..
+            } => todo.extend([&**b, &**a]),
+            ExprKind::If {
+                cond,
+                then,
+                otherwise,
+            } => todo.extend([&**otherwise, &**then, &**cond]),
+            ExprKind::List(items) => todo.extend(items.iter().rev()),
+            _ => {}
         }
-        ExprKind::Name(n) => out.push(n),
-        ExprKind::Field { base, .. } | ExprKind::Unwrap(base) | ExprKind::Paren(base) => {
-            calls(base, out)
-        }
-        ExprKind::Index { base, index } => {
-            calls(base, out);
-            calls(index, out);
-        }
-        ExprKind::Unary { expr, .. } => calls(expr, out),
-        ExprKind::Binary { lhs, rhs, .. } => {
-            calls(lhs, out);
-            calls(rhs, out);
-        }
-        ExprKind::If {
-            cond,
-            then,
-            otherwise,
-        } => {
-            calls(cond, out);
-            calls(then, out);
-            calls(otherwise, out);
-        }
-        ExprKind::Quant { domain, body, .. } => {
-            calls(domain, out);
-            calls(body, out);
-        }
-        ExprKind::List(items) => items.iter().for_each(|i| calls(i, out)),
-        _ => {}
     }
 }

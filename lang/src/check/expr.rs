@@ -1,11 +1,10 @@
 //! Typing expressions: names, calls, operators, quantifiers, and how a value fits a place.
 
 use super::Checker;
-use super::consts::{Num, fold};
-use super::env::{Members, NameKind};
+use super::env::NameKind;
 use super::suggest::did_you_mean;
 use super::types::{Fit, Ty};
-use crate::ast::{BinOp, Expr, ExprKind, QuantKind, UnOp};
+use crate::ast::{Expr, ExprKind, QuantKind, UnOp};
 use crate::code::Code;
 use crate::span::Span;
 
@@ -15,7 +14,12 @@ impl Checker {
         match &e.node {
             ExprKind::Bool(_) => Ty::Bool,
             ExprKind::Int(_) => Ty::Int,
-            ExprKind::Real(_) => Ty::Real,
+            ExprKind::Real(v) => {
+                if v.is_infinite() {
+                    self.real_too_large(e.span);
+                }
+                Ty::Real
+            }
             ExprKind::Text(_) => Ty::Text,
             ExprKind::None => Ty::None,
             ExprKind::SelfRef => self.self_type(expected),
@@ -49,7 +53,7 @@ impl Checker {
                 }
             },
             ExprKind::Unary { op, expr } => self.unary(*op, expr),
-            ExprKind::Binary { op, lhs, rhs } => self.binary(*op, lhs, rhs),
+            ExprKind::Binary { .. } => self.binary_expr(e),
             ExprKind::If {
                 cond,
                 then,
@@ -115,136 +119,6 @@ impl Checker {
             (Ty::None, t) | (t, Ty::None) => Ty::Opt(Box::new(t.clone())),
             _ => self.mismatch(span, &format!("`{a}` like the other branch, found `{b}`")),
         }
-    }
-
-    pub(crate) fn mismatch(&mut self, span: Span, what: &str) -> Ty {
-        self.error(Code::TypeMismatch, span, format!("expected {what}"));
-        Ty::Error
-    }
-
-    /// Checks that `e` fits `expected`; returns its type.
-    pub(crate) fn expect(&mut self, e: &Expr, expected: &Ty, what: &str) -> Ty {
-        let t = self.infer(e, Some(expected));
-        let fit = t.fits(expected, &|d| self.env.is_range(d));
-        match fit {
-            Fit::Yes => self.check_range(e, expected),
-            Fit::Optional => {
-                self.error(Code::OptionalUse, e.span, format!("{what} needs a `{expected}`, but this is an optional `{t}`"))
-                    .label("may be `none`")
-                    .hint("unwrap it with `!` (an error when it is `none`) or give a default with `?? value`");
-            }
-            Fit::No => self.not_fitting(e, &t, expected, what),
-        }
-        t
-    }
-
-    fn not_fitting(&mut self, e: &Expr, t: &Ty, expected: &Ty, what: &str) {
-        let base = match expected {
-            Ty::Opt(inner) => inner.as_ref(),
-            other => other,
-        };
-        if let (ExprKind::Name(n), Ty::Domain(_, dname)) = (&e.node, base) {
-            if self.env.symbols.contains_key(n) && self.local(n).is_none() {
-                let members = self.members_text(base);
-                self.error(
-                    Code::NotInDomain,
-                    e.span,
-                    format!("`{n}` is not a member of domain `{dname}`"),
-                )
-                .hint(format!("{what} is a `{dname}`: {members}"));
-                return;
-            }
-        }
-        self.error(
-            Code::TypeMismatch,
-            e.span,
-            format!("{what} must be `{expected}`, found `{t}`"),
-        )
-        .label(format!("this is `{t}`"));
-    }
-
-    fn members_text(&self, t: &Ty) -> String {
-        let Ty::Domain(d, _) = t else {
-            return String::new();
-        };
-        match &self.env.domains[*d].members {
-            Members::Symbols(s) if s.len() <= 8 => format!("one of {}", s.join(", ")),
-            Members::Symbols(s) => {
-                format!("one of {}, ... ({} members)", s[..8].join(", "), s.len())
-            }
-            Members::Range(lo, hi) => format!("an integer from {lo} to {hi}"),
-            Members::Unknown => "a member the environment provides".into(),
-        }
-    }
-
-    /// Constants passed where an integer-range domain is expected must lie in the range.
-    fn check_range(&mut self, e: &Expr, expected: &Ty) {
-        let base = match expected {
-            Ty::Opt(inner) => inner.as_ref(),
-            other => other,
-        };
-        let Ty::Domain(d, name) = base else { return };
-        let Members::Range(lo, hi) = self.env.domains[*d].members else {
-            return;
-        };
-        if let Some(Num::Int(v)) = fold(e) {
-            if v < lo || v > hi {
-                self.error(
-                    Code::OutOfRange,
-                    e.span,
-                    format!("{v} is outside domain `{name}` ({lo}..{hi})"),
-                )
-                .hint(format!("a `{name}` is an integer from {lo} to {hi}"));
-            }
-        }
-    }
-
-    /// Checks a condition (`test`, `while`, `requires`...): it must be `bool`.
-    pub(crate) fn expect_bool(&mut self, e: &Expr, what: &str) {
-        let t = self.infer(e, Some(&Ty::Bool));
-        match t.fits(&Ty::Bool, &|d| self.env.is_range(d)) {
-            Fit::Yes => {}
-            Fit::Optional => {
-                self.error(
-                    Code::OptionalUse,
-                    e.span,
-                    format!("{what} is an optional `{t}`, not `bool`"),
-                )
-                .hint("compare it (`x != none`) or give a default (`x ?? false`)");
-            }
-            Fit::No => {
-                self.error(
-                    Code::NonBoolCondition,
-                    e.span,
-                    format!("{what} must be `bool`, found `{t}`"),
-                )
-                .label(format!("this is `{t}`"))
-                .hint("write a comparison such as `x > 0` or `x == y`");
-            }
-        }
-    }
-
-    /// Checks that `e` is a number; returns its type.
-    pub(crate) fn expect_numeric(&mut self, e: &Expr, what: &str) -> Ty {
-        let t = self.infer(e, Some(&Ty::Real));
-        if !t.is_numeric(&|d| self.env.is_range(d)) {
-            if let Ty::Opt(_) = t {
-                self.error(
-                    Code::OptionalUse,
-                    e.span,
-                    format!("{what} is an optional `{t}`, not a number"),
-                )
-                .hint("unwrap it with `!` or give a default with `??`");
-            } else {
-                self.error(
-                    Code::TypeMismatch,
-                    e.span,
-                    format!("{what} must be a number, found `{t}`"),
-                );
-            }
-            return Ty::Error;
-        }
-        t
     }
 
     fn name(&mut self, n: &str, span: Span, expected: Option<&Ty>) -> Ty {
@@ -384,136 +258,6 @@ impl Checker {
                     &format!("a number or vector after `-`, found `{t}`"),
                 ),
             },
-        }
-    }
-
-    fn binary(&mut self, op: BinOp, l: &Expr, r: &Expr) -> Ty {
-        match op {
-            BinOp::And | BinOp::Or => {
-                let what = format!("the operand of `{}`", op.symbol());
-                self.expect_bool(l, &what);
-                self.expect_bool(r, &what);
-                Ty::Bool
-            }
-            BinOp::Eq | BinOp::Ne => {
-                let a = self.infer(l, None);
-                let b = self.infer(r, Some(&a));
-                let ranges = |d| self.env.is_range(d);
-                let ok = |x: &Ty, y: &Ty| x.fits(y, &ranges) != Fit::No;
-                if !ok(&a, &b) && !ok(&b, &a) && a != Ty::None && b != Ty::None {
-                    self.error(
-                        Code::TypeMismatch,
-                        l.span.to(r.span),
-                        format!("cannot compare `{a}` with `{b}`"),
-                    );
-                }
-                Ty::Bool
-            }
-            BinOp::Lt | BinOp::Le | BinOp::Gt | BinOp::Ge => {
-                let what = format!("the operand of `{}`", op.symbol());
-                self.expect_numeric(l, &what);
-                self.expect_numeric(r, &what);
-                Ty::Bool
-            }
-            BinOp::In => {
-                let elem = self.infer(l, None);
-                match self.infer(r, None) {
-                    Ty::List(t) => {
-                        self.check_fit(&elem, &t, l.span, "the element");
-                    }
-                    Ty::Error => {}
-                    t => {
-                        self.mismatch(r.span, &format!("a list after `in`, found `{t}`"));
-                    }
-                }
-                Ty::Bool
-            }
-            BinOp::Coalesce => match self.infer(l, None) {
-                Ty::Opt(t) => {
-                    self.expect(r, &t, "the default after `??`");
-                    *t
-                }
-                Ty::Error => Ty::Error,
-                t => {
-                    self.error(
-                        Code::TypeMismatch,
-                        l.span,
-                        format!("`??` gives a default for an optional, but this is `{t}`"),
-                    )
-                    .hint("remove `?? ...`: the value is never `none`");
-                    t
-                }
-            },
-            _ => self.arith(op, l, r),
-        }
-    }
-
-    fn check_fit(&mut self, t: &Ty, expected: &Ty, span: Span, what: &str) {
-        if t.fits(expected, &|d| self.env.is_range(d)) == Fit::No {
-            self.error(
-                Code::TypeMismatch,
-                span,
-                format!("{what} must be `{expected}`, found `{t}`"),
-            );
-        }
-    }
-
-    fn arith(&mut self, op: BinOp, l: &Expr, r: &Expr) -> Ty {
-        let a = self.infer(l, None);
-        let b = self.infer(r, None);
-        let num = |t: &Ty| t.is_numeric(&|d| self.env.is_range(d));
-        let int = |t: &Ty| {
-            matches!(t, Ty::Int | Ty::Error)
-                || matches!(t, Ty::Domain(d, _) if self.env.is_range(*d))
-        };
-        let sym = op.symbol();
-        match (op, &a, &b) {
-            (_, Ty::Error, _) | (_, _, Ty::Error) => Ty::Error,
-            (BinOp::Add, Ty::Text, Ty::Text) => Ty::Text,
-            (BinOp::Add | BinOp::Sub, Ty::Vec2, Ty::Vec2) => Ty::Vec2,
-            (BinOp::Add | BinOp::Sub, Ty::Vec3, Ty::Vec3) => Ty::Vec3,
-            (BinOp::Mul, v @ (Ty::Vec2 | Ty::Vec3), s)
-            | (BinOp::Mul, s, v @ (Ty::Vec2 | Ty::Vec3))
-                if num(s) =>
-            {
-                v.clone()
-            }
-            (BinOp::Div, v @ (Ty::Vec2 | Ty::Vec3), s) if num(s) => v.clone(),
-            (BinOp::IntDiv | BinOp::Rem, x, y) if int(x) && int(y) => Ty::Int,
-            (BinOp::IntDiv | BinOp::Rem, _, _) => {
-                self.error(
-                    Code::TypeMismatch,
-                    l.span.to(r.span),
-                    format!("`{sym}` needs two integers, found `{a}` and `{b}`"),
-                )
-                .hint("use `/` for real division");
-                Ty::Error
-            }
-            (BinOp::Div, x, y) if num(x) && num(y) => Ty::Real,
-            (_, x, y) if int(x) && int(y) => Ty::Int,
-            (_, x, y) if num(x) && num(y) => Ty::Real,
-            (_, Ty::Opt(_), _) | (_, _, Ty::Opt(_)) => {
-                let span = if matches!(a, Ty::Opt(_)) {
-                    l.span
-                } else {
-                    r.span
-                };
-                self.error(
-                    Code::OptionalUse,
-                    span,
-                    format!("`{sym}` on an optional value"),
-                )
-                .hint("unwrap it with `!` or give a default with `??`");
-                Ty::Error
-            }
-            _ => {
-                self.error(
-                    Code::TypeMismatch,
-                    l.span.to(r.span),
-                    format!("`{sym}` cannot combine `{a}` and `{b}`"),
-                );
-                Ty::Error
-            }
         }
     }
 

@@ -32,6 +32,9 @@ pub fn read_from_disk(path: &Path) -> Result<String, String> {
 
 /// Parses `text` as the file at `path`, then its imports through `read`.
 /// Returns the program and every syntax and import error.
+///
+/// Imports are followed depth first with an explicit stack, so a chain of thousands of
+/// files importing each other loads as safely as one file.
 pub fn load(path: &str, text: String, read: &mut Reader<'_>) -> (Program, Vec<Diagnostic>) {
     let mut loader = Loader {
         program: Program::default(),
@@ -40,16 +43,26 @@ pub fn load(path: &str, text: String, read: &mut Reader<'_>) -> (Program, Vec<Di
         seen: Vec::new(),
         read,
     };
-    loader.file(PathBuf::from(path), path.to_string(), text);
+    loader.open(PathBuf::from(path), path.to_string(), text);
+    loader.follow_imports();
     (loader.program, loader.diags)
+}
+
+/// A file being loaded: its canonical path, id and folder, and its imports still to follow.
+struct Open {
+    key: PathBuf,
+    id: FileId,
+    dir: PathBuf,
+    imports: Vec<crate::span::Spanned<String>>,
+    next: usize,
 }
 
 struct Loader<'a, 'b> {
     read: &'a mut Reader<'b>,
     program: Program,
     diags: Vec<Diagnostic>,
-    /// Files being loaded, outermost first (canonical path, id).
-    stack: Vec<(PathBuf, FileId)>,
+    /// Files being loaded, outermost first.
+    stack: Vec<Open>,
     /// Every file loaded so far (canonical path).
     seen: Vec<PathBuf>,
 }
@@ -59,7 +72,8 @@ fn canonical(path: &Path) -> PathBuf {
 }
 
 impl Loader<'_, '_> {
-    fn file(&mut self, path: PathBuf, shown: String, text: String) {
+    /// Parses a file and, if it parsed, opens it for its imports.
+    fn open(&mut self, path: PathBuf, shown: String, text: String) {
         let key = canonical(&path);
         let id = self
             .program
@@ -73,7 +87,6 @@ impl Loader<'_, '_> {
                 return;
             }
         };
-        self.stack.push((key, id));
         let dir = path.parent().map(Path::to_path_buf).unwrap_or_default();
         let imports: Vec<_> = ast
             .decls
@@ -84,19 +97,35 @@ impl Loader<'_, '_> {
             })
             .collect();
         self.program.files.push((id, ast));
-        for imp in imports {
-            self.import(id, &dir, &imp);
+        self.stack.push(Open {
+            key,
+            id,
+            dir,
+            imports,
+            next: 0,
+        });
+    }
+
+    /// Follows the imports of the open files, depth first, until none is left.
+    fn follow_imports(&mut self) {
+        while let Some(top) = self.stack.last_mut() {
+            let Some(imp) = top.imports.get(top.next).cloned() else {
+                self.stack.pop();
+                continue;
+            };
+            top.next += 1;
+            let (from, dir) = (top.id, top.dir.clone());
+            self.import(from, &dir, &imp);
         }
-        self.stack.pop();
     }
 
     fn import(&mut self, from: FileId, dir: &Path, imp: &crate::span::Spanned<String>) {
         let target = dir.join(&imp.node);
         let key = canonical(&target);
-        if let Some(pos) = self.stack.iter().position(|(k, _)| *k == key) {
+        if let Some(pos) = self.stack.iter().position(|f| f.key == key) {
             let chain: Vec<String> = self.stack[pos..]
                 .iter()
-                .map(|(_, id)| self.program.sources.get(*id).path.clone())
+                .map(|f| self.program.sources.get(f.id).path.clone())
                 .chain(std::iter::once(target.display().to_string()))
                 .collect();
             self.diags.push(
@@ -109,7 +138,7 @@ impl Loader<'_, '_> {
             return;
         }
         match (self.read)(&target) {
-            Ok(text) => self.file(target.clone(), target.display().to_string(), text),
+            Ok(text) => self.open(target.clone(), target.display().to_string(), text),
             Err(reason) => self.diags.push(
                 Diagnostic::error(
                     Code::ImportMissing,

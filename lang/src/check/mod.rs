@@ -2,17 +2,23 @@
 //!
 //! Passes: collecting declarations (duplicates, types of signatures), then each
 //! declaration's body (names, arity, types, domains, conditions, probabilities, effects,
-//! plan options). Imports are resolved by [`load`] before checking.
+//! plan options), then the cycles among functions and among procedures that call each
+//! other before any step. Imports are resolved by [`load`] before checking.
 
 mod action;
+mod binary;
 mod call;
 mod collect;
 mod consts;
 mod decl;
 pub mod env;
 mod expr;
+mod finish;
+mod fit;
 mod load;
+mod recursion;
 pub mod repl;
+mod scc;
 mod stmt;
 mod suggest;
 pub mod types;
@@ -49,6 +55,7 @@ pub fn check(program: &Program) -> (Env, Vec<Diagnostic>) {
         c.decl(decl);
     }
     c.fn_cycles(&decls);
+    c.step_free_recursion(&decls);
     let mut diags = c.diags;
     diag::sort(&mut diags);
     (c.env, diags)

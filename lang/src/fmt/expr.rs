@@ -5,9 +5,13 @@
 //! right operand absorbing operators above `p` (right associative `??`: at `p` and above), a
 //! prefix operator absorbs operators at its own level and above, and `if ... else e` or a
 //! quantifier's body absorbs everything after it.
+//!
+//! The printer keeps what is left to print on an explicit stack, so a long chain of
+//! operators or a deep tree prints without deepening the call stack.
 
 use super::literal;
 use crate::ast::{BinOp, Expr, ExprKind, UnOp};
+use std::collections::HashMap;
 
 const NOT: u8 = 30;
 const NEG: u8 = 80;
@@ -62,27 +66,44 @@ fn left_bad(e: &Expr, left: u8) -> bool {
 }
 
 /// The lowest binding power still waiting for an operand on the right edge of `e` printed
-/// bare: an operator after `e` with a higher level would be absorbed into `e`.
-fn floor(e: &Expr) -> u8 {
-    let (bp, rhs) = match &e.node {
-        ExprKind::Binary { op, rhs, .. } => (right_bp(*op), rhs),
-        ExprKind::Unary { op, expr } => (prefix_bp(*op), expr),
-        ExprKind::If { .. } | ExprKind::Quant { .. } => return 0,
-        k if is_negative_literal(k) => return NEG - 1,
-        _ => return CLOSED,
+/// bare: an operator after `e` with a higher level would be absorbed into `e`. Walks the
+/// right edge in a loop; `memo` keeps what it found for each node on the way, so printing
+/// a chain `a ?? b ?? ...` looks at each node once.
+fn floor(e: &Expr, memo: &mut HashMap<*const Expr, u8>) -> u8 {
+    let mut path: Vec<(*const Expr, u8)> = Vec::new();
+    let mut node = e;
+    let mut found = loop {
+        if let Some(&f) = memo.get(&(node as *const Expr)) {
+            break f;
+        }
+        let (bp, rhs) = match &node.node {
+            ExprKind::Binary { op, rhs, .. } => (right_bp(*op), rhs),
+            ExprKind::Unary { op, expr } => (prefix_bp(*op), expr),
+            ExprKind::If { .. } | ExprKind::Quant { .. } => break 0,
+            k if is_negative_literal(k) => break NEG - 1,
+            _ => break CLOSED,
+        };
+        path.push((node, bp));
+        if left_bad(rhs, bp) {
+            break CLOSED;
+        }
+        node = rhs;
     };
-    if left_bad(rhs, bp) {
-        bp
-    } else {
-        bp.min(floor(rhs))
+    while let Some((n, bp)) = path.pop() {
+        found = found.min(bp);
+        memo.insert(n, found);
     }
+    found
 }
 
 /// Prints `e` on one line.
 pub(super) fn expr(e: &Expr) -> String {
-    let mut out = String::new();
-    operand(&mut out, e, 0, 0);
-    out
+    let mut p = ExprPrinter {
+        out: String::new(),
+        memo: HashMap::new(),
+    };
+    p.print(e);
+    p.out
 }
 
 /// Prints expressions separated by `, `.
@@ -90,110 +111,165 @@ pub(super) fn list(es: &[Expr]) -> String {
     es.iter().map(expr).collect::<Vec<_>>().join(", ")
 }
 
-/// Prints `e` between an operator with right binding power `left` and one with level
-/// `right` (0 for none), in parentheses when it would not read back as itself.
-fn operand(out: &mut String, e: &Expr, left: u8, right: u8) {
-    if left_bad(e, left) || floor(e) < right {
-        out.push('(');
-        bare(out, e, 0, 0);
-        out.push(')');
-    } else {
-        bare(out, e, left, right);
-    }
+/// What is left to print, in order: the printer works through a stack of these, so no tree,
+/// however deep, deepens the call stack.
+enum Job<'a> {
+    /// Text as it is.
+    Text(&'a str),
+    /// `e` between an operator of right binding power `left` and one of level `right`
+    /// (0 for none), in parentheses when it would not read back as itself.
+    Operand(&'a Expr, u8, u8),
+    /// `e` without parentheses of its own.
+    Bare(&'a Expr, u8, u8),
+    /// A unary minus before the text printed since `at`: `- ` when that text starts with
+    /// `-` (so `- -x` does not read as a comment or a decrement), `-` otherwise.
+    Minus(usize),
+    /// Items separated by `, `, each a whole expression.
+    Items(&'a [Expr]),
 }
 
-fn bare(out: &mut String, e: &Expr, left: u8, right: u8) {
-    match &e.node {
-        ExprKind::Binary { op, lhs, rhs } => {
-            operand(out, lhs, left, prec(*op));
-            out.push(' ');
-            out.push_str(op.symbol());
-            out.push(' ');
-            operand(out, rhs, right_bp(*op), right);
-        }
-        ExprKind::Unary { op, expr } => unary(out, *op, expr, right),
-        ExprKind::Field { base, field } => {
-            operand(out, base, left, POSTFIX);
-            out.push('.');
-            out.push_str(&field.node);
-        }
-        ExprKind::Index { base, index } => {
-            operand(out, base, left, POSTFIX);
-            out.push('[');
-            out.push_str(&expr(index));
-            out.push(']');
-        }
-        ExprKind::Unwrap(base) => {
-            operand(out, base, left, POSTFIX);
-            out.push('!');
-        }
-        _ => primary(out, &e.node),
-    }
+/// The text so far, and [`floor`]'s findings for the nodes of the tree being printed.
+struct ExprPrinter {
+    out: String,
+    memo: HashMap<*const Expr, u8>,
 }
 
-fn unary(out: &mut String, op: UnOp, e: &Expr, right: u8) {
-    let mut inner = String::new();
-    operand(&mut inner, e, prefix_bp(op), right);
-    match op {
-        UnOp::Not => out.push_str("not "),
-        UnOp::Neg if inner.starts_with('-') => out.push_str("- "),
-        UnOp::Neg => out.push('-'),
+impl ExprPrinter {
+    fn print(&mut self, e: &Expr) {
+        let mut jobs = vec![Job::Operand(e, 0, 0)];
+        while let Some(job) = jobs.pop() {
+            match job {
+                Job::Text(t) => self.out.push_str(t),
+                Job::Operand(e, left, right) => {
+                    if left_bad(e, left) || floor(e, &mut self.memo) < right {
+                        jobs.extend([Job::Text(")"), Job::Bare(e, 0, 0), Job::Text("(")]);
+                    } else {
+                        jobs.push(Job::Bare(e, left, right));
+                    }
+                }
+                Job::Bare(e, left, right) => self.bare(e, left, right, &mut jobs),
+                Job::Minus(at) => {
+                    let minus = if self.out[at..].starts_with('-') {
+                        "- "
+                    } else {
+                        "-"
+                    };
+                    self.out.insert_str(at, minus);
+                }
+                Job::Items(items) => {
+                    for (i, item) in items.iter().enumerate().rev() {
+                        jobs.push(Job::Operand(item, 0, 0));
+                        if i > 0 {
+                            jobs.push(Job::Text(", "));
+                        }
+                    }
+                }
+            }
+        }
     }
-    out.push_str(&inner);
-}
 
-fn primary(out: &mut String, e: &ExprKind) {
-    match e {
-        ExprKind::Bool(b) => out.push_str(if *b { "true" } else { "false" }),
-        ExprKind::Int(v) => out.push_str(&v.to_string()),
-        ExprKind::Real(v) if v.is_nan() => out.push_str("(0.0 / 0.0)"),
-        ExprKind::Real(v) if v.is_sign_negative() => {
-            out.push('-');
-            out.push_str(&literal::real(-v));
+    /// Schedules `e` printed without parentheses of its own (the jobs run last pushed first).
+    fn bare<'a>(&mut self, e: &'a Expr, left: u8, right: u8, jobs: &mut Vec<Job<'a>>) {
+        match &e.node {
+            ExprKind::Binary { op, lhs, rhs } => jobs.extend([
+                Job::Operand(rhs, right_bp(*op), right),
+                Job::Text(" "),
+                Job::Text(op.symbol()),
+                Job::Text(" "),
+                Job::Operand(lhs, left, prec(*op)),
+            ]),
+            ExprKind::Unary {
+                op: UnOp::Not,
+                expr,
+            } => {
+                jobs.extend([
+                    Job::Operand(expr, prefix_bp(UnOp::Not), right),
+                    Job::Text("not "),
+                ]);
+            }
+            ExprKind::Unary {
+                op: UnOp::Neg,
+                expr,
+            } => jobs.extend([
+                Job::Minus(self.out.len()),
+                Job::Operand(expr, prefix_bp(UnOp::Neg), right),
+            ]),
+            ExprKind::Field { base, field } => jobs.extend([
+                Job::Text(&field.node),
+                Job::Text("."),
+                Job::Operand(base, left, POSTFIX),
+            ]),
+            ExprKind::Index { base, index } => jobs.extend([
+                Job::Text("]"),
+                Job::Operand(index, 0, 0),
+                Job::Text("["),
+                Job::Operand(base, left, POSTFIX),
+            ]),
+            ExprKind::Unwrap(base) => {
+                jobs.extend([Job::Text("!"), Job::Operand(base, left, POSTFIX)])
+            }
+            _ => self.primary(e, jobs),
         }
-        ExprKind::Real(v) => out.push_str(&literal::real(*v)),
-        ExprKind::Text(s) => out.push_str(&literal::text(s)),
-        ExprKind::None => out.push_str("none"),
-        ExprKind::SelfRef => out.push_str("self"),
-        ExprKind::Name(n) => out.push_str(n),
-        ExprKind::Call { name, args } => {
-            out.push_str(&name.node);
-            out.push('(');
-            out.push_str(&list(args));
-            out.push(')');
+    }
+
+    fn primary<'a>(&mut self, e: &'a Expr, jobs: &mut Vec<Job<'a>>) {
+        match &e.node {
+            ExprKind::Bool(b) => self.out.push_str(if *b { "true" } else { "false" }),
+            ExprKind::Int(v) => self.out.push_str(&v.to_string()),
+            ExprKind::Real(v) if v.is_nan() => self.out.push_str("(0.0 / 0.0)"),
+            ExprKind::Real(v) if v.is_sign_negative() => {
+                self.out.push('-');
+                self.out.push_str(&literal::real(-v));
+            }
+            ExprKind::Real(v) => self.out.push_str(&literal::real(*v)),
+            ExprKind::Text(s) => self.out.push_str(&literal::text(s)),
+            ExprKind::None => self.out.push_str("none"),
+            ExprKind::SelfRef => self.out.push_str("self"),
+            ExprKind::Name(n) => self.out.push_str(n),
+            ExprKind::Call { name, args } => jobs.extend([
+                Job::Text(")"),
+                Job::Items(args),
+                Job::Text("("),
+                Job::Text(&name.node),
+            ]),
+            ExprKind::If {
+                cond,
+                then,
+                otherwise,
+            } => jobs.extend([
+                Job::Operand(otherwise, 0, 0),
+                Job::Text(" else "),
+                Job::Operand(then, 0, 0),
+                Job::Text(" then "),
+                Job::Operand(cond, 0, 0),
+                Job::Text("if "),
+            ]),
+            ExprKind::Quant {
+                kind,
+                var,
+                domain,
+                body,
+            } => jobs.extend([
+                Job::Operand(body, 0, 0),
+                Job::Text(": "),
+                Job::Operand(domain, 0, 0),
+                Job::Text(" in "),
+                Job::Text(&var.node),
+                Job::Text(" "),
+                Job::Text(kind.keyword()),
+            ]),
+            ExprKind::List(items) => {
+                jobs.extend([Job::Text("]"), Job::Items(items), Job::Text("[")]);
+            }
+            ExprKind::Paren(inner) => {
+                jobs.extend([Job::Text(")"), Job::Operand(inner, 0, 0), Job::Text("(")]);
+            }
+            // The remaining kinds are scheduled by `bare`.
+            ExprKind::Binary { .. }
+            | ExprKind::Unary { .. }
+            | ExprKind::Field { .. }
+            | ExprKind::Index { .. }
+            | ExprKind::Unwrap(_) => {}
         }
-        ExprKind::If {
-            cond,
-            then,
-            otherwise,
-        } => {
-            let (c, t, o) = (expr(cond), expr(then), expr(otherwise));
-            out.push_str(&format!("if {c} then {t} else {o}"));
-        }
-        ExprKind::Quant {
-            kind,
-            var,
-            domain,
-            body,
-        } => {
-            let (d, b) = (expr(domain), expr(body));
-            out.push_str(&format!("{} {} in {d}: {b}", kind.keyword(), var.node));
-        }
-        ExprKind::List(items) => {
-            out.push('[');
-            out.push_str(&list(items));
-            out.push(']');
-        }
-        ExprKind::Paren(inner) => {
-            out.push('(');
-            out.push_str(&expr(inner));
-            out.push(')');
-        }
-        // The remaining kinds are handled by `bare`.
-        ExprKind::Binary { .. }
-        | ExprKind::Unary { .. }
-        | ExprKind::Field { .. }
-        | ExprKind::Index { .. }
-        | ExprKind::Unwrap(_) => {}
     }
 }

@@ -1,6 +1,6 @@
 //! Declarations: one builder per grammar rule.
 
-use super::{Builder, Rule, children, span};
+use super::{Builder, Rule, children, opening, span};
 use crate::ast::*;
 use pest::iterators::Pair;
 
@@ -90,12 +90,7 @@ impl Builder {
         match p.as_str().parse::<i64>() {
             Ok(v) => Spanned::new(v, s),
             Err(_) => {
-                self.errors.push(crate::diag::Diagnostic::error(
-                    crate::code::Code::BadLiteral,
-                    self.file,
-                    s,
-                    "integer literal is too large",
-                ));
+                self.literal_too_large(s);
                 Spanned::new(0, s)
             }
         }
@@ -192,7 +187,11 @@ impl Builder {
                 Rule::senses => d.senses = Some(self.senses(c)),
                 _ => {
                     d.has_body = true;
-                    d.items = children(c).map(|i| self.action_item(i)).collect();
+                    let at = opening(&c);
+                    let items = self.nested(at, "block", |b| {
+                        children(c).map(|i| b.action_item(i)).collect()
+                    });
+                    d.items = items.unwrap_or_default();
                 }
             }
         }
@@ -254,10 +253,14 @@ impl Builder {
 
     /// Builds an `effect_block` pair.
     pub(super) fn effect_block(&mut self, p: Pair<'_, Rule>) -> Vec<Effect> {
-        children(p)
-            .filter_map(|e| children(e).next())
-            .map(|e| self.effect(e))
-            .collect()
+        let at = opening(&p);
+        let effects = self.nested(at, "block", |b| {
+            children(p)
+                .filter_map(|e| children(e).next())
+                .map(|e| b.effect(e))
+                .collect()
+        });
+        effects.unwrap_or_default()
     }
 
     fn effect(&mut self, p: Pair<'_, Rule>) -> Effect {
@@ -302,7 +305,10 @@ impl Builder {
                 Rule::effect_block => otherwise = self.effect_block(c),
                 _ => {
                     else_if = true;
-                    otherwise = vec![self.effect(c)];
+                    let at = opening(&c);
+                    otherwise = self
+                        .nested(at, "`else if`", |b| vec![b.effect(c)])
+                        .unwrap_or_default();
                 }
             }
         }
@@ -395,7 +401,10 @@ impl Builder {
                     .with_hint("only `list<T>` has a type argument"),
                 );
             }
-            let arg = self.type_expr(arg);
+            let at = opening(&arg);
+            let arg = self
+                .nested(at, "type", |b| b.type_expr(arg))
+                .unwrap_or_default();
             inner_end = arg.span.end + 1;
             ty = TypeKind::List(Box::new(arg));
         }

@@ -24,6 +24,10 @@ pub fn syntax_error(
             positives,
             negatives,
         } => (positives.clone(), negatives.clone()),
+        // pest's guard against exhausting the stack (its only custom error here).
+        ErrorVariant::CustomError { message } if message.contains("limit reached") => {
+            return super::nesting::parser_stack(file, pos);
+        }
         ErrorVariant::CustomError { message } => {
             return Diagnostic::error(Code::Syntax, file, Span::new(pos, pos), message.clone());
         }

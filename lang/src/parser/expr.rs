@@ -1,37 +1,51 @@
-//! Expressions: the one place where operator precedence is declared (a Pratt parser).
+//! Expressions: the one place where operator precedence is declared, and the Pratt parser
+//! that applies it.
+//!
+//! The parser keeps its pending operators on an explicit stack, so a long chain of operators
+//! (`a + b + ...`, `a ?? b ?? ...`) never deepens the call stack; the depth of the tree it
+//! builds is counted as it goes and bounded by [`MAX_EXPR_DEPTH`](super::MAX_EXPR_DEPTH).
 
-use super::{Builder, Rule, children, span};
-use crate::ast::{BinOp, Expr, ExprKind, QuantKind, UnOp};
-use crate::code::Code;
-use crate::diag::Diagnostic;
-use crate::span::Spanned;
+use super::nesting::{MAX_EXPR_DEPTH, MAX_NESTING};
+use super::{Builder, Rule, children, nesting, span};
+use crate::ast::{BinOp, Expr, ExprKind, UnOp};
+use crate::span::{Span, Spanned};
 use pest::iterators::Pair;
-use pest::pratt_parser::{Assoc, Op, PrattParser};
-use std::sync::LazyLock;
 
-/// Precedence, lowest first: `or`, `and`, `not`, comparisons and `in`, `??`, `+ -`,
-/// `* / div %`, unary `-`, then the postfix forms `.f`, `[i]` and `!`.
-static PRATT: LazyLock<PrattParser<Rule>> = LazyLock::new(|| {
-    PrattParser::new()
-        .op(Op::infix(Rule::or_op, Assoc::Left))
-        .op(Op::infix(Rule::and_op, Assoc::Left))
-        .op(Op::prefix(Rule::not_op))
-        .op(Op::infix(Rule::eq, Assoc::Left)
-            | Op::infix(Rule::ne, Assoc::Left)
-            | Op::infix(Rule::lt, Assoc::Left)
-            | Op::infix(Rule::le, Assoc::Left)
-            | Op::infix(Rule::gt, Assoc::Left)
-            | Op::infix(Rule::ge, Assoc::Left)
-            | Op::infix(Rule::in_op, Assoc::Left))
-        .op(Op::infix(Rule::coalesce, Assoc::Right))
-        .op(Op::infix(Rule::add, Assoc::Left) | Op::infix(Rule::sub, Assoc::Left))
-        .op(Op::infix(Rule::mul, Assoc::Left)
-            | Op::infix(Rule::div_op, Assoc::Left)
-            | Op::infix(Rule::intdiv, Assoc::Left)
-            | Op::infix(Rule::rem, Assoc::Left))
-        .op(Op::prefix(Rule::neg))
-        .op(Op::postfix(Rule::field) | Op::postfix(Rule::index) | Op::postfix(Rule::unwrap))
-});
+/// How an operator attaches, with its precedence (higher binds tighter).
+#[derive(Clone, Copy)]
+enum Affix {
+    Prefix(u8),
+    Infix(u8, bool),
+    Postfix(u8),
+}
+
+/// Precedence, lowest first: `or`, `and`, `not`, comparisons and `in`, `??` (the one
+/// right-associative operator), `+ -`, `* / div %`, unary `-`, then the postfix forms `.f`,
+/// `[i]` and `!`. These are the levels of pest's Pratt parser, which the formatter mirrors.
+fn affix(rule: Rule) -> Option<Affix> {
+    Some(match rule {
+        Rule::or_op => Affix::Infix(10, false),
+        Rule::and_op => Affix::Infix(20, false),
+        Rule::not_op => Affix::Prefix(30),
+        Rule::eq | Rule::ne | Rule::lt | Rule::le | Rule::gt | Rule::ge | Rule::in_op => {
+            Affix::Infix(40, false)
+        }
+        Rule::coalesce => Affix::Infix(50, true),
+        Rule::add | Rule::sub => Affix::Infix(60, false),
+        Rule::mul | Rule::div_op | Rule::intdiv | Rule::rem => Affix::Infix(70, false),
+        Rule::neg => Affix::Prefix(80),
+        Rule::field | Rule::index | Rule::unwrap => Affix::Postfix(90),
+        _ => return None,
+    })
+}
+
+/// The binding power with which an operator takes the operator after it (0: none).
+fn left_power(rule: Option<Rule>) -> u8 {
+    match rule.and_then(affix) {
+        Some(Affix::Prefix(p) | Affix::Infix(p, _) | Affix::Postfix(p)) => p,
+        None => 0,
+    }
+}
 
 /// The binary operator of an infix rule.
 fn bin_op(rule: Rule) -> BinOp {
@@ -55,205 +69,268 @@ fn bin_op(rule: Rule) -> BinOp {
     }
 }
 
+/// A built subtree and its depth: the operators and brackets nested on its deepest path (a
+/// leaf is 0, `(a + b) * c` is 2).
+pub(super) type Built = (Expr, usize);
+
+/// What an open level of the Pratt parser applies once its operand is complete.
+enum Pending<'i> {
+    /// The whole expression.
+    Root,
+    /// A prefix operator.
+    Prefix(Pair<'i, Rule>),
+    /// An infix operator and its left operand.
+    Infix(Built, Pair<'i, Rule>),
+}
+
+/// One open level: the binding power below which it stops, and what it applies.
+struct Frame<'i> {
+    power: u8,
+    pending: Pending<'i>,
+}
+
+/// Why an expression was abandoned: it reached one of the limits (already reported).
+struct TooDeep;
+
 impl Builder {
     /// Builds an `expr` pair.
     pub(super) fn expr(&mut self, p: Pair<'_, Rule>) -> Expr {
-        let pairs = children(p);
-        self.pratt(pairs)
+        self.expr_d(p).0
     }
 
-    fn pratt<'i>(&mut self, pairs: impl Iterator<Item = Pair<'i, Rule>>) -> Expr {
-        // The Pratt parser's callbacks cannot all borrow `self` mutably at once, so literal
-        // errors go through a cell.
-        let cell = std::cell::RefCell::new(&mut *self);
-        PRATT
-            .map_primary(|p| cell.borrow_mut().primary(p))
-            .map_prefix(|op, e| {
-                let s = span(&op).to(e.span);
-                let op = if op.as_rule() == Rule::neg {
-                    UnOp::Neg
-                } else {
-                    UnOp::Not
-                };
-                Spanned::new(
-                    ExprKind::Unary {
-                        op,
-                        expr: Box::new(e),
-                    },
-                    s,
-                )
+    /// Builds an `expr` pair; gives its depth too.
+    pub(super) fn expr_d(&mut self, p: Pair<'_, Rule>) -> Built {
+        let start = span(&p).start;
+        self.pratt(children(p))
+            .unwrap_or_else(|TooDeep| (Expr::new(ExprKind::None, Span::new(start, start)), 0))
+    }
+
+    /// Builds every `expr` child of `p`; gives the largest depth too (0 for none).
+    pub(super) fn exprs_d(&mut self, p: Pair<'_, Rule>) -> (Vec<Expr>, usize) {
+        let mut depth = 0;
+        let exprs = children(p)
+            .filter(|c| c.as_rule() == Rule::expr)
+            .map(|c| {
+                let (e, d) = self.expr_d(c);
+                depth = depth.max(d);
+                e
             })
-            .map_postfix(|e, op| {
-                let s = e.span.to(span(&op));
-                let kind = match op.as_rule() {
-                    Rule::field => {
-                        let field = children(op).next().map(|f| cell.borrow_mut().ident(f));
-                        ExprKind::Field {
-                            base: Box::new(e),
-                            field: field.unwrap_or_default(),
-                        }
-                    }
-                    Rule::index => {
-                        let i = children(op).next().map(|i| cell.borrow_mut().expr(i));
-                        ExprKind::Index {
-                            base: Box::new(e),
-                            index: Box::new(i.unwrap_or_default()),
-                        }
-                    }
-                    _ => ExprKind::Unwrap(Box::new(e)),
-                };
-                Spanned::new(kind, s)
-            })
-            .map_infix(|l, op, r| {
-                let s = l.span.to(r.span);
-                Spanned::new(
-                    ExprKind::Binary {
-                        op: bin_op(op.as_rule()),
-                        lhs: Box::new(l),
-                        rhs: Box::new(r),
-                    },
-                    s,
-                )
-            })
-            .parse(pairs)
-    }
-
-    fn primary(&mut self, p: Pair<'_, Rule>) -> Expr {
-        let mut s = span(&p);
-        if p.as_rule() == Rule::name_or_call {
-            // The whitespace (or comment) pest skipped before a missing `( ... )` is not
-            // part of a bare name.
-            let mut inner = p.clone().into_inner();
-            if let (Some(id), None) = (inner.next(), inner.next()) {
-                s.end = id.as_span().end();
-            }
-        }
-        let kind = match p.as_rule() {
-            Rule::int_lit => self.int_lit(&p),
-            Rule::real_lit => ExprKind::Real(p.as_str().parse().unwrap_or(0.0)),
-            Rule::text_lit => self.text_lit(p),
-            Rule::true_lit => ExprKind::Bool(true),
-            Rule::false_lit => ExprKind::Bool(false),
-            Rule::none_lit => ExprKind::None,
-            Rule::self_lit => ExprKind::SelfRef,
-            Rule::name_or_call => self.name_or_call(p),
-            Rule::paren_expr => ExprKind::Paren(Box::new(self.first_expr(p))),
-            Rule::list_expr => ExprKind::List(self.exprs(p)),
-            Rule::if_expr => self.if_expr(p),
-            _ => self.quant_expr(p),
-        };
-        Spanned::new(kind, s)
-    }
-
-    fn int_lit(&mut self, p: &Pair<'_, Rule>) -> ExprKind {
-        match p.as_str().parse::<i64>() {
-            Ok(v) => ExprKind::Int(v),
-            Err(_) => {
-                self.errors.push(
-                    Diagnostic::error(
-                        Code::BadLiteral,
-                        self.file,
-                        span(p),
-                        "integer literal is too large",
-                    )
-                    .with_hint(format!(
-                        "integers range from {} to {}",
-                        i64::MIN,
-                        i64::MAX
-                    )),
-                );
-                ExprKind::Int(0)
-            }
-        }
-    }
-
-    fn text_lit(&mut self, p: Pair<'_, Rule>) -> ExprKind {
-        let s = span(&p);
-        let raw = children(p).next().map_or("", |i| i.as_str());
-        let mut out = String::new();
-        let mut chars = raw.chars();
-        while let Some(c) = chars.next() {
-            if c != '\\' {
-                out.push(c);
-                continue;
-            }
-            match chars.next() {
-                Some('n') => out.push('\n'),
-                Some('t') => out.push('\t'),
-                Some('"') => out.push('"'),
-                Some('\\') => out.push('\\'),
-                other => {
-                    let shown = other.map_or(String::new(), String::from);
-                    self.errors.push(
-                        Diagnostic::error(
-                            Code::BadLiteral,
-                            self.file,
-                            s,
-                            format!("unknown escape `\\{shown}` in text"),
-                        )
-                        .with_hint("the escapes are \\n, \\t, \\\" and \\\\"),
-                    );
-                }
-            }
-        }
-        ExprKind::Text(out)
-    }
-
-    fn first_expr(&mut self, p: Pair<'_, Rule>) -> Expr {
-        children(p).next().map(|e| self.expr(e)).unwrap_or_default()
+            .collect();
+        (exprs, depth)
     }
 
     /// Builds every `expr` child of `p`.
     pub(super) fn exprs(&mut self, p: Pair<'_, Rule>) -> Vec<Expr> {
-        children(p)
-            .filter(|c| c.as_rule() == Rule::expr)
-            .map(|c| self.expr(c))
-            .collect()
+        self.exprs_d(p).0
     }
 
-    fn name_or_call(&mut self, p: Pair<'_, Rule>) -> ExprKind {
-        let mut it = children(p);
-        let name = it.next().map(|n| self.ident(n)).unwrap_or_default();
-        match it.next() {
-            Some(a) => ExprKind::Call {
-                name,
-                args: self.exprs(a),
-            },
-            None => ExprKind::Name(name.node),
+    /// The Pratt parser over an expression's operands and operators, with an explicit stack.
+    fn pratt<'i>(&mut self, pairs: impl Iterator<Item = Pair<'i, Rule>>) -> Result<Built, TooDeep> {
+        let mut pairs = pairs.peekable();
+        let mut stack = vec![Frame {
+            power: 0,
+            pending: Pending::Root,
+        }];
+        loop {
+            let mut operand = self.operand_start(&mut pairs, &mut stack)?;
+            loop {
+                let next = pairs.peek().map(Pair::as_rule);
+                let power = stack.last().map_or(0, |f| f.power);
+                if power < left_power(next) {
+                    let Some(op) = pairs.next() else {
+                        return Err(self.malformed(power));
+                    };
+                    match affix(op.as_rule()) {
+                        Some(Affix::Infix(prec, right)) => {
+                            operand.settle_literal(self);
+                            self.check_levels(&op, stack.len())?;
+                            let power = if right { prec - 1 } else { prec };
+                            stack.push(Frame {
+                                power,
+                                pending: Pending::Infix(operand.take_built(), op),
+                            });
+                            break;
+                        }
+                        _ => operand.postfix(self, op)?,
+                    }
+                    continue;
+                }
+                let Some(frame) = stack.pop() else {
+                    return Err(self.malformed(power));
+                };
+                match frame.pending {
+                    Pending::Root => return operand.finish(self),
+                    Pending::Prefix(op) => operand.prefix(self, &op)?,
+                    Pending::Infix(lhs, op) => operand.infix(self, lhs, &op)?,
+                }
+            }
         }
     }
 
-    fn if_expr(&mut self, p: Pair<'_, Rule>) -> ExprKind {
-        let mut es = self.exprs(p).into_iter();
-        let mut next = || Box::new(es.next().unwrap_or_default());
-        let (cond, then, otherwise) = (next(), next(), next());
-        ExprKind::If {
-            cond,
-            then,
-            otherwise,
+    /// Reads an operand's prefix operators (pushing their levels) and its primary.
+    fn operand_start<'i>(
+        &mut self,
+        pairs: &mut impl Iterator<Item = Pair<'i, Rule>>,
+        stack: &mut Vec<Frame<'i>>,
+    ) -> Result<Operand, TooDeep> {
+        let mut prefixes = 0;
+        loop {
+            let Some(p) = pairs.next() else {
+                return Err(self.malformed(prefixes));
+            };
+            if let Some(Affix::Prefix(prec)) = affix(p.as_rule()) {
+                prefixes += 1;
+                self.check_nesting(&p, prefixes)?;
+                self.check_levels(&p, stack.len())?;
+                stack.push(Frame {
+                    power: prec - 1,
+                    pending: Pending::Prefix(p),
+                });
+                continue;
+            }
+            let min_literal = self.is_min_magnitude(&p).then(|| span(&p));
+            let built = self.primary(p);
+            return Ok(Operand {
+                built: Some(built),
+                ops: prefixes,
+                min_literal,
+            });
         }
     }
 
-    fn quant_expr(&mut self, p: Pair<'_, Rule>) -> ExprKind {
-        let mut it = children(p);
-        let kind = match it.next().map(|k| k.as_str().trim().to_string()).as_deref() {
-            Some("exists") => QuantKind::Exists,
-            Some("forall") => QuantKind::Forall,
-            Some("argmin") => QuantKind::Argmin,
-            Some("argmax") => QuantKind::Argmax,
-            Some("count") => QuantKind::Count,
-            Some("sum") => QuantKind::Sum,
-            Some("min") => QuantKind::Min,
-            _ => QuantKind::Max,
+    /// Reports an operator that nests its operand past [`MAX_NESTING`] (counting the
+    /// operand's prefix and postfix operators, `ops`, as levels).
+    fn check_nesting(&mut self, op: &Pair<'_, Rule>, ops: usize) -> Result<(), TooDeep> {
+        if self.depth + ops <= MAX_NESTING {
+            return Ok(());
+        }
+        self.report_nesting(span(op), "operator");
+        Err(TooDeep)
+    }
+
+    /// Reports an operator that would open a level past [`MAX_EXPR_DEPTH`]: each open level
+    /// (`open` counts them, the whole expression's included) is an operator the tree will
+    /// nest above what follows.
+    fn check_levels(&mut self, op: &Pair<'_, Rule>, open: usize) -> Result<(), TooDeep> {
+        if open <= MAX_EXPR_DEPTH {
+            return Ok(());
+        }
+        self.errors.push(nesting::too_long(self.file, span(op)));
+        Err(TooDeep)
+    }
+
+    /// What the grammar rules out: an operator without its operand. Reported, never silent.
+    fn malformed(&mut self, at: impl std::fmt::Debug) -> TooDeep {
+        let d = crate::diag::Diagnostic::error(
+            crate::code::Code::Syntax,
+            self.file,
+            Span::default(),
+            format!("internal error: an expression ended early ({at:?})"),
+        );
+        self.errors.push(d);
+        TooDeep
+    }
+
+    /// Makes a node of depth `depth`, or reports it past [`MAX_EXPR_DEPTH`] at `at`.
+    fn node(&mut self, kind: ExprKind, s: Span, depth: usize, at: Span) -> Result<Built, TooDeep> {
+        if depth > MAX_EXPR_DEPTH {
+            self.errors.push(nesting::too_long(self.file, at));
+            return Err(TooDeep);
+        }
+        Ok((Spanned::new(kind, s), depth))
+    }
+}
+
+/// The operand being built: its tree so far, how many prefix and postfix operators it has
+/// (each a level of nesting), and the place of `9223372036854775808` while that literal
+/// waits for the `-` that makes it `i64::MIN`.
+struct Operand {
+    built: Option<Built>,
+    ops: usize,
+    min_literal: Option<Span>,
+}
+
+impl Operand {
+    fn take_built(&mut self) -> Built {
+        self.built.take().unwrap_or_default()
+    }
+
+    /// The literal is too large unless a `-` applies to it right away.
+    fn settle_literal(&mut self, b: &mut Builder) {
+        if let Some(s) = self.min_literal.take() {
+            b.literal_too_large(s);
+        }
+    }
+
+    fn finish(mut self, b: &mut Builder) -> Result<Built, TooDeep> {
+        self.settle_literal(b);
+        Ok(self.take_built())
+    }
+
+    fn postfix(&mut self, b: &mut Builder, op: Pair<'_, Rule>) -> Result<(), TooDeep> {
+        self.settle_literal(b);
+        self.ops += 1;
+        b.check_nesting(&op, self.ops)?;
+        let (e, depth) = self.take_built();
+        let s = e.span.to(span(&op));
+        let at = span(&op);
+        let (kind, inner) = match op.as_rule() {
+            Rule::field => {
+                let field = children(op).next().map(|f| b.ident(f));
+                let kind = ExprKind::Field {
+                    base: Box::new(e),
+                    field: field.unwrap_or_default(),
+                };
+                (kind, 0)
+            }
+            Rule::index => {
+                let inner = children(op).next();
+                let built = b.nested(at, "expression", |b| inner.map(|i| b.expr_d(i)));
+                let (i, d) = built.ok_or(TooDeep)?.unwrap_or_default();
+                let kind = ExprKind::Index {
+                    base: Box::new(e),
+                    index: Box::new(i),
+                };
+                (kind, d)
+            }
+            _ => (ExprKind::Unwrap(Box::new(e)), 0),
         };
-        let var = it.next().map(|v| self.ident(v)).unwrap_or_default();
-        let domain = Box::new(it.next().map(|e| self.expr(e)).unwrap_or_default());
-        let body = Box::new(it.next().map(|e| self.expr(e)).unwrap_or_default());
-        ExprKind::Quant {
-            kind,
-            var,
-            domain,
-            body,
+        self.built = Some(b.node(kind, s, 1 + depth.max(inner), at)?);
+        Ok(())
+    }
+
+    fn prefix(&mut self, b: &mut Builder, op: &Pair<'_, Rule>) -> Result<(), TooDeep> {
+        let (e, depth) = self.take_built();
+        let s = span(op).to(e.span);
+        if op.as_rule() == Rule::neg && self.min_literal.take().is_some() {
+            self.built = Some((Spanned::new(ExprKind::Int(i64::MIN), s), 0));
+            return Ok(());
         }
+        self.settle_literal(b);
+        let op = if op.as_rule() == Rule::neg {
+            UnOp::Neg
+        } else {
+            UnOp::Not
+        };
+        let kind = ExprKind::Unary {
+            op,
+            expr: Box::new(e),
+        };
+        self.built = Some(b.node(kind, s, depth + 1, s)?);
+        Ok(())
+    }
+
+    fn infix(&mut self, b: &mut Builder, lhs: Built, op: &Pair<'_, Rule>) -> Result<(), TooDeep> {
+        self.settle_literal(b);
+        let (l, ld) = lhs;
+        let (r, rd) = self.take_built();
+        let s = l.span.to(r.span);
+        let kind = ExprKind::Binary {
+            op: bin_op(op.as_rule()),
+            lhs: Box::new(l),
+            rhs: Box::new(r),
+        };
+        self.built = Some(b.node(kind, s, 1 + ld.max(rd), span(op))?);
+        Ok(())
     }
 }

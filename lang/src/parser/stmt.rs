@@ -1,6 +1,6 @@
 //! Statements and blocks: one builder per grammar rule.
 
-use super::{Builder, Rule, children, span};
+use super::{Builder, Rule, children, opening, span};
 use crate::ast::*;
 use pest::iterators::Pair;
 
@@ -8,7 +8,9 @@ impl Builder {
     /// Builds a `block` pair.
     pub(super) fn block(&mut self, p: Pair<'_, Rule>) -> Block {
         let s = span(&p);
-        Block::new(children(p).map(|c| self.stmt(c)).collect(), s)
+        let at = opening(&p);
+        let stmts = self.nested(at, "block", |b| children(p).map(|c| b.stmt(c)).collect());
+        Block::new(stmts.unwrap_or_default(), s)
     }
 
     /// Builds a `stmt` pair.
@@ -100,7 +102,11 @@ impl Builder {
                 Rule::expr => cond = self.expr(c),
                 Rule::block if then.is_none() => then = Some(self.block(c)),
                 Rule::block => otherwise = Some(Else::Block(self.block(c))),
-                _ => otherwise = Some(Else::If(Box::new(self.stmt_inner(c)))),
+                _ => {
+                    let at = opening(&c);
+                    let inner = self.nested(at, "`else if`", |b| b.stmt_inner(c));
+                    otherwise = inner.map(|s| Else::If(Box::new(s)));
+                }
             }
         }
         StmtKind::If {
