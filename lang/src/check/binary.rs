@@ -8,6 +8,11 @@ use crate::ast::{BinOp, Expr, ExprKind};
 use crate::code::Code;
 use crate::span::Span;
 
+/// Whether `e` continues a left spine: a binary operator other than `??`.
+fn is_spine(e: &Expr) -> bool {
+    matches!(&e.node, ExprKind::Binary { op, .. } if *op != BinOp::Coalesce)
+}
+
 /// What the leftmost operand of `op` is inferred against.
 fn left_expected(op: BinOp) -> Option<&'static Ty> {
     match op {
@@ -27,12 +32,15 @@ impl Checker {
         {
             return self.coalesce_chain(e);
         }
+        if let ExprKind::Binary { op, lhs, rhs } = &e.node {
+            if !is_spine(lhs) {
+                let lt = self.infer(lhs, left_expected(*op));
+                return self.binary(*op, lhs, lt, rhs);
+            }
+        }
         let mut spine: Vec<(BinOp, &Expr, &Expr)> = Vec::new();
         let mut leftmost = e;
-        while let ExprKind::Binary { op, lhs, rhs } = &leftmost.node {
-            if *op == BinOp::Coalesce {
-                break;
-            }
+        while let (true, ExprKind::Binary { op, lhs, rhs }) = (is_spine(leftmost), &leftmost.node) {
             spine.push((*op, lhs, rhs));
             leftmost = lhs;
         }

@@ -73,20 +73,36 @@ fn bin_op(rule: Rule) -> BinOp {
 /// leaf is 0, `(a + b) * c` is 2).
 pub(super) type Built = (Expr, usize);
 
+/// An operator: its rule and where it is written.
+#[derive(Clone, Copy)]
+struct Op {
+    rule: Rule,
+    span: Span,
+}
+
+impl Op {
+    fn of(p: &Pair<'_, Rule>) -> Self {
+        Op {
+            rule: p.as_rule(),
+            span: span(p),
+        }
+    }
+}
+
 /// What an open level of the Pratt parser applies once its operand is complete.
-enum Pending<'i> {
+enum Pending {
     /// The whole expression.
     Root,
     /// A prefix operator.
-    Prefix(Pair<'i, Rule>),
+    Prefix(Op),
     /// An infix operator and its left operand.
-    Infix(Built, Pair<'i, Rule>),
+    Infix(Built, Op),
 }
 
 /// One open level: the binding power below which it stops, and what it applies.
-struct Frame<'i> {
+pub(super) struct Frame {
     power: u8,
-    pending: Pending<'i>,
+    pending: Pending,
 }
 
 /// Why an expression was abandoned: it reached one of the limits (already reported).
@@ -101,8 +117,20 @@ impl Builder {
     /// Builds an `expr` pair; gives its depth too.
     pub(super) fn expr_d(&mut self, p: Pair<'_, Rule>) -> Built {
         let start = span(&p).start;
-        self.pratt(children(p))
-            .unwrap_or_else(|TooDeep| (Expr::new(ExprKind::None, Span::new(start, start)), 0))
+        let mut parts = children(p);
+        let first = parts.next();
+        let second = parts.next();
+        match (first, second) {
+            // A lone operand (most expressions): no operator to arrange.
+            (Some(only), None)
+                if affix(only.as_rule()).is_none() && !self.is_min_magnitude(&only) =>
+            {
+                self.primary(only)
+            }
+            (first, second) => self
+                .pratt(first.into_iter().chain(second).chain(parts))
+                .unwrap_or_else(|TooDeep| (Expr::new(ExprKind::None, Span::new(start, start)), 0)),
+        }
     }
 
     /// Builds every `expr` child of `p`; gives the largest depth too (0 for none).
@@ -124,15 +152,29 @@ impl Builder {
         self.exprs_d(p).0
     }
 
-    /// The Pratt parser over an expression's operands and operators, with an explicit stack.
+    /// The Pratt parser over an expression's operands and operators, with an explicit stack
+    /// (the builder's, reused from one expression to the next).
     fn pratt<'i>(&mut self, pairs: impl Iterator<Item = Pair<'i, Rule>>) -> Result<Built, TooDeep> {
-        let mut pairs = pairs.peekable();
-        let mut stack = vec![Frame {
+        let mut stack = std::mem::take(&mut self.frames);
+        stack.clear();
+        stack.push(Frame {
             power: 0,
             pending: Pending::Root,
-        }];
+        });
+        let built = self.pratt_on(&mut stack, pairs);
+        stack.clear();
+        self.frames = stack;
+        built
+    }
+
+    fn pratt_on<'i>(
+        &mut self,
+        stack: &mut Vec<Frame>,
+        pairs: impl Iterator<Item = Pair<'i, Rule>>,
+    ) -> Result<Built, TooDeep> {
+        let mut pairs = pairs.peekable();
         loop {
-            let mut operand = self.operand_start(&mut pairs, &mut stack)?;
+            let mut operand = self.operand_start(&mut pairs, stack)?;
             loop {
                 let next = pairs.peek().map(Pair::as_rule);
                 let power = stack.last().map_or(0, |f| f.power);
@@ -143,11 +185,11 @@ impl Builder {
                     match affix(op.as_rule()) {
                         Some(Affix::Infix(prec, right)) => {
                             operand.settle_literal(self);
-                            self.check_levels(&op, stack.len())?;
+                            self.check_levels(span(&op), stack.len())?;
                             let power = if right { prec - 1 } else { prec };
                             stack.push(Frame {
                                 power,
-                                pending: Pending::Infix(operand.take_built(), op),
+                                pending: Pending::Infix(operand.take_built(), Op::of(&op)),
                             });
                             break;
                         }
@@ -160,8 +202,8 @@ impl Builder {
                 };
                 match frame.pending {
                     Pending::Root => return operand.finish(self),
-                    Pending::Prefix(op) => operand.prefix(self, &op)?,
-                    Pending::Infix(lhs, op) => operand.infix(self, lhs, &op)?,
+                    Pending::Prefix(op) => operand.prefix(self, op)?,
+                    Pending::Infix(lhs, op) => operand.infix(self, lhs, op)?,
                 }
             }
         }
@@ -171,7 +213,7 @@ impl Builder {
     fn operand_start<'i>(
         &mut self,
         pairs: &mut impl Iterator<Item = Pair<'i, Rule>>,
-        stack: &mut Vec<Frame<'i>>,
+        stack: &mut Vec<Frame>,
     ) -> Result<Operand, TooDeep> {
         let mut prefixes = 0;
         loop {
@@ -180,11 +222,11 @@ impl Builder {
             };
             if let Some(Affix::Prefix(prec)) = affix(p.as_rule()) {
                 prefixes += 1;
-                self.check_nesting(&p, prefixes)?;
-                self.check_levels(&p, stack.len())?;
+                self.check_nesting(span(&p), prefixes)?;
+                self.check_levels(span(&p), stack.len())?;
                 stack.push(Frame {
                     power: prec - 1,
-                    pending: Pending::Prefix(p),
+                    pending: Pending::Prefix(Op::of(&p)),
                 });
                 continue;
             }
@@ -200,22 +242,22 @@ impl Builder {
 
     /// Reports an operator that nests its operand past [`MAX_NESTING`] (counting the
     /// operand's prefix and postfix operators, `ops`, as levels).
-    fn check_nesting(&mut self, op: &Pair<'_, Rule>, ops: usize) -> Result<(), TooDeep> {
+    fn check_nesting(&mut self, at: Span, ops: usize) -> Result<(), TooDeep> {
         if self.depth + ops <= MAX_NESTING {
             return Ok(());
         }
-        self.report_nesting(span(op), "operator");
+        self.report_nesting(at, "operator");
         Err(TooDeep)
     }
 
     /// Reports an operator that would open a level past [`MAX_EXPR_DEPTH`]: each open level
     /// (`open` counts them, the whole expression's included) is an operator the tree will
     /// nest above what follows.
-    fn check_levels(&mut self, op: &Pair<'_, Rule>, open: usize) -> Result<(), TooDeep> {
+    fn check_levels(&mut self, at: Span, open: usize) -> Result<(), TooDeep> {
         if open <= MAX_EXPR_DEPTH {
             return Ok(());
         }
-        self.errors.push(nesting::too_long(self.file, span(op)));
+        self.errors.push(nesting::too_long(self.file, at));
         Err(TooDeep)
     }
 
@@ -270,7 +312,7 @@ impl Operand {
     fn postfix(&mut self, b: &mut Builder, op: Pair<'_, Rule>) -> Result<(), TooDeep> {
         self.settle_literal(b);
         self.ops += 1;
-        b.check_nesting(&op, self.ops)?;
+        b.check_nesting(span(&op), self.ops)?;
         let (e, depth) = self.take_built();
         let s = e.span.to(span(&op));
         let at = span(&op);
@@ -299,15 +341,15 @@ impl Operand {
         Ok(())
     }
 
-    fn prefix(&mut self, b: &mut Builder, op: &Pair<'_, Rule>) -> Result<(), TooDeep> {
+    fn prefix(&mut self, b: &mut Builder, op: Op) -> Result<(), TooDeep> {
         let (e, depth) = self.take_built();
-        let s = span(op).to(e.span);
-        if op.as_rule() == Rule::neg && self.min_literal.take().is_some() {
+        let s = op.span.to(e.span);
+        if op.rule == Rule::neg && self.min_literal.take().is_some() {
             self.built = Some((Spanned::new(ExprKind::Int(i64::MIN), s), 0));
             return Ok(());
         }
         self.settle_literal(b);
-        let op = if op.as_rule() == Rule::neg {
+        let op = if op.rule == Rule::neg {
             UnOp::Neg
         } else {
             UnOp::Not
@@ -320,17 +362,17 @@ impl Operand {
         Ok(())
     }
 
-    fn infix(&mut self, b: &mut Builder, lhs: Built, op: &Pair<'_, Rule>) -> Result<(), TooDeep> {
+    fn infix(&mut self, b: &mut Builder, lhs: Built, op: Op) -> Result<(), TooDeep> {
         self.settle_literal(b);
         let (l, ld) = lhs;
         let (r, rd) = self.take_built();
         let s = l.span.to(r.span);
         let kind = ExprKind::Binary {
-            op: bin_op(op.as_rule()),
+            op: bin_op(op.rule),
             lhs: Box::new(l),
             rhs: Box::new(r),
         };
-        self.built = Some(b.node(kind, s, 1 + ld.max(rd), span(op))?);
+        self.built = Some(b.node(kind, s, 1 + ld.max(rd), op.span)?);
         Ok(())
     }
 }

@@ -2,18 +2,20 @@
 //! `keyword` rule (the one list of them), the tokens from the rules named `K_...`.
 
 use super::Rule;
-use std::collections::HashSet;
 use std::sync::LazyLock;
 
 /// The grammar's text, which holds the one list of reserved words.
 const GRAMMAR: &str = include_str!("../grammar.pest");
 
 /// The reserved words, in the order the grammar's `keyword` rule lists them.
-static WORDS: LazyLock<Vec<&'static str>> = LazyLock::new(|| rule_words(GRAMMAR, "keyword"));
+static WORDS: LazyLock<Vec<String>> = LazyLock::new(|| rule_words(GRAMMAR, "keyword"));
 
-/// The same words, for lookups.
-static WORD_SET: LazyLock<HashSet<&'static str>> =
-    LazyLock::new(|| WORDS.iter().copied().collect());
+/// The same words sorted, for lookups.
+static SORTED: LazyLock<Vec<&'static str>> = LazyLock::new(|| {
+    let mut words: Vec<&str> = WORDS.iter().map(String::as_str).collect();
+    words.sort_unstable();
+    words
+});
 
 /// For each rule (by its index), whether it is a keyword token such as `K_test`.
 static TOKENS: LazyLock<Vec<bool>> = LazyLock::new(|| {
@@ -26,14 +28,14 @@ static TOKENS: LazyLock<Vec<bool>> = LazyLock::new(|| {
     tokens
 });
 
-/// The reserved words, which cannot name anything.
-pub fn keywords() -> &'static [&'static str] {
+/// The reserved words, which cannot name anything, in the grammar's order.
+pub fn keywords() -> &'static [String] {
     &WORDS
 }
 
 /// True for a reserved word.
 pub fn is_keyword(word: &str) -> bool {
-    WORD_SET.contains(word)
+    SORTED.binary_search(&word).is_ok()
 }
 
 /// True for a keyword token such as `K_test`, which builders skip.
@@ -41,18 +43,20 @@ pub fn is_keyword_token(r: Rule) -> bool {
     TOKENS.get(r as usize).copied().unwrap_or(false)
 }
 
-/// The string literals of rule `name` in `grammar` that it matches (not those it only looks
-/// ahead for, `&"a"`), from `name = ` to the closing brace.
-fn rule_words<'g>(grammar: &'g str, name: &str) -> Vec<&'g str> {
+/// The words of rule `name` in `grammar`, written one first letter a line followed by the
+/// rests of the words that start with it: `"a" ~ ("ction" ~ !ident_char | "nd" ~ ...)`.
+fn rule_words(grammar: &str, name: &str) -> Vec<String> {
     let Some(body) = rule_body(grammar, name) else {
         return Vec::new();
     };
-    let parts: Vec<&str> = body.split('"').collect();
-    (1..parts.len())
-        .step_by(2)
-        .filter(|&i| !parts[i - 1].trim_end().ends_with('&'))
-        .map(|i| parts[i])
-        .collect()
+    let mut words = Vec::new();
+    for line in body.lines() {
+        let mut literals = line.split('"').skip(1).step_by(2);
+        if let Some(first) = literals.next() {
+            words.extend(literals.map(|rest| format!("{first}{rest}")));
+        }
+    }
+    words
 }
 
 /// The text of rule `name`'s body: what follows `name = ` up to its closing brace.
@@ -81,6 +85,7 @@ mod tests {
     use super::super::grammar::Grammar;
     use super::*;
     use pest::Parser as _;
+    use std::collections::HashSet;
 
     /// The rules that spell one or more words and end at a word boundary: the keyword tokens
     /// and the other word rules (`true_lit`, `not_op`, `fluent_kind`...).
@@ -114,7 +119,11 @@ mod tests {
     fn the_keyword_rule_takes_each_word_whole_and_only_at_a_word_boundary() {
         for w in keywords() {
             let parsed = Grammar::parse(Rule::keyword, w).map(|mut p| p.next().map(|p| p.as_str()));
-            assert_eq!(parsed.ok().flatten(), Some(*w), "`{w}` is not taken whole");
+            assert_eq!(
+                parsed.ok().flatten(),
+                Some(w.as_str()),
+                "`{w}` is not taken whole"
+            );
             for tail in ["x", "_", "1"] {
                 let longer = format!("{w}{tail}");
                 assert!(
@@ -140,7 +149,10 @@ mod tests {
             }
         }
         for w in keywords() {
-            assert!(used.contains(w), "the keyword `{w}` is used by no rule");
+            assert!(
+                used.contains(w.as_str()),
+                "the keyword `{w}` is used by no rule"
+            );
         }
     }
 
@@ -170,7 +182,7 @@ mod tests {
             .nth(1)
             .and_then(|b| b.split("```").next());
         let mut listed: Vec<&str> = block.expect("a text block").split_whitespace().collect();
-        let mut words = keywords().to_vec();
+        let mut words: Vec<&str> = keywords().iter().map(String::as_str).collect();
         listed.sort_unstable();
         words.sort_unstable();
         assert_eq!(listed, words);

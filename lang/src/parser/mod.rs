@@ -89,6 +89,8 @@ struct Builder {
     depth: usize,
     /// Whether the nesting limit has been reported (once per parse).
     nesting_reported: bool,
+    /// The expression parser's stack, kept from one expression to the next.
+    frames: Vec<expr::Frame>,
 }
 
 impl Builder {
@@ -98,6 +100,7 @@ impl Builder {
             errors: Vec::new(),
             depth: 0,
             nesting_reported: false,
+            frames: Vec::new(),
         }
     }
 
