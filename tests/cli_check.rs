@@ -121,3 +121,70 @@ fn bad_arguments_exit_two_and_help_exits_zero() {
     let top = readylog(&["--help"]);
     assert!(text(&top.stdout).contains("check"));
 }
+
+/// Programs of the shapes that used to abort `check` (issue 16), as name and text: nested
+/// `while`, `choose` and `if` (`n` levels with the procedure's block), `n` parentheses, and
+/// flat chains of `chain` operators.
+fn deep_programs(n: usize, chain: usize) -> Vec<(&'static str, String)> {
+    let pre = "fluent x: int = 0\nfluent o: int? = none\naction a { effect { x := x + 1; } }\n";
+    let k = n - 1;
+    let whiles = format!("{}a;{}", "while x < 9 { ".repeat(k), " }".repeat(k));
+    let chooses = format!("{}a;{}", "choose { ".repeat(k), " } or { a; }".repeat(k));
+    let ifs = format!("{}a;{}", "if x < 9 { ".repeat(k), " }".repeat(k));
+    let parens = format!("{}1{}", "(".repeat(n), ")".repeat(n));
+    vec![
+        ("while", format!("{pre}proc main() {{ {whiles} }}\n")),
+        ("choose", format!("{pre}proc main() {{ {chooses} }}\n")),
+        ("if", format!("{pre}proc main() {{ {ifs} }}\n")),
+        ("parentheses", format!("{pre}fn f(): int = {parens}\n")),
+        (
+            "plus",
+            format!("{pre}fn f(): int = {}\n", vec!["1"; chain + 1].join(" + ")),
+        ),
+        (
+            "coalesce",
+            format!("{pre}fn f(): int = {}0\n", "o ?? ".repeat(chain)),
+        ),
+    ]
+}
+
+/// Checks `program` as `name.rlg`; gives the exit code and standard error.
+fn check_program(name: &str, program: &str) -> (Option<i32>, String) {
+    let p = temp_file(&format!("{name}.rlg"), program.as_bytes());
+    let out = readylog(&["check", p.to_str().unwrap()]);
+    (out.status.code(), text(&out.stderr))
+}
+
+#[test]
+fn deep_programs_at_the_limits_check_ok() {
+    let nesting = readylog_lang::parser::MAX_NESTING;
+    let chain = readylog_lang::parser::MAX_EXPR_DEPTH;
+    for (name, program) in deep_programs(nesting, chain) {
+        let (code, err) = check_program(&format!("deep_ok_{name}"), &program);
+        assert_eq!(code, Some(0), "{name}: {err}");
+    }
+}
+
+#[test]
+fn programs_far_past_the_limits_exit_two_without_an_abort() {
+    // The issue's sizes: 3,000 nested `while` and `choose`, 10,000 nested `if`, 7,000
+    // parentheses, flat chains of 100,000 `+` and `??`.
+    let mut cases = deep_programs(3_000, 100_000);
+    cases.retain(|(name, _)| ["while", "choose", "plus", "coalesce"].contains(name));
+    cases.extend(
+        deep_programs(10_000, 0)
+            .into_iter()
+            .filter(|(n, _)| *n == "if"),
+    );
+    cases.extend(
+        deep_programs(7_000, 0)
+            .into_iter()
+            .filter(|(n, _)| *n == "parentheses"),
+    );
+    assert_eq!(cases.len(), 6);
+    for (name, program) in cases {
+        let (code, err) = check_program(&format!("deep_bad_{name}"), &program);
+        assert_eq!(code, Some(2), "{name}: {err}");
+        assert!(err.contains("error[E0125]"), "{name}: {err}");
+    }
+}

@@ -157,3 +157,66 @@ fn a_rewrite_keeps_the_permissions_and_writes_through_a_symlink() {
     let mode = fs::metadata(&real).unwrap().permissions().mode() & 0o777;
     assert_eq!(mode, 0o640);
 }
+
+#[test]
+fn programs_nested_too_deeply_are_left_alone_with_exit_two() {
+    // Issue 16: `fmt` aborted on these (exit 134).
+    let dir = scratch("deep");
+    let pre = "fluent x: int = 0\nfluent o: int? = none\naction a { effect { x := x + 1; } }\n";
+    let deep = [
+        (
+            "while",
+            format!(
+                "{pre}proc main() {{ {}a;{} }}\n",
+                "while x < 9 { ".repeat(3_000),
+                " }".repeat(3_000)
+            ),
+        ),
+        (
+            "parentheses",
+            format!(
+                "{pre}fn f(): int = {}1{}\n",
+                "(".repeat(7_000),
+                ")".repeat(7_000)
+            ),
+        ),
+        (
+            "plus",
+            format!("{pre}fn f(): int = {}\n", vec!["1"; 100_001].join(" + ")),
+        ),
+        (
+            "coalesce",
+            format!("{pre}fn f(): int = {}0\n", "o ?? ".repeat(100_000)),
+        ),
+    ];
+    for (name, program) in deep {
+        let path = dir.join(format!("{name}.rlg"));
+        fs::write(&path, &program).unwrap();
+        let out = fmt(&[&path], &[]);
+        assert_eq!(out.status.code(), Some(2), "{name}: {}", stderr(&out));
+        assert!(
+            stderr(&out).contains("error[E0125]"),
+            "{name}: {}",
+            stderr(&out)
+        );
+        assert_eq!(
+            fs::read_to_string(&path).unwrap(),
+            program,
+            "{name} was rewritten"
+        );
+    }
+}
+
+#[test]
+fn a_flat_chain_of_ten_thousand_operators_is_formatted() {
+    let dir = scratch("chain");
+    let chain = vec!["1"; 10_001].join(" + ");
+    let path = dir.join("chain.rlg");
+    fs::write(&path, format!("fn f(): int = {chain};\n")).unwrap();
+    let out = fmt(&[&path], &[]);
+    assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
+    assert_eq!(
+        fs::read_to_string(&path).unwrap(),
+        format!("fn f(): int = {chain}\n")
+    );
+}
