@@ -109,6 +109,14 @@ pub enum Event {
         /// Why.
         reason: String,
     },
+    /// An executing `solve` policy reached its horizon where the body could not end: the
+    /// rest of the body is dropped.
+    Cut {
+        /// When.
+        time: f64,
+        /// The line of the `solve`.
+        line: usize,
+    },
     /// An action in flight was halted by a higher-priority branch.
     Halted {
         /// When.
@@ -125,6 +133,33 @@ pub enum Event {
         /// Actions done.
         actions: u64,
     },
+}
+
+/// The last line of every complete trace: how the run ended (`docs/trace.md`). A trace
+/// without it is the record of a run that was cut short (the process was killed).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Exit {
+    /// `final`, `time limit`, `failed`, `interrupted` or `internal error`.
+    pub ended: String,
+    /// The simulated time at the end, when known (not after an internal error).
+    pub time: Option<f64>,
+    /// What went wrong, for `failed` and `internal error`.
+    pub error: Option<String>,
+}
+
+impl Exit {
+    /// The line as one JSON object (with the schema version); `t` and `error` only when known.
+    #[must_use]
+    pub fn to_json(&self) -> Json {
+        let mut j = json!({"kind": "exit", "ended": self.ended, "v": TRACE_VERSION});
+        if let Some(t) = self.time {
+            j["t"] = json!(t);
+        }
+        if let Some(e) = &self.error {
+            j["error"] = json!(e);
+        }
+        j
+    }
 }
 
 /// `name(a, b)` with values shown as in source.
@@ -211,6 +246,7 @@ impl Event {
             Event::Replan { time, line, reason } => {
                 json!({"kind": "replan", "t": time, "line": line, "reason": reason})
             }
+            Event::Cut { time, line } => json!({"kind": "cut", "t": time, "line": line}),
             Event::Halted { time, action } => {
                 json!({"kind": "halted", "t": time, "action": action})
             }
@@ -289,6 +325,10 @@ impl Event {
             Event::Replan { time, line, reason } => {
                 format!("{}  replan (line {line}): {reason}", t(time))
             }
+            Event::Cut { time, line } => format!(
+                "{}  solve (line {line}): policy done at the horizon; the rest of the body is dropped",
+                t(time)
+            ),
             Event::Halted { time, action } => format!("{}  halted {action}", t(time)),
             Event::End {
                 time,
@@ -296,5 +336,32 @@ impl Event {
                 actions,
             } => format!("{}  end: {actions} actions, {steps} steps", t(time)),
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_exit_line_has_a_time_and_an_error_only_when_known() {
+        let done = Exit {
+            ended: "final".into(),
+            time: Some(2.5),
+            error: None,
+        };
+        assert_eq!(
+            done.to_json().to_string(),
+            r#"{"ended":"final","kind":"exit","t":2.5,"v":1}"#
+        );
+        let crash = Exit {
+            ended: "internal error".into(),
+            time: None,
+            error: Some("boom".into()),
+        };
+        assert_eq!(
+            crash.to_json().to_string(),
+            r#"{"ended":"internal error","error":"boom","kind":"exit","v":1}"#
+        );
     }
 }

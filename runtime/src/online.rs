@@ -13,6 +13,8 @@ use crate::value::{Shown, Value};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use readylog_lang::SourceMap;
+use std::sync::Arc;
+use std::sync::atomic::{AtomicBool, Ordering};
 
 pub mod debug;
 
@@ -46,8 +48,12 @@ pub struct Summary {
     pub actions: u64,
     /// Simulated time at the end.
     pub time: f64,
-    /// Why it stopped: "final", or the limit reached.
+    /// Why it stopped: "final", the limit reached ("time limit"), or "interrupted" (the
+    /// flag of [`Runner::cancel_when`] was set).
     pub ended: String,
+    /// How often an executing `solve` policy reached its horizon with the rest of the body
+    /// dropped.
+    pub cuts: u64,
 }
 
 /// An online run of one program.
@@ -63,10 +69,13 @@ pub struct Runner<'p> {
     sources: &'p SourceMap,
     steps: u64,
     actions: u64,
+    cuts: u64,
     /// The transitions (and the notes made finding them) that the check for preemption
     /// computed at the configuration an action was halted in, so that the next step does
     /// not compute them again (a `solve` there would plan twice for one break).
     looked: Option<Looked>,
+    /// Once set (by another thread: a signal handler), the run stops at the next step.
+    cancel: Option<Arc<AtomicBool>>,
 }
 
 /// Transitions computed at a configuration: remainder, state, transitions, notes.
@@ -94,8 +103,22 @@ impl<'p> Runner<'p> {
             sources,
             steps: 0,
             actions: 0,
+            cuts: 0,
             looked: None,
+            cancel: None,
         }
+    }
+
+    /// Makes [`Runner::run`] stop before its next step once `flag` is set (from another
+    /// thread, such as a signal handler), returning the summary so far, ended `interrupted`.
+    pub fn cancel_when(&mut self, flag: Arc<AtomicBool>) {
+        self.cancel = Some(flag);
+    }
+
+    fn cancelled(&self) -> bool {
+        self.cancel
+            .as_ref()
+            .is_some_and(|c| c.load(Ordering::Relaxed))
     }
 
     fn prog(&self) -> &'p Program {
@@ -123,6 +146,9 @@ impl<'p> Runner<'p> {
         sink: &mut dyn FnMut(&Event),
     ) -> Result<Summary, RunError> {
         loop {
+            if self.cancelled() {
+                return Ok(self.summary("interrupted"));
+            }
             if self.steps >= self.opts.max_steps {
                 return Err(RunError::new(format!(
                     "the run used up its budget of {} steps",
@@ -207,6 +233,13 @@ impl<'p> Runner<'p> {
                 p: *p,
                 first: *heads,
             }),
+            Step::Cut(stmt) => {
+                self.cuts += 1;
+                sink(&Event::Cut {
+                    time: self.state.time,
+                    line: line_of(self.prog().stmts[*stmt as usize].1, self.sources),
+                });
+            }
             Step::Tau | Step::Wait(..) => {}
         }
         self.node = t.next;
@@ -535,6 +568,7 @@ impl<'p> Runner<'p> {
             actions: self.actions,
             time: self.state.time,
             ended: ended.to_string(),
+            cuts: self.cuts,
         }
     }
 
@@ -649,7 +683,15 @@ impl<'p> Runner<'p> {
                 .and_then(|l| owner(l as ListId))
                 .into_iter()
                 .collect(),
-            Node::Stmt { .. } | Node::Planned { .. } | Node::Nil => Vec::new(),
+            // A statement alone (the last of its list, or a loop again): its list's procedure.
+            Node::Stmt { stmt, .. } => prog
+                .lists
+                .iter()
+                .position(|l| l.contains(&stmt))
+                .and_then(|l| owner(l as ListId))
+                .into_iter()
+                .collect(),
+            Node::Planned { .. } | Node::Nil => Vec::new(),
         };
         out.dedup();
         out

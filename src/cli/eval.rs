@@ -26,6 +26,9 @@ pub struct EvalArgs {
     /// Simulated seconds per run (default: the scenario's `duration`).
     #[arg(long, value_name = "T")]
     pub until: Option<f64>,
+    /// Transitions each program may take per run (default: the scenario's `max_steps`).
+    #[arg(long, value_name = "N")]
+    pub max_steps: Option<u64>,
     /// Write every run's metrics to this CSV file (one row per seed).
     #[arg(long, value_name = "FILE")]
     pub csv: Option<PathBuf>,
@@ -41,7 +44,7 @@ type RunMetrics = Result<Vec<(String, f64)>, String>;
 pub fn run(args: &EvalArgs) -> ExitCode {
     let sc = match Scenario::load(&args.scenario) {
         Ok(s) => s,
-        Err(e) => return super::bad_input(e),
+        Err(e) => return super::run_world::scenario_failed(&e),
     };
     if args.runs == 0 {
         return super::bad_input("--runs must be at least 1");
@@ -49,15 +52,28 @@ pub fn run(args: &EvalArgs) -> ExitCode {
     if args.jobs == Some(0) {
         return super::bad_input("--jobs must be at least 1");
     }
+    if args.max_steps == Some(0) {
+        return super::bad_input("--max-steps must be at least 1");
+    }
     if let Some(u) = args.until {
-        if !(u.is_finite() && u > 0.0) {
-            return super::bad_input("--until must be a positive number of seconds");
+        if let Err(m) = sc.check_until(u) {
+            return super::bad_input(m);
         }
     }
-    // Bad programs or world settings are found once, before any run.
+    // Bad programs or world settings are found once, before any run; so is a --csv path
+    // that cannot be written.
     if let Err(e) = sc.prepare(1) {
         return prepare_failed(e);
     }
+    let csv = match args
+        .csv
+        .as_deref()
+        .map(|p| super::output::create("--csv", p))
+    {
+        None => None,
+        Some(Ok(file)) => Some(file),
+        Some(Err(code)) => return code,
+    };
     let pool = match rayon::ThreadPoolBuilder::new()
         .num_threads(args.jobs.unwrap_or(0))
         .build()
@@ -70,7 +86,7 @@ pub fn run(args: &EvalArgs) -> ExitCode {
         (1..=args.runs)
             .into_par_iter()
             .map(|seed| {
-                let r = one(&sc, seed, args.until);
+                let r = one(&sc, sc.limits(Some(seed), args.until, args.max_steps));
                 bar.inc(1);
                 r
             })
@@ -84,8 +100,8 @@ pub fn run(args: &EvalArgs) -> ExitCode {
             Err(e) => return super::failed(format!("run with seed {}: {e}", i + 1)),
         }
     }
-    if let Some(path) = &args.csv {
-        if let Err(e) = write_csv(path, &rows) {
+    if let (Some(path), Some(file)) = (&args.csv, csv) {
+        if let Err(e) = write_csv(file, &rows) {
             return super::bad_input(format!("cannot write `{}`: {e}", path.display()));
         }
     }
@@ -121,18 +137,12 @@ fn progress(n: u64) -> ProgressBar {
     bar
 }
 
-/// One run with `seed`: its metrics, or the first robot's error.
-fn one(sc: &Scenario, seed: u64, until: Option<f64>) -> RunMetrics {
-    let (world, programs) = sc.prepare(seed).map_err(|e| match e {
+/// One run with `limits`: its metrics, or the first robot's error.
+fn one(sc: &Scenario, limits: RunLimits) -> RunMetrics {
+    let (world, programs) = sc.prepare(limits.seed).map_err(|e| match e {
         PrepareError::Scenario(e) => e.to_string(),
         PrepareError::Program(r, _) => format!("robot `{r}`'s program does not load"),
     })?;
-    let limits = RunLimits {
-        duration: until.unwrap_or(sc.duration),
-        seed,
-        max_steps: sc.max_steps,
-        clock: None,
-    };
     let out = bind::run(world, programs, sc.params, limits, &mut ()).map_err(|e| e.message)?;
     for (robot, end) in &out.ends {
         if let Err(e) = end {
@@ -183,7 +193,7 @@ fn print_table(sc: &Scenario, runs: u64, stats: &[(String, (f64, f64, f64))]) {
     }
 }
 
-fn write_csv(path: &std::path::Path, rows: &[Vec<(String, f64)>]) -> std::io::Result<()> {
+fn write_csv(mut file: std::fs::File, rows: &[Vec<(String, f64)>]) -> std::io::Result<()> {
     let mut text = String::from("seed");
     for (k, _) in rows.first().map_or(&[][..], |r| r.as_slice()) {
         text.push(',');
@@ -197,9 +207,7 @@ fn write_csv(path: &std::path::Path, rows: &[Vec<(String, f64)>]) -> std::io::Re
         }
         text.push('\n');
     }
-    let tmp = path.with_extension("csv.tmp~");
-    std::fs::write(&tmp, text)?;
-    std::fs::rename(&tmp, path)
+    file.write_all(text.as_bytes())
 }
 
 #[cfg(test)]
