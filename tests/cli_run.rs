@@ -279,3 +279,17 @@ fn the_shortest_search_example_of_the_reference_is_shorter_than_depth_first() {
     assert_eq!(text.matches("  right\n").count(), 3, "{text}");
     assert!(text.contains("end: 4 actions"), "{text}");
 }
+
+#[test]
+fn a_reward_that_is_nan_is_a_run_time_error_naming_the_state() {
+    let text = "fluent x: real = 0.0\nfluent k: int = 0\naction grow { effect { k := k + 1; } }\nreward = x / x;\nproc main() { solve (horizon: 2) { star { grow; } } }\n";
+    let p = temp("nan_reward.rlg", text);
+    for args in [vec!["run"], vec!["solve", "--proc", "main", "--horizon", "2"]] {
+        let mut all = args.clone();
+        all.push(p.to_str().unwrap());
+        let out = readylog(&all);
+        let err = s(&out.stderr);
+        assert_eq!(out.status.code(), Some(1), "{args:?}: {err}");
+        assert!(err.contains("the reward is NaN (not a number) in the state at time 0, x = 0.0, k = 2"), "{args:?}: {err}");
+    }
+}

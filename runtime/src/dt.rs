@@ -25,6 +25,7 @@ use std::sync::Arc;
 
 mod dag;
 mod expansion;
+mod nan;
 
 pub use dag::{DagBranch, DagNode, PolicyDag};
 
@@ -331,6 +332,9 @@ impl<'a, 'p> Solver<'a, 'p> {
             .run(r, &mut self.frame)?
             .as_f64()
             .ok_or_else(|| RunError::new("the reward is not a number"))?;
+        if v.is_nan() {
+            return Err(nan::nan_reward(self.sem.prog, s));
+        }
         if self.cfg.memo {
             self.rewards.insert(s.clone(), v);
         }
