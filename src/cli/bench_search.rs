@@ -92,9 +92,23 @@ fn plan_once(prog: &Program, shortest: bool) -> Result<(Plan, f64), String> {
     };
     let t0 = cpu_seconds().unwrap_or(0.0);
     let plan = sem.search(node, &s0, cfg).map_err(|e| e.message)?;
-    let cpu = cpu_seconds().unwrap_or(0.0) - t0;
-    Ok((plan.ok_or("no plan")?, cpu))
+    let mut cpu = cpu_seconds().unwrap_or(0.0) - t0;
+    // The thread's CPU clock moves in scheduler ticks: a search shorter than a few ticks is
+    // repeated (each time from a fresh `Semantics`) and its mean taken.
+    let mut reps = 1u32;
+    while cpu < MIN_TIMED && reps < 1000 {
+        let mut sem = Semantics::new(prog);
+        let node = sem.list(*body, 0, 0);
+        let t = cpu_seconds().unwrap_or(0.0);
+        sem.search(node, &s0, cfg).map_err(|e| e.message)?;
+        cpu += cpu_seconds().unwrap_or(0.0) - t;
+        reps += 1;
+    }
+    Ok((plan.ok_or("no plan")?, cpu / f64::from(reps)))
 }
+
+/// A case is timed over at least this many CPU seconds.
+const MIN_TIMED: f64 = 0.05;
 
 /// Whether the plan's last state has every light off and the elevator at floor 1.
 fn served(prog: &Program, plan: &Plan) -> bool {
