@@ -284,12 +284,35 @@ fn the_shortest_search_example_of_the_reference_is_shorter_than_depth_first() {
 fn a_reward_that_is_nan_is_a_run_time_error_naming_the_state() {
     let text = "fluent x: real = 0.0\nfluent k: int = 0\naction grow { effect { k := k + 1; } }\nreward = x / x;\nproc main() { solve (horizon: 2) { star { grow; } } }\n";
     let p = temp("nan_reward.rlg", text);
-    for args in [vec!["run"], vec!["solve", "--proc", "main", "--horizon", "2"]] {
+    for args in [
+        vec!["run"],
+        vec!["solve", "--proc", "main", "--horizon", "2"],
+    ] {
         let mut all = args.clone();
         all.push(p.to_str().unwrap());
         let out = readylog(&all);
         let err = s(&out.stderr);
         assert_eq!(out.status.code(), Some(1), "{args:?}: {err}");
-        assert!(err.contains("the reward is NaN (not a number) in the state at time 0, x = 0.0, k = 2"), "{args:?}: {err}");
+        assert!(
+            err.contains("the reward is NaN (not a number) in the state at time 0, x = 0.0, k = 2"),
+            "{args:?}: {err}"
+        );
     }
+}
+
+/// An expression of 9,999 operators (within the checker's limit of 10,000) evaluated deep
+/// inside `solve` and `search`: it overflowed the stack (exit 134; found by the fuzzer).
+#[test]
+fn an_expression_at_the_checkers_limit_runs_deep_inside_solve_and_search() {
+    let chain = vec!["1"; 10_000].join(" + ");
+    let text = format!(
+        "action handle(k: int)\nfluent n: int = 0\naction inc {{ effect {{ n := n + 1; }} }}\nreward = n + {chain};\nproc m(k: int) {{ choose {{ handle(k); }} or {{ test k < {chain}; m(k + 1); }} }}\nproc deep() {{ m(0); }}\nproc main() {{ search {{ m(0); }} solve (horizon: 2) {{ star {{ inc; }} }} }}\n"
+    );
+    let p = temp("deep_expression.rlg", &text);
+    let file = p.to_str().unwrap();
+    let out = readylog(&["solve", file, "--proc", "deep", "--horizon", "3"]);
+    assert_eq!(out.status.code(), Some(0), "{}", s(&out.stderr));
+    let out = readylog(&["run", file]);
+    assert_eq!(out.status.code(), Some(0), "{}", s(&out.stderr));
+    assert!(s(&out.stdout).contains("handle(0)"), "{}", s(&out.stdout));
 }

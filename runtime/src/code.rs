@@ -7,6 +7,7 @@
 //! of defined functions, connectives) are compiled; every other form keeps its IR and is
 //! handed to the tree walker.
 
+use crate::deep;
 use crate::eval::{Ctx, E, R, as_truth, binary_in, compare_fast, int_fast};
 use crate::ir::*;
 use crate::value::Value;
@@ -22,6 +23,14 @@ pub(crate) type Cond =
 
 /// Compiles an expression.
 pub(crate) fn code(p: &Program, e: &Ex) -> Code {
+    match deep::level(|| code_node(p, e)) {
+        (c, true) => Box::new(move |x, fr, base| deep::grow(|| c(x, fr, base))),
+        (c, false) => c,
+    }
+}
+
+/// Compiles one node of an expression (its operands through [`code`]).
+fn code_node(p: &Program, e: &Ex) -> Code {
     match e {
         Ex::Const(v) => {
             let v = v.clone();
@@ -107,6 +116,14 @@ pub(crate) fn code(p: &Program, e: &Ex) -> Code {
 
 /// Compiles a condition.
 pub(crate) fn cond(p: &Program, e: &Ex) -> Cond {
+    match deep::level(|| cond_node(p, e)) {
+        (c, true) => Box::new(move |x, fr, base| deep::grow(|| c(x, fr, base))),
+        (c, false) => c,
+    }
+}
+
+/// Compiles one node of a condition (its operands through [`cond`] and [`code`]).
+fn cond_node(p: &Program, e: &Ex) -> Cond {
     match e {
         Ex::Not(x) => {
             let x = cond(p, x);

@@ -9,6 +9,7 @@
 pub mod act;
 pub mod code;
 pub mod compile;
+mod deep;
 pub mod dt;
 pub mod env;
 pub mod error;

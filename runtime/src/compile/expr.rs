@@ -8,8 +8,14 @@ use readylog_lang::check::builtin_instead;
 use std::sync::Arc;
 
 impl Compiler<'_> {
-    /// Compiles an expression of a program that checked clean.
+    /// Compiles an expression of a program that checked clean (on a stack that grows: see
+    /// [`crate::deep`]).
     pub(crate) fn expr(&mut self, e: &Expr) -> Ex {
+        crate::deep::level(|| self.expr_node(e)).0
+    }
+
+    /// Compiles one node of an expression (its operands through [`Compiler::expr`]).
+    fn expr_node(&mut self, e: &Expr) -> Ex {
         match &e.node {
             ExprKind::Bool(b) => Ex::Const(Value::Bool(*b)),
             ExprKind::Int(i) => Ex::Const(Value::Int(*i)),
