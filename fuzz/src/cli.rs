@@ -24,6 +24,38 @@ pub fn commands(target: Target, file: &Path) -> Vec<Vec<String>> {
     }
 }
 
+/// Copies the scenario folders of the repository at `root` (`programs/delivery`,
+/// `programs/soccer`) into `sandbox`, so that a scenario mutant written there finds its map,
+/// layout and programs without writing into the repository.
+///
+/// # Errors
+/// When a file cannot be copied.
+pub fn sandbox(root: &Path, sandbox: &Path) -> std::io::Result<()> {
+    for dir in ["programs/delivery", "programs/soccer", "programs/soccer/rules"] {
+        std::fs::create_dir_all(sandbox.join(dir))?;
+        for e in std::fs::read_dir(root.join(dir))?.flatten() {
+            if e.path().is_file() {
+                std::fs::copy(e.path(), sandbox.join(dir).join(e.file_name()))?;
+            }
+        }
+    }
+    Ok(())
+}
+
+/// Where a case's input is written in `sandbox`: a scenario in the folder its first line
+/// names (see [`sandbox`]), anything else at its top.
+#[must_use]
+pub fn file_for(target: Target, input: &[u8], sandbox: &Path) -> std::path::PathBuf {
+    let name = format!("case.{}", target.extension());
+    if target != Target::Scenario {
+        return sandbox.join(name);
+    }
+    let text = String::from_utf8_lossy(input);
+    let dir = crate::targets::scenario::folder(&text);
+    let dir = if dir.contains("soccer") { "programs/soccer" } else { "programs/delivery" };
+    sandbox.join(dir).join(name)
+}
+
 /// Writes `input` to `file` and runs `bin` with each of `target`'s commands on it.
 ///
 /// # Errors

@@ -165,15 +165,12 @@ fn worker(args: &Args, target: Target) -> ExitCode {
 /// Case `i` given to the binary; 1 if it broke the contract (saved), else 0.
 fn sample(args: &Args, bin: &std::path::Path, corpus: &Corpus, target: Target, i: u64) -> usize {
     let input = case::input(corpus, args.seed, target, i);
-    let _ = std::fs::create_dir_all(&args.out);
-    let file = args.out.join(format!("cli-{}.{}", target.name(), target.extension()));
-    let file = match target {
-        Target::Scenario => corpus.root.join("programs/delivery/fuzz-cli.toml"),
-        _ => file,
-    };
-    let r = cli::check(bin, target, &input, &file);
-    let _ = std::fs::remove_file(&file);
-    match r {
+    let sandbox = args.out.join(format!("sandbox-{}", target.name()));
+    if !sandbox.exists() {
+        let _ = cli::sandbox(&corpus.root, &sandbox);
+    }
+    let file = cli::file_for(target, &input, &sandbox);
+    match cli::check(bin, target, &input, &file) {
         Ok(()) => 0,
         Err(m) => {
             report(args, &Failure { target, index: i, outcome: Outcome::Violation(format!("cli: {m}")), input });

@@ -68,12 +68,7 @@ fn mutate(t: &mut Vec<u8>, rng: &mut ChaCha8Rng) {
 /// # Errors
 /// A problem of the scenario file without a line and column inside it.
 pub fn check(input: &str, root: &Path) -> Result<Depth, String> {
-    let dir = input
-        .lines()
-        .next()
-        .and_then(|l| l.strip_prefix(DIR))
-        .unwrap_or("programs/delivery");
-    let path = root.join(dir).join("fuzz.toml");
+    let path = root.join(folder(input)).join("fuzz.toml");
     let file = path.display().to_string();
     let s = match Scenario::parse(&path, input.to_string()) {
         Ok(s) => s,
@@ -87,6 +82,16 @@ pub fn check(input: &str, root: &Path) -> Result<Depth, String> {
         }
         Err(PrepareError::Program(..)) => Ok(Depth::Deep),
     }
+}
+
+/// The folder a scenario input's first line names, relative to the repository.
+#[must_use]
+pub fn folder(input: &str) -> &str {
+    input
+        .lines()
+        .next()
+        .and_then(|l| l.strip_prefix(DIR))
+        .unwrap_or("programs/delivery")
 }
 
 /// Every error in `file` is at a line and column of `text`.
