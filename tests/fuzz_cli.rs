@@ -17,7 +17,11 @@ fn check_cases(target: Target, seed: u64, n: u64) {
         let input = case::input(&corpus, seed, target, i);
         let file = cli::file_for(target, &input, dir.path());
         if let Err(e) = cli::check(&bin(), target, &input, &file) {
-            panic!("case {i} of {}: {e}\n{}", target.name(), String::from_utf8_lossy(&input));
+            panic!(
+                "case {i} of {}: {e}\n{}",
+                target.name(),
+                String::from_utf8_lossy(&input)
+            );
         }
     }
 }

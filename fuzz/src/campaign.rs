@@ -32,7 +32,9 @@ pub struct Stats {
     pub deep: u64,
     /// Wall-clock time taken.
     pub elapsed: Duration,
-    /// The failures, in case order.
+    /// Cases that broke the contract.
+    pub failed: u64,
+    /// The failures, in case order (those of this process).
     pub failures: Vec<Failure>,
 }
 
@@ -53,7 +55,7 @@ impl Stats {
             self.deep,
             self.elapsed.as_secs_f64(),
             self.rate(),
-            self.failures.len()
+            self.failed
         )
     }
 }
@@ -73,6 +75,7 @@ pub fn run_target(
         execs: 0,
         deep: 0,
         elapsed: Duration::ZERO,
+        failed: 0,
         failures: Vec::new(),
     };
     for index in start..start + execs {
@@ -83,14 +86,25 @@ pub fn run_target(
         match outcome {
             Outcome::Pass(Depth::Deep) => stats.deep += 1,
             Outcome::Pass(Depth::Refused) => {}
-            outcome => stats.failures.push(found(dog, target, index, outcome, input)),
+            outcome => {
+                stats.failed += 1;
+                stats
+                    .failures
+                    .push(found(dog, target, index, outcome, input));
+            }
         }
     }
     stats.elapsed = began.elapsed();
     stats
 }
 
-fn found(dog: &mut Watchdog, target: Target, index: u64, outcome: Outcome, input: Vec<u8>) -> Failure {
+fn found(
+    dog: &mut Watchdog,
+    target: Target,
+    index: u64,
+    outcome: Outcome,
+    input: Vec<u8>,
+) -> Failure {
     let input = if outcome == Outcome::Hang {
         input
     } else {

@@ -19,7 +19,13 @@ pub fn commands(target: Target, file: &Path) -> Vec<Vec<String>> {
             vec!["check".into(), f.clone()],
             vec!["fmt".into(), "--check".into(), f],
         ],
-        Target::Scenario => vec![vec!["run".into(), f, "--until".into(), "0.2".into(), "--quiet".into()]],
+        Target::Scenario => vec![vec![
+            "run".into(),
+            f,
+            "--until".into(),
+            "0.2".into(),
+            "--quiet".into(),
+        ]],
         Target::Protocol => Vec::new(),
     }
 }
@@ -31,7 +37,11 @@ pub fn commands(target: Target, file: &Path) -> Vec<Vec<String>> {
 /// # Errors
 /// When a file cannot be copied.
 pub fn sandbox(root: &Path, sandbox: &Path) -> std::io::Result<()> {
-    for dir in ["programs/delivery", "programs/soccer", "programs/soccer/rules"] {
+    for dir in [
+        "programs/delivery",
+        "programs/soccer",
+        "programs/soccer/rules",
+    ] {
         std::fs::create_dir_all(sandbox.join(dir))?;
         for e in std::fs::read_dir(root.join(dir))?.flatten() {
             if e.path().is_file() {
@@ -52,7 +62,11 @@ pub fn file_for(target: Target, input: &[u8], sandbox: &Path) -> std::path::Path
     }
     let text = String::from_utf8_lossy(input);
     let dir = crate::targets::scenario::folder(&text);
-    let dir = if dir.contains("soccer") { "programs/soccer" } else { "programs/delivery" };
+    let dir = if dir.contains("soccer") {
+        "programs/soccer"
+    } else {
+        "programs/delivery"
+    };
     sandbox.join(dir).join(name)
 }
 
@@ -66,7 +80,12 @@ pub fn check(bin: &Path, target: Target, input: &[u8], file: &Path) -> Result<()
         match status(bin, &args)? {
             Some(0..=2) => {}
             Some(code) => return Err(format!("`readylog {}` exited {code}", args.join(" "))),
-            None => return Err(format!("`readylog {}` was killed by a signal", args.join(" "))),
+            None => {
+                return Err(format!(
+                    "`readylog {}` was killed by a signal",
+                    args.join(" ")
+                ));
+            }
         }
     }
     Ok(())
@@ -89,7 +108,10 @@ fn status(bin: &Path, args: &[String]) -> Result<Option<i32>, String> {
         if began.elapsed() > DEADLINE {
             let _ = child.kill();
             let _ = child.wait();
-            return Err(format!("`readylog {}` took more than {DEADLINE:?}", args.join(" ")));
+            return Err(format!(
+                "`readylog {}` took more than {DEADLINE:?}",
+                args.join(" ")
+            ));
         }
         std::thread::sleep(Duration::from_millis(2));
     }

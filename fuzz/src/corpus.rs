@@ -34,7 +34,11 @@ impl Corpus {
                 programs.extend(doc_blocks(&read(&f)));
             }
         }
-        assert!(!programs.is_empty() && !scenarios.is_empty(), "no corpus at {}", root.display());
+        assert!(
+            !programs.is_empty() && !scenarios.is_empty(),
+            "no corpus at {}",
+            root.display()
+        );
         Corpus {
             programs,
             scenarios,
@@ -126,7 +130,8 @@ mod tests {
 
     #[test]
     fn blocks_of_markdown_are_their_bodies() {
-        let md = "a\n```readylog\nproc main() { }\n```\n```text\nno\n```\n```readylog-syntax\nx\n```\n";
+        let md =
+            "a\n```readylog\nproc main() { }\n```\n```text\nno\n```\n```readylog-syntax\nx\n```\n";
         assert_eq!(doc_blocks(md), ["proc main() { }\n", "x\n"]);
     }
 

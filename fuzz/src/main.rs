@@ -20,7 +20,11 @@ use std::time::Duration;
 #[derive(Parser, Debug, Clone)]
 struct Args {
     /// The targets, comma-separated: lang, run, solve, scenario, protocol.
-    #[arg(long, default_value = "lang,run,solve,scenario,protocol", value_delimiter = ',')]
+    #[arg(
+        long,
+        default_value = "lang,run,solve,scenario,protocol",
+        value_delimiter = ','
+    )]
     targets: Vec<String>,
     /// Cases per target.
     #[arg(long, default_value_t = 10_000)]
@@ -55,7 +59,9 @@ fn main() -> ExitCode {
         match Target::from_name(name) {
             Some(t) => targets.push(t),
             None => {
-                eprintln!("readylog-fuzz: no target `{name}` (lang, run, solve, scenario, protocol)");
+                eprintln!(
+                    "readylog-fuzz: no target `{name}` (lang, run, solve, scenario, protocol)"
+                );
                 return ExitCode::from(2);
             }
         }
@@ -76,11 +82,13 @@ fn main() -> ExitCode {
 /// Runs `target`'s cases in child processes, restarting after a case a child died on.
 fn supervise(args: &Args, target: Target) -> (Stats, usize) {
     let corpus = Corpus::of_repository();
+    let began = std::time::Instant::now();
     let mut total = Stats {
         target,
         execs: 0,
         deep: 0,
         elapsed: Duration::ZERO,
+        failed: 0,
         failures: Vec::new(),
     };
     let (mut next, end) = (args.start, args.start + args.execs);
@@ -90,29 +98,50 @@ fn supervise(args: &Args, target: Target) -> (Stats, usize) {
         if let Some(s) = stats {
             total.execs += s.0;
             total.deep += s.1;
-            total.elapsed += Duration::from_millis(s.2);
             saved += s.3;
         }
         let Some(how) = died else { break };
         let index = last.unwrap_or(next);
         let input = case::input(&corpus, args.seed, target, index);
-        let f = Failure { target, index, outcome: Outcome::Panic(format!("the process died: {how}")), input };
+        let f = Failure {
+            target,
+            index,
+            outcome: Outcome::Panic(format!("the process died: {how}")),
+            input,
+        };
         report(args, &f);
         saved += 1;
         total.execs += 1;
         next = index + 1;
     }
+    total.elapsed = began.elapsed();
+    total.failed = saved as u64;
     (total, saved)
 }
 
 /// One child: the last case it started, its statistics (execs, deep, ms, failures) and, if
 /// it died, how.
-fn child(args: &Args, target: Target, start: u64, execs: u64) -> (Option<u64>, Option<(u64, u64, u64, usize)>, Option<String>) {
+fn child(
+    args: &Args,
+    target: Target,
+    start: u64,
+    execs: u64,
+) -> (Option<u64>, Option<(u64, u64, u64, usize)>, Option<String>) {
     let me = std::env::current_exe().expect("the fuzzer's own path");
     let mut cmd = Command::new(me);
     cmd.args(["--worker", "--targets", target.name()])
-        .args(["--seed", &args.seed.to_string(), "--start", &start.to_string()])
-        .args(["--execs", &execs.to_string(), "--deadline-ms", &args.deadline_ms.to_string()])
+        .args([
+            "--seed",
+            &args.seed.to_string(),
+            "--start",
+            &start.to_string(),
+        ])
+        .args([
+            "--execs",
+            &execs.to_string(),
+            "--deadline-ms",
+            &args.deadline_ms.to_string(),
+        ])
         .args(["--cli-every", &args.cli_every.to_string()])
         .arg("--out")
         .arg(&args.out)
@@ -122,7 +151,10 @@ fn child(args: &Args, target: Target, start: u64, execs: u64) -> (Option<u64>, O
     }
     let mut c = cmd.spawn().expect("cannot start the fuzz worker");
     let (mut last, mut stats) = (None, None);
-    for line in BufReader::new(c.stdout.take().expect("piped")).lines().map_while(Result::ok) {
+    for line in BufReader::new(c.stdout.take().expect("piped"))
+        .lines()
+        .map_while(Result::ok)
+    {
         if let Some(i) = line.strip_prefix("case ") {
             last = i.parse().ok();
         } else if let Some(s) = line.strip_prefix("stats ") {
@@ -153,12 +185,23 @@ fn worker(args: &Args, target: Target) -> ExitCode {
             }
         }
     };
-    let stats = campaign::run_target(&corpus, &mut dog, (target, args.seed), (args.start, args.execs), &mut before);
+    let stats = campaign::run_target(
+        &corpus,
+        &mut dog,
+        (target, args.seed),
+        (args.start, args.execs),
+        &mut before,
+    );
     for f in &stats.failures {
         report(args, f);
     }
     let ms = stats.elapsed.as_millis();
-    println!("stats {} {} {ms} {}", stats.execs, stats.deep, stats.failures.len() + cli_failures);
+    println!(
+        "stats {} {} {ms} {}",
+        stats.execs,
+        stats.deep,
+        stats.failures.len() + cli_failures
+    );
     ExitCode::SUCCESS
 }
 
@@ -173,7 +216,15 @@ fn sample(args: &Args, bin: &std::path::Path, corpus: &Corpus, target: Target, i
     match cli::check(bin, target, &input, &file) {
         Ok(()) => 0,
         Err(m) => {
-            report(args, &Failure { target, index: i, outcome: Outcome::Violation(format!("cli: {m}")), input });
+            report(
+                args,
+                &Failure {
+                    target,
+                    index: i,
+                    outcome: Outcome::Violation(format!("cli: {m}")),
+                    input,
+                },
+            );
             1
         }
     }
@@ -182,7 +233,18 @@ fn sample(args: &Args, bin: &std::path::Path, corpus: &Corpus, target: Target, i
 /// Saves a failure and says where.
 fn report(args: &Args, f: &Failure) {
     match campaign::save(&args.out, args.seed, f) {
-        Ok(p) => println!("FAIL {} case {}: {} -> {}", f.target.name(), f.index, f.outcome.kind(), p.display()),
-        Err(e) => println!("FAIL {} case {}: {} (not saved: {e})", f.target.name(), f.index, f.outcome.kind()),
+        Ok(p) => println!(
+            "FAIL {} case {}: {} -> {}",
+            f.target.name(),
+            f.index,
+            f.outcome.kind(),
+            p.display()
+        ),
+        Err(e) => println!(
+            "FAIL {} case {}: {} (not saved: {e})",
+            f.target.name(),
+            f.index,
+            f.outcome.kind()
+        ),
     }
 }

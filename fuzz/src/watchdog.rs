@@ -5,8 +5,8 @@ use crate::targets::{Depth, Target};
 use std::cell::RefCell;
 use std::panic::{AssertUnwindSafe, catch_unwind};
 use std::path::PathBuf;
-use std::sync::mpsc::{Receiver, RecvTimeoutError, Sender, channel};
 use std::sync::Once;
+use std::sync::mpsc::{Receiver, RecvTimeoutError, Sender, channel};
 use std::time::Duration;
 
 /// The stack of a worker: that of the main thread `readylog` runs on (8 MiB).
@@ -165,10 +165,15 @@ mod tests {
     fn a_panic_is_caught_with_its_message_and_place() {
         let mut d = dog();
         let o = d.run_job(Box::new(|| panic!("boom {}", 7)));
-        let Outcome::Panic(m) = o else { panic!("{o:?}") };
+        let Outcome::Panic(m) = o else {
+            panic!("{o:?}")
+        };
         assert!(m.contains("boom 7") && m.contains("watchdog.rs"), "{m}");
         // The worker goes on.
-        assert_eq!(d.run_job(Box::new(|| Ok(Depth::Deep))), Outcome::Pass(Depth::Deep));
+        assert_eq!(
+            d.run_job(Box::new(|| Ok(Depth::Deep))),
+            Outcome::Pass(Depth::Deep)
+        );
     }
 
     #[test]
@@ -179,6 +184,9 @@ mod tests {
             Ok(Depth::Deep)
         }));
         assert_eq!(o, Outcome::Hang);
-        assert_eq!(d.run_job(Box::new(|| Err("v".into()))), Outcome::Violation("v".into()));
+        assert_eq!(
+            d.run_job(Box::new(|| Err("v".into()))),
+            Outcome::Violation("v".into())
+        );
     }
 }

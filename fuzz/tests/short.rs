@@ -16,13 +16,23 @@ fn cases(target: Target) -> u64 {
         Target::Scenario => (40, 400),
         Target::Protocol => (300, 3000),
     };
-    if cfg!(debug_assertions) { debug } else { release }
+    if cfg!(debug_assertions) {
+        debug
+    } else {
+        release
+    }
 }
 
 fn short(target: Target, seed: u64) -> Stats {
     let corpus = Corpus::of_repository();
     let mut dog = Watchdog::new(Duration::from_secs(30), corpus.root.clone());
-    let s = campaign::run_target(&corpus, &mut dog, (target, seed), (0, cases(target)), &mut |_| {});
+    let s = campaign::run_target(
+        &corpus,
+        &mut dog,
+        (target, seed),
+        (0, cases(target)),
+        &mut |_| {},
+    );
     for f in &s.failures {
         eprintln!(
             "{} case {} ({:?}):\n{}",
@@ -33,7 +43,12 @@ fn short(target: Target, seed: u64) -> Stats {
         );
     }
     assert!(s.failures.is_empty(), "{}", s.line());
-    assert!(s.deep > 0, "no case of {} went deep: {}", target.name(), s.line());
+    assert!(
+        s.deep > 0,
+        "no case of {} went deep: {}",
+        target.name(),
+        s.line()
+    );
     s
 }
 

@@ -73,7 +73,9 @@ pub fn replace_with_big(text: &mut Vec<u8>, rng: &mut ChaCha8Rng) {
         .collect();
     match digits.choose(rng) {
         Some(&a) => {
-            let b = (a..text.len()).find(|&j| !is_word(text[j])).unwrap_or(text.len());
+            let b = (a..text.len())
+                .find(|&j| !is_word(text[j]))
+                .unwrap_or(text.len());
             text.splice(a..b, e.bytes());
         }
         None => insert_at_random(text, e.as_bytes(), rng),

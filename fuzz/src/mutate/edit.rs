@@ -35,14 +35,99 @@ pub const SMALL_NUMBERS: &[&str] = &["0", "1", "2", "3", "-1", "0.5", "1.0", "0.
 
 /// Words of the language, to insert.
 const TOKENS: &[&str] = &[
-    "proc", "main", "(", ")", "{", "}", ";", "fluent", "x", ":", "int", "=", "1", "action",
-    "effect", ":=", "choose", "or", "pick", "in", "where", "solve", "horizon", "if", "then",
-    "else", "not", "and", "+", "*", "?", "!", "??", "[", "]", ",", "outcome", "prob", "0.5",
-    "domain", "exists", "sum", "\"t\"", "..", "while", "test", "none", "self", "import",
-    "search", "budget", "loop", "star", "conc", "pconc", "whenever", "wait_for", "let",
-    "report", "fail", "nil", "real", "bool", "text", "list<int>", "vec2", "duration",
-    "requires", "sensed", "exogenous", "extern", "reward", "fn", "return", "now", "//", "/*",
-    "*/", "\"", "\\", "-", "/", "%", "<", ">=", "==", "!=", "@", "#", "\n", "\t", "é", "\u{0}",
+    "proc",
+    "main",
+    "(",
+    ")",
+    "{",
+    "}",
+    ";",
+    "fluent",
+    "x",
+    ":",
+    "int",
+    "=",
+    "1",
+    "action",
+    "effect",
+    ":=",
+    "choose",
+    "or",
+    "pick",
+    "in",
+    "where",
+    "solve",
+    "horizon",
+    "if",
+    "then",
+    "else",
+    "not",
+    "and",
+    "+",
+    "*",
+    "?",
+    "!",
+    "??",
+    "[",
+    "]",
+    ",",
+    "outcome",
+    "prob",
+    "0.5",
+    "domain",
+    "exists",
+    "sum",
+    "\"t\"",
+    "..",
+    "while",
+    "test",
+    "none",
+    "self",
+    "import",
+    "search",
+    "budget",
+    "loop",
+    "star",
+    "conc",
+    "pconc",
+    "whenever",
+    "wait_for",
+    "let",
+    "report",
+    "fail",
+    "nil",
+    "real",
+    "bool",
+    "text",
+    "list<int>",
+    "vec2",
+    "duration",
+    "requires",
+    "sensed",
+    "exogenous",
+    "extern",
+    "reward",
+    "fn",
+    "return",
+    "now",
+    "//",
+    "/*",
+    "*/",
+    "\"",
+    "\\",
+    "-",
+    "/",
+    "%",
+    "<",
+    ">=",
+    "==",
+    "!=",
+    "@",
+    "#",
+    "\n",
+    "\t",
+    "é",
+    "\u{0}",
 ];
 
 /// The byte ranges of the tokens of `text`: runs of word characters, runs of spaces, and
@@ -135,13 +220,21 @@ pub fn delete_token(text: &mut Vec<u8>, rng: &mut ChaCha8Rng) {
 /// Duplicates a line after itself.
 pub fn duplicate_line(text: &mut Vec<u8>, rng: &mut ChaCha8Rng) {
     let starts: Vec<usize> = std::iter::once(0)
-        .chain(text.iter().enumerate().filter(|(_, b)| **b == b'\n').map(|(i, _)| i + 1))
+        .chain(
+            text.iter()
+                .enumerate()
+                .filter(|(_, b)| **b == b'\n')
+                .map(|(i, _)| i + 1),
+        )
         .filter(|&i| i < text.len())
         .collect();
     let Some(&a) = starts.choose(rng) else {
         return;
     };
-    let b = text[a..].iter().position(|&c| c == b'\n').map_or(text.len(), |n| a + n + 1);
+    let b = text[a..]
+        .iter()
+        .position(|&c| c == b'\n')
+        .map_or(text.len(), |n| a + n + 1);
     let line = text[a..b].to_vec();
     text.splice(b..b, line);
 }

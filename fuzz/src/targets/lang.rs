@@ -91,11 +91,15 @@ fn formats(file: &readylog_lang::ast::File, text: &str) -> Result<(), String> {
         )
     })?;
     if &again != file {
-        return Err(format!("fmt changed the meaning\n--- formatted ---\n{once}"));
+        return Err(format!(
+            "fmt changed the meaning\n--- formatted ---\n{once}"
+        ));
     }
     let twice = format_file(&again, &once);
     if twice != once {
-        return Err(format!("fmt is not idempotent\n--- once ---\n{once}\n--- twice ---\n{twice}"));
+        return Err(format!(
+            "fmt is not idempotent\n--- once ---\n{once}\n--- twice ---\n{twice}"
+        ));
     }
     Ok(())
 }

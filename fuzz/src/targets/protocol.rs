@@ -44,15 +44,36 @@ fn hello() -> Json {
 
 /// Answers that make a valid run of each procedure.
 fn scripts() -> Vec<(&'static str, Vec<Json>)> {
-    let sensed = |f: &str, v: Json| json!({"type": "sensed", "t": 0.5, "fluent": f, "args": [], "value": v});
+    let sensed =
+        |f: &str, v: Json| json!({"type": "sensed", "t": 0.5, "fluent": f, "args": [], "value": v});
     vec![
-        ("main", vec![sensed("here", json!("lab")), sensed("ints", json!([1, 2, 3])),
-            sensed("place", json!([1.0, 2.0, 0.5])),
-            json!({"type": "done", "t": 2.0, "outcome": "arrived"})]),
-        ("sense", vec![json!({"type": "done", "t": 1.0, "sensed": true})]),
-        ("local", vec![json!({"type": "time", "t": 2.0}), json!({"type": "time", "t": 3.0})]),
-        ("guarded", vec![json!({"type": "exog", "t": 1.0, "action": "alarm", "args": [2]}),
-            json!({"type": "done", "t": 2.0, "outcome": "blocked"})]),
+        (
+            "main",
+            vec![
+                sensed("here", json!("lab")),
+                sensed("ints", json!([1, 2, 3])),
+                sensed("place", json!([1.0, 2.0, 0.5])),
+                json!({"type": "done", "t": 2.0, "outcome": "arrived"}),
+            ],
+        ),
+        (
+            "sense",
+            vec![json!({"type": "done", "t": 1.0, "sensed": true})],
+        ),
+        (
+            "local",
+            vec![
+                json!({"type": "time", "t": 2.0}),
+                json!({"type": "time", "t": 3.0}),
+            ],
+        ),
+        (
+            "guarded",
+            vec![
+                json!({"type": "exog", "t": 1.0, "action": "alarm", "args": [2]}),
+                json!({"type": "done", "t": 2.0, "outcome": "blocked"}),
+            ],
+        ),
     ]
 }
 
@@ -133,7 +154,9 @@ fn edge_value(rng: &mut ChaCha8Rng) -> Json {
         10 => json!([]),
         11 => json!({}),
         12 => serde_json::from_str(&big::wrap("[", "1", "]", 100)).unwrap_or(Json::Null),
-        _ => json!(["hello", "done", "exog", "time", "sensed", "start", "bye"][rng.random_range(0..7)]),
+        _ => json!(
+            ["hello", "done", "exog", "time", "sensed", "start", "bye"][rng.random_range(0..7)]
+        ),
     }
 }
 
@@ -141,7 +164,9 @@ fn edge_value(rng: &mut ChaCha8Rng) -> Json {
 fn program() -> &'static (Env, Loaded) {
     static P: OnceLock<(Env, Loaded)> = OnceLock::new();
     P.get_or_init(|| {
-        let (loaded, _) = load("protocol.rlg", PROGRAM.to_string(), &mut |_| Err("none".into()));
+        let (loaded, _) = load("protocol.rlg", PROGRAM.to_string(), &mut |_| {
+            Err("none".into())
+        });
         (checker::check(&loaded).0, loaded)
     })
 }
@@ -152,7 +177,10 @@ fn program() -> &'static (Env, Loaded) {
 /// A violation reported without the line it was in or the rule it broke.
 pub fn check(input: &str) -> Result<Depth, String> {
     let mut lines = input.split('\n');
-    let proc = lines.next().and_then(|l| l.strip_prefix(PROC)).unwrap_or("main");
+    let proc = lines
+        .next()
+        .and_then(|l| l.strip_prefix(PROC))
+        .unwrap_or("main");
     let link = Script(lines.map(str::to_string).collect());
     match exchange(Box::new(link), proc) {
         Ok(()) => Ok(Depth::Deep),
@@ -166,7 +194,10 @@ fn quoted(e: &RunError) -> Result<(), String> {
     let broke = e.message.contains("broke the protocol");
     let hint = e.hint.as_deref().unwrap_or("");
     if broke && !(e.message.contains("from the environment: ") && hint.contains("rule")) {
-        return Err(format!("a violation without its line or rule: {} ({hint})", e.message));
+        return Err(format!(
+            "a violation without its line or rule: {} ({hint})",
+            e.message
+        ));
     }
     Ok(())
 }

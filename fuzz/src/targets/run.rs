@@ -73,7 +73,10 @@ pub fn entry_procs(prog: &Program, n: usize) -> Vec<ProcId> {
         .filter(|&i| prog.procs[i].arity == 0)
         .collect();
     ids.sort_by_key(|&i| prog.procs[i].name != "main");
-    let mut ids: Vec<ProcId> = ids.into_iter().filter_map(|i| ProcId::try_from(i).ok()).collect();
+    let mut ids: Vec<ProcId> = ids
+        .into_iter()
+        .filter_map(|i| ProcId::try_from(i).ok())
+        .collect();
     ids.truncate(n);
     ids
 }

@@ -13,16 +13,51 @@ use std::path::Path;
 
 /// Values at the edges of what TOML and the scenario ranges hold.
 const EDGE: &[&str] = &[
-    "9223372036854775807", "-9223372036854775808", "1e308", "1e400", "-0.0", "nan", "inf",
-    "-inf", "0", "-1", "0.0", "1e-320", "\"\"", "true", "[]", "{}", "100000000",
+    "9223372036854775807",
+    "-9223372036854775808",
+    "1e308",
+    "1e400",
+    "-0.0",
+    "nan",
+    "inf",
+    "-inf",
+    "0",
+    "-1",
+    "0.0",
+    "1e-320",
+    "\"\"",
+    "true",
+    "[]",
+    "{}",
+    "100000000",
 ];
 
 /// Pieces of TOML, to insert.
 const PIECES: &[&str] = &[
-    "[[robots]]\n", "[office]\n", "[soccer]\n", "[office.people]\n", "=", "\"", "[", "]", "{",
-    "}", ",", "\n", "#", "'''", "\"\"\"", "name = \"r\"\n", "start = [1.0, 1.0, 0.0]\n",
-    "program = \"/dev/zero\"\n", "program = \"../../target\"\n", "map = \"office.map\"\n",
-    "duration = 1e9\n", "max_steps = 0\n", "dt = 0.0\n", "seed = -1\n",
+    "[[robots]]\n",
+    "[office]\n",
+    "[soccer]\n",
+    "[office.people]\n",
+    "=",
+    "\"",
+    "[",
+    "]",
+    "{",
+    "}",
+    ",",
+    "\n",
+    "#",
+    "'''",
+    "\"\"\"",
+    "name = \"r\"\n",
+    "start = [1.0, 1.0, 0.0]\n",
+    "program = \"/dev/zero\"\n",
+    "program = \"../../target\"\n",
+    "map = \"office.map\"\n",
+    "duration = 1e9\n",
+    "max_steps = 0\n",
+    "dt = 0.0\n",
+    "seed = -1\n",
 ];
 
 /// The first line of every scenario input: the folder its paths resolve from.
@@ -106,7 +141,12 @@ fn located(errors: &ScenarioErrors, file: &str, text: &str) -> Result<(), String
         }
         match e.at {
             Some((l, c)) if (1..=lines).contains(&l) && c >= 1 => {}
-            at => return Err(format!("error `{}` at {at:?}, not a line of the {lines} lines", e.message)),
+            at => {
+                return Err(format!(
+                    "error `{}` at {at:?}, not a line of the {lines} lines",
+                    e.message
+                ));
+            }
         }
     }
     Ok(())

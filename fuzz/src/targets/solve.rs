@@ -2,11 +2,11 @@
 
 use super::Depth;
 use super::run::{Clean, compile_clean, entry_procs, well_formed};
+use readylog_runtime::RunError;
 use readylog_runtime::act;
 use readylog_runtime::dt::{Policies, PolicyDag, SolveConfig, Solver};
 use readylog_runtime::ir::ProcId;
 use readylog_runtime::trans::Semantics;
-use readylog_runtime::RunError;
 use std::path::Path;
 
 /// The node budget of one plan.

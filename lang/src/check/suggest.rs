@@ -43,6 +43,9 @@ mod tests {
         assert_eq!(did_you_mean(&near, [long.as_str()]), None);
         let at_limit = "a".repeat(MAX_SUGGESTED);
         let typo = format!("{}b", "a".repeat(MAX_SUGGESTED - 1));
-        assert_eq!(did_you_mean(&typo, [at_limit.as_str()]), Some(at_limit.as_str()));
+        assert_eq!(
+            did_you_mean(&typo, [at_limit.as_str()]),
+            Some(at_limit.as_str())
+        );
     }
 }
