@@ -60,14 +60,23 @@ impl Stats {
     }
 }
 
-/// Runs cases `start..start + execs` of `target` under `seed`; `before` is called with each
-/// index before its case runs (the supervisor's progress line).
+/// What a campaign tells its caller as it goes: each case's index before it runs (the
+/// supervisor's progress line), and each failure once minimised (saved at once, so that
+/// nothing found is lost if a later case kills the process).
+pub struct Hooks<'a> {
+    /// Called with each index before its case runs.
+    pub before: &'a mut dyn FnMut(u64),
+    /// Called with each failure.
+    pub failed: &'a mut dyn FnMut(&Failure),
+}
+
+/// Runs cases `start..start + execs` of `target` under `seed`.
 pub fn run_target(
     corpus: &Corpus,
     dog: &mut Watchdog,
     (target, seed): (Target, u64),
     (start, execs): (u64, u64),
-    before: &mut dyn FnMut(u64),
+    hooks: Hooks<'_>,
 ) -> Stats {
     let began = Instant::now();
     let mut stats = Stats {
@@ -79,7 +88,7 @@ pub fn run_target(
         failures: Vec::new(),
     };
     for index in start..start + execs {
-        before(index);
+        (hooks.before)(index);
         let input = case::input(corpus, seed, target, index);
         let outcome = dog.run(target, input.clone());
         stats.execs += 1;
@@ -88,9 +97,9 @@ pub fn run_target(
             Outcome::Pass(Depth::Refused) => {}
             outcome => {
                 stats.failed += 1;
-                stats
-                    .failures
-                    .push(found(dog, target, index, outcome, input));
+                let f = found(dog, target, index, outcome, input);
+                (hooks.failed)(&f);
+                stats.failures.push(f);
             }
         }
     }

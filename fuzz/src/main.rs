@@ -94,14 +94,16 @@ fn supervise(args: &Args, target: Target) -> (Stats, usize) {
     let (mut next, end) = (args.start, args.start + args.execs);
     let mut saved = 0;
     while next < end {
-        let (last, stats, died) = child(args, target, next, end - next);
-        if let Some(s) = stats {
-            total.execs += s.0;
-            total.deep += s.1;
-            saved += s.3;
+        let ended = child(args, target, next, end - next);
+        if let Some((execs, deep, failed)) = ended.stats {
+            total.execs += execs;
+            total.deep += deep;
+            saved += failed;
         }
-        let Some(how) = died else { break };
-        let index = last.unwrap_or(next);
+        let Some(how) = ended.died else { break };
+        let index = ended.last.unwrap_or(next);
+        // The cases before the one it died on passed or were saved by the child's report.
+        total.execs += index - next;
         let input = case::input(&corpus, args.seed, target, index);
         let f = Failure {
             target,
@@ -119,14 +121,18 @@ fn supervise(args: &Args, target: Target) -> (Stats, usize) {
     (total, saved)
 }
 
-/// One child: the last case it started, its statistics (execs, deep, ms, failures) and, if
-/// it died, how.
-fn child(
-    args: &Args,
-    target: Target,
-    start: u64,
-    execs: u64,
-) -> (Option<u64>, Option<(u64, u64, u64, usize)>, Option<String>) {
+/// How a child ended.
+struct Ended {
+    /// The last case it started.
+    last: Option<u64>,
+    /// Its statistics: executions, deep ones, failures saved.
+    stats: Option<(u64, u64, usize)>,
+    /// How it died, if it did.
+    died: Option<String>,
+}
+
+/// Runs cases `start..start + execs` in a child process.
+fn child(args: &Args, target: Target, start: u64, execs: u64) -> Ended {
     let me = std::env::current_exe().expect("the fuzzer's own path");
     let mut cmd = Command::new(me);
     cmd.args(["--worker", "--targets", target.name()])
@@ -159,14 +165,14 @@ fn child(
             last = i.parse().ok();
         } else if let Some(s) = line.strip_prefix("stats ") {
             let n: Vec<u64> = s.split(' ').filter_map(|x| x.parse().ok()).collect();
-            stats = (n.len() == 4).then(|| (n[0], n[1], n[2], n[3] as usize));
+            stats = (n.len() == 4).then(|| (n[0], n[1], n[3] as usize));
         } else {
             println!("{line}");
         }
     }
     let status = c.wait().expect("the fuzz worker");
     let died = (!status.success() && stats.is_none()).then(|| format!("{status}"));
-    (last, stats, died)
+    Ended { last, stats, died }
 }
 
 /// The child: runs the cases, printing `case I` before each and `stats ...` at the end.
@@ -190,11 +196,11 @@ fn worker(args: &Args, target: Target) -> ExitCode {
         &mut dog,
         (target, args.seed),
         (args.start, args.execs),
-        &mut before,
+        campaign::Hooks {
+            before: &mut before,
+            failed: &mut |f| report(args, f),
+        },
     );
-    for f in &stats.failures {
-        report(args, f);
-    }
     let ms = stats.elapsed.as_millis();
     println!(
         "stats {} {} {ms} {}",

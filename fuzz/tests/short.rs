@@ -31,7 +31,10 @@ fn short(target: Target, seed: u64) -> Stats {
         &mut dog,
         (target, seed),
         (0, cases(target)),
-        &mut |_| {},
+        campaign::Hooks {
+            before: &mut |_| {},
+            failed: &mut |_| {},
+        },
     );
     for f in &s.failures {
         eprintln!(
