@@ -51,3 +51,28 @@ fn every_saved_input_passes_its_oracle() {
     }
     assert!(failed.is_empty(), "{failed:#?} of {seen}");
 }
+
+/// Open crashes, kept until they are fixed in the runtime (`runtime/src/dt/`, `code.rs`,
+/// `eval.rs`: under active change in other branches), named `TARGET-sSEED-INDEX.rlg`:
+///
+/// - `solve-s1-190.rlg`: `test k < 1 + 1 + ... ` (9,999 operators, within the checker's
+///   limit) in a procedure that `search` runs, planned by `solve`: the stack overflows
+///   (`readylog solve FILE --proc main --horizon 3` aborts, exit 134).
+/// - `run-s1-18109.rlg`: a reward of 9,999 `+` operators read by `solve (horizon: 3)` in a
+///   loop: `readylog run FILE` runs past 30 s (its budgets clamped to 2,000 nodes by the
+///   fuzzer, past 10 s).
+///
+/// Run with `cargo test -p readylog-fuzz --test regressions -- --ignored`.
+#[test]
+#[ignore = "open runtime crashes: see the doc comment and docs/fuzzing.md"]
+fn open_crashes_pass_their_oracle() {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/fuzz_regressions/open");
+    let corpus = Corpus::of_repository();
+    let mut dog = Watchdog::new(Duration::from_secs(30), corpus.root.clone());
+    for e in std::fs::read_dir(dir).unwrap().flatten() {
+        let name = e.file_name().to_string_lossy().into_owned();
+        let target = Target::from_name(name.split('-').next().unwrap()).unwrap();
+        let o = dog.run(target, std::fs::read(e.path()).unwrap());
+        assert!(matches!(o, Outcome::Pass(_)), "{name}: {o:?}");
+    }
+}
