@@ -624,4 +624,70 @@ mod tests {
         assert!(w.is_err(), "{w:?}");
         assert_eq!(w, c);
     }
+
+    #[test]
+    fn overflow_and_conversions_to_int_are_the_same_errors_compiled() {
+        let prog = program("fluent m: int = -9223372036854775807\nfluent z: real = 0.0");
+        let s = crate::act::initial_state(&prog).unwrap();
+        let int = |i: i64| Box::new(Ex::Const(Value::Int(i)));
+        let real = |r: f64| Ex::Const(Value::Real(r));
+        // `m - 1` is i64::MIN, computed from a fluent so that nothing folds it.
+        let min = || Box::new(Ex::Bin(BinOp::Sub, Box::new(Ex::Fluent(0, vec![])), int(1)));
+        let nan = || {
+            Ex::Bin(
+                BinOp::Div,
+                Box::new(Ex::Fluent(1, vec![])),
+                Box::new(real(0.0)),
+            )
+        };
+        let call = |b: Builtin, x: Ex| Ex::Builtin(b, vec![x]);
+        for (e, wanted) in [
+            (Ex::Bin(BinOp::IntDiv, min(), int(-1)), "integer overflow"),
+            (Ex::Bin(BinOp::Rem, min(), int(-1)), "integer overflow"),
+            (Ex::Neg(min()), "integer overflow"),
+            (
+                call(Builtin::Abs, *min()),
+                "integer overflow in `abs(-9223372036854775808)`",
+            ),
+            (
+                call(Builtin::Floor, real(1.0e300)),
+                "`floor(1e300)` has no int value",
+            ),
+            (call(Builtin::Ceil, real(-9.3e18)), "outside the int range"),
+            (
+                call(Builtin::Round, nan()),
+                "`round(NaN)` has no int value: NaN",
+            ),
+        ] {
+            let [w, c] = both(&prog, &e, &s);
+            let msg = w.as_ref().map_err(|e| e.message.clone()).unwrap_err();
+            assert!(msg.contains(wanted), "{e:?}: {msg}");
+            assert_eq!(w, c, "{e:?}");
+        }
+        // In range: the value, both ways; the largest and smallest whole reals that fit.
+        for (e, v) in [
+            (Ex::Bin(BinOp::IntDiv, min(), int(1)), i64::MIN),
+            (Ex::Bin(BinOp::Rem, min(), int(3)), 1),
+            (call(Builtin::Abs, Ex::Const(Value::Int(-5))), 5),
+            (
+                call(Builtin::Floor, real(-9_223_372_036_854_775_808.0)),
+                i64::MIN,
+            ),
+            (
+                call(Builtin::Round, real(9.2e18)),
+                9_200_000_000_000_000_000,
+            ),
+        ] {
+            assert_eq!(
+                both(&prog, &e, &s),
+                [Ok(Value::Int(v)), Ok(Value::Int(v))],
+                "{e:?}"
+            );
+        }
+        // min, max and clamp keep a NaN (f64::min would drop it).
+        let max = Ex::Builtin(Builtin::Max, vec![nan(), real(1.0)]);
+        let [w, c] = both(&prog, &max, &s);
+        assert!(matches!(w, Ok(Value::Real(r)) if r.is_nan()), "{w:?}");
+        assert_eq!(w, c);
+    }
 }

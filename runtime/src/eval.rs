@@ -609,13 +609,16 @@ fn builtin(b: Builtin, args: &[Value]) -> R {
                 Exp => Value::Real(n[0].exp()),
                 Log => Value::Real(n[0].ln()),
                 Atan2 => Value::Real(n[0].atan2(n[1])),
-                Floor => Value::Int(n[0].floor() as i64),
-                Ceil => Value::Int(n[0].ceil() as i64),
-                _ => Value::Int(n[0].round() as i64),
+                Floor => Value::Int(to_int("floor", n[0], n[0].floor())?),
+                Ceil => Value::Int(to_int("ceil", n[0], n[0].ceil())?),
+                _ => Value::Int(to_int("round", n[0], n[0].round())?),
             })
         }
         Abs => match &args[0] {
-            Value::Int(i) => Ok(Value::Int(i.abs())),
+            Value::Int(i) => i
+                .checked_abs()
+                .map(Value::Int)
+                .ok_or_else(|| err(format!("integer overflow in `abs({i})`"))),
             v => Ok(Value::Real(nums(std::slice::from_ref(v))?[0].abs())),
         },
         Min | Max | Clamp if all_int => {
@@ -637,6 +640,11 @@ fn builtin(b: Builtin, args: &[Value]) -> R {
         }
         Min | Max | Clamp => {
             let n = nums(args)?;
+            // A NaN argument gives NaN (f64::min and max would drop it), so that a NaN
+            // reaches the reward or duration that can report it.
+            if n.iter().any(|x| x.is_nan()) {
+                return Ok(Value::Real(f64::NAN));
+            }
             Ok(Value::Real(match b {
                 Min => n[0].min(n[1]),
                 Max => n[0].max(n[1]),
@@ -650,6 +658,22 @@ fn builtin(b: Builtin, args: &[Value]) -> R {
         },
         Dist | Dot | Norm | Angle => vector(b, args),
     }
+}
+
+/// `r` (the value of `f(x)`, a whole number) as an integer; a NaN or a value outside the
+/// 64-bit range is an error, never a saturated integer.
+fn to_int(f: &str, x: f64, r: f64) -> Result<i64, E> {
+    // 2^63 is exactly representable; every whole real in [-2^63, 2^63) fits an i64.
+    const LIMIT: f64 = 9_223_372_036_854_775_808.0;
+    if (-LIMIT..LIMIT).contains(&r) {
+        return Ok(r as i64);
+    }
+    let why = if r.is_nan() {
+        "NaN is not a number"
+    } else {
+        "it is outside the int range (64 bits)"
+    };
+    Err(err(format!("`{f}({x:?})` has no int value: {why}")))
 }
 
 fn comps(v: &Value) -> Option<[f64; 3]> {
@@ -756,8 +780,8 @@ fn int_op(op: BinOp, a: i64, b: i64) -> R {
         BinOp::Sub => Value::Int(a.checked_sub(b).ok_or_else(overflow)?),
         BinOp::Mul => Value::Int(a.checked_mul(b).ok_or_else(overflow)?),
         BinOp::IntDiv | BinOp::Rem if b == 0 => return Err(err("integer division by zero")),
-        BinOp::IntDiv => Value::Int(a.div_euclid(b)),
-        BinOp::Rem => Value::Int(a.rem_euclid(b)),
+        BinOp::IntDiv => Value::Int(a.checked_div_euclid(b).ok_or_else(overflow)?),
+        BinOp::Rem => Value::Int(a.checked_rem_euclid(b).ok_or_else(overflow)?),
         BinOp::Lt => Value::Bool(a < b),
         BinOp::Le => Value::Bool(a <= b),
         BinOp::Gt => Value::Bool(a > b),
