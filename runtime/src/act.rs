@@ -183,10 +183,10 @@ fn apply_in(
         }
     };
     match compiled {
-        Some(ces) => collect_code(&ctx, ces, f, &mut write)?,
+        Some(ces) => collect_code(&ctx, act, ces, f, &mut write)?,
         None => {
             let mut writes = Vec::new();
-            collect(&ctx, effs, f, &mut writes)?;
+            collect(&ctx, act, effs, f, &mut writes)?;
             for (fl, fargs, v) in writes {
                 write(To::Fluent(fl, &fargs), v);
             }
@@ -235,6 +235,7 @@ enum To<'a> {
 /// [`collect`] for compiled effects, handing each write to `out`.
 fn collect_code(
     ctx: &Ctx<'_>,
+    act: &Action,
     effs: &[CEff],
     f: &mut Vec<Value>,
     out: &mut dyn FnMut(To<'_>, Value),
@@ -259,11 +260,11 @@ fn collect_code(
             }
             CEff::If(c, t, o) => {
                 let branch = if ctx.run_cond(c, f)? { t } else { o };
-                collect_code(ctx, branch, f, out)?;
+                collect_code(ctx, act, branch, f, out)?;
             }
             CEff::Other(e) => {
                 let mut writes = Vec::new();
-                collect(ctx, std::slice::from_ref(e), f, &mut writes)?;
+                collect(ctx, act, std::slice::from_ref(e), f, &mut writes)?;
                 for (fl, fargs, v) in writes {
                     out(To::Fluent(fl, &fargs), v);
                 }
@@ -273,8 +274,11 @@ fn collect_code(
     Ok(())
 }
 
+/// The writes of effects `effs` of action `act` (checked against the fluents' range
+/// domains), appended to `out`.
 fn collect(
     ctx: &Ctx<'_>,
+    act: &Action,
     effs: &[Eff],
     f: &mut Vec<Value>,
     out: &mut Vec<Write>,
@@ -284,11 +288,16 @@ fn collect(
             Eff::Assign(fl, args, v) => {
                 let args = ctx.args(args, f)?;
                 let v = ctx.eval(v, f)?;
-                out.push((*fl, args, v));
+                match ctx.prog.fluents[*fl as usize].range {
+                    Some(d) if !crate::bounds::fits(ctx.prog, d, &v) => {
+                        return Err(crate::bounds::assign_error(ctx.prog, &act.name, *fl, &v));
+                    }
+                    _ => out.push((*fl, args, v)),
+                }
             }
             Eff::If(c, t, o) => {
                 let branch = if ctx.truth(c, f)? { t } else { o };
-                collect(ctx, branch, f, out)?;
+                collect(ctx, act, branch, f, out)?;
             }
             Eff::For(slot, range, cond, body) => {
                 let s = *slot as usize;
@@ -302,7 +311,7 @@ fn collect(
                         None => true,
                     };
                     if ok {
-                        collect(ctx, body, f, out)?;
+                        collect(ctx, act, body, f, out)?;
                     }
                 }
             }
@@ -316,10 +325,7 @@ pub fn initial_state(prog: &Program) -> Result<State, RunError> {
     let mut s = State::empty(prog);
     for (i, fl) in prog.fluents.iter().enumerate() {
         let Some(doms) = &fl.dense else { continue };
-        let lists: Vec<&[Value]> = doms
-            .iter()
-            .map(|d| prog.domains[*d as usize].members.as_slice())
-            .collect();
+        let lists: Vec<&Domain> = doms.iter().map(|d| &prog.domains[*d as usize]).collect();
         let mut args = Vec::with_capacity(lists.len());
         for_each_tuple(&lists, &mut args, &mut |args| {
             let v = Ctx::new(prog, &s.clone()).default(i as FluentId, args)?;
@@ -332,23 +338,90 @@ pub fn initial_state(prog: &Program) -> Result<State, RunError> {
         let ctx = Ctx::new(prog, &ctx_state);
         let a = ctx.args(args, &mut Vec::new())?;
         let v = ctx.eval(v, &mut Vec::new())?;
+        initial_fits(prog, *f, &v)?;
         s.set(prog, *f, &a, v);
     }
     Ok(s)
 }
 
+/// Ok when `v` fits the range domain of fluent `f`, if it has one.
+fn initial_fits(prog: &Program, f: FluentId, v: &Value) -> Result<(), RunError> {
+    match prog.fluents[f as usize].range {
+        Some(d) if !crate::bounds::fits(prog, d, v) => Err(crate::bounds::init_error(prog, f, v)),
+        _ => Ok(()),
+    }
+}
+
 fn for_each_tuple(
-    lists: &[&[Value]],
+    lists: &[&Domain],
     args: &mut Vec<Value>,
     k: &mut dyn FnMut(&[Value]) -> Result<(), RunError>,
 ) -> Result<(), RunError> {
     if args.len() == lists.len() {
         return k(args);
     }
-    for v in lists[args.len()] {
-        args.push(v.clone());
+    for v in lists[args.len()].iter() {
+        args.push(v);
         for_each_tuple(lists, args, k)?;
         args.pop();
     }
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::test_program as program;
+
+    /// The state after action `a` by the effects interpreter and by the compiled effects.
+    fn both(prog: &Program, s: &State, a: &str, args: &[Value]) -> [Result<State, RunError>; 2] {
+        let Some(Named::Action(a)) = prog.names.get(a).copied() else {
+            panic!("no action {a}");
+        };
+        let act = &prog.actions[a as usize];
+        let code = prog.code().action(prog, a, args);
+        let outcome = (!act.outcomes.is_empty()).then_some(0);
+        let walked = frame(act, args, |f| apply_in(prog, s, act, None, outcome, f));
+        let compiled = frame(act, args, |f| apply_in(prog, s, act, code, outcome, f));
+        [walked, compiled]
+    }
+
+    #[test]
+    fn range_checks_of_effects_are_the_same_interpreted_and_compiled() {
+        let prog = program(
+            "domain Floor = 1..3
+             fluent at: Floor = 2
+             fluent light(f: Floor): Floor? = none
+             fluent n: int = 0
+             action up(k: int) { effect { at := at + k; } }
+             action mark(k: int) { effect { light(at) := at + k; } }
+             action both_bad { effect { n := 1 div n; at := n + 9; } }
+             action late(k: int) { effect { if k > 0 { at := k; } else { n := k; } } }
+             action coin(k: int) {
+               outcome heads prob 0.5 { at := k; }
+               outcome tails prob 0.5 { }
+             }",
+        );
+        let s = initial_state(&prog).unwrap();
+        let int = |i: i64| [Value::Int(i)];
+        for (a, args, fails) in [
+            ("up", int(1), false),
+            ("up", int(2), true),
+            ("up", int(-2), true),
+            ("mark", int(0), false),
+            ("mark", int(5), true),
+            ("both_bad", int(0), true),
+            ("late", int(3), false),
+            ("late", int(4), true),
+            ("late", int(-9), false),
+            ("coin", int(0), true),
+        ] {
+            let [w, c] = both(&prog, &s, a, &args[..if a == "both_bad" { 0 } else { 1 }]);
+            assert_eq!(w.is_err(), fails, "{a}({args:?}): {w:?}");
+            assert_eq!(w, c, "{a}({args:?})");
+        }
+        // The first failing effect is reported: the division, not the range.
+        let [w, _] = both(&prog, &s, "both_bad", &[]);
+        assert_eq!(w.unwrap_err().message, "integer division by zero");
+    }
 }

@@ -159,6 +159,13 @@ fn conjuncts<'e>(e: &'e Ex, out: &mut Vec<&'e Ex>) {
 /// A call of function `f` as a condition: as [`call`], with the body run as a condition
 /// (see [`Ctx::call_cond`]).
 fn call_cond(p: &Program, f: FnId, args: &[Ex]) -> Cond {
+    if !p.fns[f as usize].ranged.is_empty() {
+        // Arguments of range domains are checked first (only for such functions).
+        return call_with(p, f, args, |c: &Ctx<'_>, f, a: &mut [Value], fr| {
+            c.args_fit(f, a)?;
+            c.call_cond(f, a, fr)
+        });
+    }
     call_with(
         p,
         f,
@@ -274,12 +281,33 @@ fn fluent(p: &Program, f: FluentId, args: &[Ex]) -> Code {
 
 /// A call of function `f`: the arguments in order, then the call (see [`Ctx::call_code`]).
 fn call(p: &Program, f: FnId, args: &[Ex]) -> Code {
+    if !p.fns[f as usize].ranged.is_empty() {
+        // Arguments of range domains are checked first (only for such functions).
+        return call_with(p, f, args, |c: &Ctx<'_>, f, a: &mut [Value], fr| {
+            c.args_fit(f, a)?;
+            c.call_code(f, a, fr)
+        });
+    }
     call_with(
         p,
         f,
         args,
         |c: &Ctx<'_>, f, a: &mut [Value], fr: &mut Vec<Value>| c.call_code(f, a, fr),
     )
+}
+
+/// The compiled body of function `f`, its result checked against the function's range
+/// domain when it has one.
+fn body(p: &Program, f: FnId, body: &Ex) -> Code {
+    let code = code(p, body);
+    if p.fns[f as usize].ret_range.is_none() {
+        return code;
+    }
+    Box::new(move |c, fr, base| {
+        let v = code(c, fr, base)?;
+        crate::bounds::check_result(c.prog, f, &v).map_err(Box::new)?;
+        Ok(v)
+    })
 }
 
 /// A compiled call: the arguments in order (on the stack when there are one or two), then
@@ -335,18 +363,42 @@ pub(crate) enum CEff {
     Other(Eff),
 }
 
-/// Compiles effects.
-pub(crate) fn effects(p: &Program, effs: &[Eff]) -> Vec<CEff> {
+/// Compiles the effects of action `action`.
+pub(crate) fn effects(p: &Program, effs: &[Eff], action: &str) -> Vec<CEff> {
     effs.iter()
         .map(|e| match e {
-            Eff::Assign(f, args, v) => match dense0(p, *f) {
-                Some(slot) if args.is_empty() => CEff::Slot(slot, code(p, v)),
-                _ => CEff::Assign(*f, args.iter().map(|x| code(p, x)).collect(), code(p, v)),
-            },
-            Eff::If(c, t, o) => CEff::If(cond(p, c), effects(p, t), effects(p, o)),
+            Eff::Assign(f, args, v) => {
+                let v = in_range(p, *f, code(p, v), action);
+                match dense0(p, *f) {
+                    Some(slot) if args.is_empty() => CEff::Slot(slot, v),
+                    _ => CEff::Assign(*f, args.iter().map(|x| code(p, x)).collect(), v),
+                }
+            }
+            Eff::If(c, t, o) => CEff::If(cond(p, c), effects(p, t, action), effects(p, o, action)),
             e => CEff::Other(e.clone()),
         })
         .collect()
+}
+
+/// The value `v` assigned to fluent `f` by `action`, checked against the fluent's range
+/// domain when it has one (decided here, so other fluents pay nothing).
+fn in_range(p: &Program, f: FluentId, v: Code, action: &str) -> Code {
+    let Some((lo, hi)) = p.fluents[f as usize]
+        .range
+        .and_then(|d| p.domains[d as usize].bounds())
+    else {
+        return v;
+    };
+    let action = action.to_string();
+    Box::new(move |c, fr, base| match v(c, fr, base)? {
+        Value::Int(i) if i < lo || i > hi => Err(Box::new(crate::bounds::assign_error(
+            c.prog,
+            &action,
+            f,
+            &Value::Int(i),
+        ))),
+        x => Ok(x),
+    })
 }
 
 /// An action's compiled precondition, outcomes and effects.
@@ -396,7 +448,8 @@ impl ProgramCode {
         let fns = prog
             .fns
             .iter()
-            .map(|f| f.body.as_ref().map(|b| code(prog, &inline(b))))
+            .enumerate()
+            .map(|(i, f)| f.body.as_ref().map(|b| body(prog, i as FnId, &inline(b))))
             .collect();
         let fn_conds = prog
             .fns
@@ -430,6 +483,9 @@ impl ProgramCode {
                     return None;
                 };
                 let vals = const_values(args)?;
+                // Arguments outside a range domain go the general way, which reports them.
+                let act = &prog.actions[*a as usize];
+                crate::bounds::check_args(prog, String::new, &act.ranged, &vals).ok()?;
                 if let Some((_, v)) = shared.iter().find(|(b, v)| b == a && **v == *vals) {
                     return Some(v.clone());
                 }
@@ -518,7 +574,7 @@ pub(crate) fn action_code(p: &Program, a: &Action) -> ActionCode {
     ActionCode {
         fixed: fixed_outcomes(a),
         requires: a.requires.as_ref().map(|x| cond(p, x)),
-        effects: effects(p, &a.effects),
+        effects: effects(p, &a.effects, &a.name),
         outcomes: a
             .outcomes
             .iter()
@@ -526,7 +582,7 @@ pub(crate) fn action_code(p: &Program, a: &Action) -> ActionCode {
                 (
                     code(p, &o.prob),
                     o.requires.as_ref().map(|x| cond(p, x)),
-                    effects(p, &o.effects),
+                    effects(p, &o.effects, &a.name),
                 )
             })
             .collect(),
@@ -623,6 +679,41 @@ mod tests {
         let [w, c] = both(&prog, &not_bool, &s0);
         assert!(w.is_err(), "{w:?}");
         assert_eq!(w, c);
+    }
+
+    #[test]
+    fn range_checks_of_calls_are_the_same_compiled() {
+        let prog = program(
+            "domain Floor = 1..3
+             fluent at: int = 2
+             fn lit(f: Floor): bool = f > 1
+             fn up(k: int): Floor = at + k
+             fn two(f: Floor, g: Floor): int = f + g",
+        );
+        let s = crate::act::initial_state(&prog).unwrap();
+        let f = |name: &str| prog.fns.iter().position(|f| f.name == name).unwrap() as FnId;
+        let int = |i: i64| Ex::Const(Value::Int(i));
+        let at = || {
+            Ex::Bin(
+                BinOp::Add,
+                Box::new(Ex::Fluent(0, vec![])),
+                Box::new(int(0)),
+            )
+        };
+        for (e, fails) in [
+            (Ex::Fn(f("lit"), vec![at()]), false),
+            (Ex::Not(Box::new(Ex::Fn(f("lit"), vec![at()]))), false),
+            (Ex::Fn(f("lit"), vec![int(4)]), true),
+            (Ex::Not(Box::new(Ex::Fn(f("lit"), vec![int(0)]))), true),
+            (Ex::Fn(f("up"), vec![int(1)]), false),
+            (Ex::Fn(f("up"), vec![int(2)]), true),
+            (Ex::Fn(f("two"), vec![at(), int(3)]), false),
+            (Ex::Fn(f("two"), vec![at(), int(7)]), true),
+        ] {
+            let [w, c] = both(&prog, &e, &s);
+            assert_eq!(w.is_err(), fails, "{e:?}: {w:?}");
+            assert_eq!(w, c, "{e:?}");
+        }
     }
 
     #[test]

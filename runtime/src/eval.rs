@@ -141,7 +141,20 @@ impl<'a> Ctx<'a> {
     /// A call of a defined function.
     #[inline(never)]
     fn call_fn(&self, f: FnId, args: &[Ex], fr: &mut Vec<Value>, base: usize) -> R {
-        self.with_args(args, fr, base, |c, a, fr| c.call_code(f, a, fr))
+        self.with_args(args, fr, base, |c, a, fr| {
+            c.args_fit(f, a)?;
+            c.call_code(f, a, fr)
+        })
+    }
+
+    /// Ok when the arguments of function `f` fit the range domains of its parameters.
+    pub(crate) fn args_fit(&self, f: FnId, args: &[Value]) -> Result<(), E> {
+        let func = &self.prog.fns[f as usize];
+        if func.ranged.is_empty() {
+            return Ok(());
+        }
+        let callee = || format!("function `{}`", func.name);
+        crate::bounds::check_args(self.prog, callee, &func.ranged, args).map_err(Box::new)
     }
 
     /// The forms [`Ctx::ev`] leaves out.
@@ -307,29 +320,49 @@ impl<'a> Ctx<'a> {
         self.default_in(f, args).map_err(|e| *e)
     }
 
+    /// The declared default, checked against the fluent's range domain if it has one.
     fn default_in(&self, f: FluentId, args: &[Value]) -> R {
         let fl = &self.prog.fluents[f as usize];
-        match &fl.init {
-            Some(init) => {
-                let mut frame = Vec::with_capacity(fl.locals as usize + FRAME_SLACK);
-                frame.extend_from_slice(args);
-                frame.resize(fl.locals as usize, Value::None);
-                self.ev(init, &mut frame, 0)
+        let Some(init) = &fl.init else {
+            return Ok(Value::None);
+        };
+        let mut frame = Vec::with_capacity(fl.locals as usize + FRAME_SLACK);
+        frame.extend_from_slice(args);
+        frame.resize(fl.locals as usize, Value::None);
+        let v = self.ev(init, &mut frame, 0)?;
+        match fl.range {
+            Some(d) if !crate::bounds::fits(self.prog, d, &v) => {
+                Err(Box::new(crate::bounds::init_error(self.prog, f, &v)))
             }
-            None => Ok(Value::None),
+            _ => Ok(v),
         }
     }
 
     /// Calls a function.
     pub fn call(&self, f: FnId, args: Vec<Value>) -> Result<Value, RunError> {
         let func = &self.prog.fns[f as usize];
+        self.args_fit(f, &args).map_err(|e| *e)?;
         if let Some(native) = &func.native {
-            return (native.0)(&args).map_err(|m| RunError::new(format!("`{}`: {m}", func.name)));
+            let v =
+                (native.0)(&args).map_err(|m| RunError::new(format!("`{}`: {m}", func.name)))?;
+            crate::bounds::check_result(self.prog, f, &v)?;
+            return Ok(v);
         }
         let body = self.body(func).map_err(|e| *e)?;
         let mut frame = args;
         frame.resize(func.locals as usize, Value::None);
-        self.eval(body, &mut frame)
+        let v = self.eval(body, &mut frame)?;
+        crate::bounds::check_result(self.prog, f, &v)?;
+        Ok(v)
+    }
+
+    /// What native function `f` gives for `args`, its result checked.
+    #[inline(never)]
+    fn call_native(&self, f: FnId, native: &Native, args: &[Value]) -> R {
+        let v = (native.0)(args)
+            .map_err(|m| err(format!("`{}`: {m}", self.prog.fns[f as usize].name)))?;
+        crate::bounds::check_result(self.prog, f, &v).map_err(Box::new)?;
+        Ok(v)
     }
 
     /// Calls a function whose frame goes on top of `fr` (and comes off again); the
@@ -337,17 +370,19 @@ impl<'a> Ctx<'a> {
     fn call_in(&self, f: FnId, args: &mut [Value], fr: &mut Vec<Value>) -> R {
         let func = &self.prog.fns[f as usize];
         if let Some(native) = &func.native {
-            return (native.0)(args).map_err(|m| err(format!("`{}`: {m}", func.name)));
+            return self.call_native(f, native, args);
         }
         let body = self.body(func)?;
-        in_frame(func, args, fr, |fr, start| self.ev(body, fr, start))
+        let v = in_frame(func, args, fr, |fr, start| self.ev(body, fr, start))?;
+        crate::bounds::check_result(self.prog, f, &v).map_err(Box::new)?;
+        Ok(v)
     }
 
     /// [`Ctx::call_in`] with the function's compiled body.
     pub(crate) fn call_code(&self, f: FnId, args: &mut [Value], fr: &mut Vec<Value>) -> R {
         let func = &self.prog.fns[f as usize];
         if let Some(native) = &func.native {
-            return (native.0)(args).map_err(|m| err(format!("`{}`: {m}", func.name)));
+            return self.call_native(f, native, args);
         }
         self.body(func)?;
         let Some(body) = &self.prog.code().fns[f as usize] else {
@@ -397,13 +432,24 @@ impl<'a> Ctx<'a> {
         })
     }
 
-    /// The members of a range.
-    pub fn range(&self, r: &Range, frame: &mut Vec<Value>) -> Result<Vec<Value>, RunError> {
+    /// The members of a range, one at a time; a domain larger than the enumeration limit
+    /// ([`crate::limits::Limits::enumerate`]) is an error.
+    pub fn range(&self, r: &Range, frame: &mut Vec<Value>) -> Result<Items<'a>, RunError> {
+        room(frame);
+        self.items(r, frame, 0).map_err(|e| *e)
+    }
+
+    /// [`Ctx::range`] in the frame at `fr[base]`.
+    fn items(&self, r: &Range, fr: &mut Vec<Value>, base: usize) -> Result<Items<'a>, E> {
         match r {
-            Range::Domain(d) => Ok(self.prog.domains[*d as usize].members.clone()),
-            Range::List(e) => match self.eval(e, frame)? {
-                Value::List(items) => Ok(items.to_vec()),
-                v => Err(RunError::new(format!("cannot range over {v:?}"))),
+            Range::Domain(d) => {
+                let dom = &self.prog.domains[*d as usize];
+                self.prog.limits.enumerable(dom).map_err(Box::new)?;
+                Ok(Items::Domain(dom.iter()))
+            }
+            Range::List(e) => match self.ev(e, fr, base)? {
+                Value::List(items) => Ok(Items::List(items, 0)),
+                v => Err(err(format!("cannot range over {v:?}"))),
             },
         }
     }
@@ -417,26 +463,16 @@ impl<'a> Ctx<'a> {
         fr: &mut Vec<Value>,
         base: usize,
     ) -> R {
-        let list;
-        let items: &[Value] = match range {
-            Range::Domain(d) => &self.prog.domains[*d as usize].members,
-            Range::List(e) => match self.ev(e, fr, base)? {
-                Value::List(items) => {
-                    list = items;
-                    &list
-                }
-                v => return Err(err(format!("cannot range over {v:?}"))),
-            },
-        };
+        let items = self.items(range, fr, base)?;
         let s = base + slot as usize;
         if fr.len() <= s {
             fr.resize(s + 1, Value::None);
         }
-        let mut acc: Option<(Value, &Value)> = None;
+        let mut acc: Option<(Value, Value)> = None;
         let mut count = 0i64;
         let mut sum = Value::Int(0);
         for item in items {
-            fr[s] = item.clone();
+            fr[s] = item;
             match kind {
                 QuantKind::Exists if self.test(body, fr, base)? => return Ok(Value::Bool(true)),
                 QuantKind::Forall if !self.test(body, fr, base)? => {
@@ -460,7 +496,7 @@ impl<'a> Ctx<'a> {
                         }
                     };
                     if better {
-                        acc = Some((v, item));
+                        acc = Some((v, fr[s].clone()));
                     }
                 }
             }
@@ -471,7 +507,7 @@ impl<'a> Ctx<'a> {
             QuantKind::Count => Value::Int(count),
             QuantKind::Sum => sum,
             QuantKind::Min | QuantKind::Max => acc.map_or(Value::None, |(v, _)| v),
-            QuantKind::Argmin | QuantKind::Argmax => acc.map_or(Value::None, |(_, i)| i.clone()),
+            QuantKind::Argmin | QuantKind::Argmax => acc.map_or(Value::None, |(_, i)| i),
         })
     }
 
@@ -496,6 +532,29 @@ impl<'a> Ctx<'a> {
                 t0,
             }
         }))
+    }
+}
+
+/// The values a `pick`, quantifier or `for` ranges over, made one at a time.
+pub enum Items<'a> {
+    /// A domain's members.
+    Domain(crate::domain::Iter<'a>),
+    /// A list's items, from this position.
+    List(Arc<[Value]>, usize),
+}
+
+impl Iterator for Items<'_> {
+    type Item = Value;
+
+    fn next(&mut self) -> Option<Value> {
+        match self {
+            Items::Domain(members) => members.next(),
+            Items::List(items, i) => {
+                let v = items.get(*i).cloned();
+                *i += 1;
+                v
+            }
+        }
     }
 }
 

@@ -108,6 +108,7 @@ impl Semantics<'_> {
             Stmt::Call(p, args) => {
                 let args = crate::eval::Ctx::new(prog, s)
                     .args(args, &mut self.frame(env))
+                    .and_then(|a| crate::trans::proc_args_fit(prog, *p, &a).map(|()| a))
                     .map_err(at)?;
                 let body = self.call_node(*p, args);
                 self.is_final(body, s)

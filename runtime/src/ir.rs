@@ -136,40 +136,8 @@ pub enum Eff {
     For(u16, Range, Option<Ex>, Vec<Eff>),
 }
 
-/// A domain's members.
-#[derive(Clone, Debug)]
-pub struct Domain {
-    /// Its name.
-    pub name: String,
-    /// Its members in order.
-    pub members: Vec<Value>,
-    /// Index of a symbol member by symbol id, or `lo` of an integer range.
-    pub index: DomainIndex,
-}
-
-/// How to find a member's position in its domain.
-#[derive(Clone, Debug)]
-pub enum DomainIndex {
-    /// Symbols: position by symbol id.
-    Symbols(HashMap<u32, u32>),
-    /// An integer range starting at this value.
-    Range(i64),
-}
-
-impl Domain {
-    /// The position of `v` in the domain.
-    #[must_use]
-    pub fn position(&self, v: &Value) -> Option<usize> {
-        match (&self.index, v) {
-            (DomainIndex::Symbols(m), Value::Sym(s)) => m.get(s).map(|i| *i as usize),
-            (DomainIndex::Range(lo), Value::Int(i)) => {
-                let k = i.checked_sub(*lo)?;
-                usize::try_from(k).ok().filter(|k| *k < self.members.len())
-            }
-            _ => None,
-        }
-    }
-}
+pub use crate::bounds::RangedParam;
+pub use crate::domain::Domain;
 
 /// A fluent.
 #[derive(Clone, Debug)]
@@ -188,6 +156,9 @@ pub struct Fluent {
     pub init: Option<Ex>,
     /// Frame size for evaluating `init`.
     pub locals: u16,
+    /// The integer-range domain its values must lie in (its type is such a domain, or an
+    /// optional of one): assignments are checked.
+    pub range: Option<DomainId>,
 }
 
 /// One outcome of a stochastic action.
@@ -228,6 +199,8 @@ pub struct Action {
     pub is_extern: bool,
     /// Caused by the environment.
     pub is_exogenous: bool,
+    /// Parameters of integer-range domains, whose arguments are checked.
+    pub ranged: Vec<RangedParam>,
 }
 
 /// A function.
@@ -244,6 +217,10 @@ pub struct Func {
     /// The environment's implementation of an `extern fn`, installed by a world binding;
     /// when present it is used instead of `body`.
     pub native: Option<Native>,
+    /// Parameters of integer-range domains, whose arguments are checked.
+    pub ranged: Vec<RangedParam>,
+    /// The integer-range domain of its result, which is checked.
+    pub ret_range: Option<DomainId>,
 }
 
 /// The signature of a world's `extern fn` implementation.
@@ -272,6 +249,8 @@ pub struct Proc {
     pub body: ListId,
     /// Where it is declared.
     pub loc: Loc,
+    /// Parameters of integer-range domains, whose arguments are checked.
+    pub ranged: Vec<RangedParam>,
 }
 
 /// A compiled statement.
@@ -384,6 +363,8 @@ pub struct Program {
     pub self_value: Value,
     /// The procedure each statement list belongs to.
     pub list_owner: Vec<Option<ProcId>>,
+    /// The limits of evaluating it (depth, enumeration); set them before running it.
+    pub limits: crate::limits::Limits,
     /// The hot expressions compiled to closures, built on first use by [`Program::code`]
     /// (so after a world has bound the program; the IR is not changed after that).
     pub compiled: std::sync::OnceLock<std::sync::Arc<crate::code::ProgramCode>>,

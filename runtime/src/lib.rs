@@ -7,8 +7,10 @@
 //! program's own action models.
 
 pub mod act;
+pub mod bounds;
 pub mod code;
 pub mod compile;
+pub mod domain;
 pub mod dt;
 pub mod env;
 pub mod error;
@@ -18,6 +20,7 @@ pub mod external;
 mod final_;
 mod inline;
 pub mod ir;
+pub mod limits;
 pub mod node;
 pub mod online;
 pub mod plan;

@@ -188,7 +188,7 @@ mod tests {
              proc main() { step(east); step(west); step(stay); }",
         );
         let d = prog.domains.iter().find(|d| d.name == "D").unwrap();
-        let sym = |i: usize| d.members[i].clone();
+        let sym = |i: usize| d.get(i).unwrap();
         let s0 = crate::act::initial_state(&prog).unwrap();
         for i in 0..3 {
             let args = [sym(i)];

@@ -61,7 +61,7 @@ impl State {
         let mut idx = 0usize;
         for (d, a) in doms.iter().zip(args) {
             let dom = &prog.domains[*d as usize];
-            idx = idx * dom.members.len() + dom.position(a)?;
+            idx = idx * dom.len() as usize + dom.position(a)?;
         }
         Some(fl.base + idx)
     }
@@ -185,7 +185,7 @@ impl State {
             let Some(doms) = &fl.dense else { continue };
             let n: usize = doms
                 .iter()
-                .map(|d| prog.domains[*d as usize].members.len())
+                .map(|d| prog.domains[*d as usize].len() as usize)
                 .product();
             let range = fl.base..(fl.base + n).min(self.dense.len());
             if self.dense.get(range.clone()) != other.dense.get(range) {

@@ -368,6 +368,7 @@ impl<'p> Semantics<'p> {
                 vals.clear();
                 let r = self
                     .with_env(env, |f| Ctx::new(prog, s).args_into(args, f, &mut vals))
+                    .and_then(|()| action_args_fit(prog, *a, &vals))
                     .and_then(|()| self.possible(*a, &vals, s))
                     .map_err(at);
                 if let Ok(true) = r {
@@ -388,6 +389,7 @@ impl<'p> Semantics<'p> {
             Stmt::Call(p, args) => {
                 let args = self
                     .with_env(env, |f| Ctx::new(prog, s).args(args, f))
+                    .and_then(|a| proc_args_fit(prog, *p, &a).map(|()| a))
                     .map_err(at)?;
                 let body = self.call_node(*p, args);
                 self.trans(body, s, out).map_err(|e| backtrace(e, prog, *p))
@@ -651,6 +653,26 @@ fn pconc(ns: &mut Nodes, a: NodeId, b: NodeId) -> NodeId {
         (Node::Nil, Node::Nil) => a,
         _ => ns.intern(Node::PConc(a, b)),
     }
+}
+
+/// Ok when the arguments of action `a` fit the range domains of its parameters.
+fn action_args_fit(prog: &Program, a: ActionId, args: &[Value]) -> Result<(), RunError> {
+    let act = &prog.actions[a as usize];
+    if act.ranged.is_empty() {
+        return Ok(());
+    }
+    let callee = || format!("action `{}`", act.name);
+    crate::bounds::check_args(prog, callee, &act.ranged, args)
+}
+
+/// Ok when the arguments of procedure `p` fit the range domains of its parameters.
+pub(crate) fn proc_args_fit(prog: &Program, p: ProcId, args: &[Value]) -> Result<(), RunError> {
+    let pr = &prog.procs[p as usize];
+    if pr.ranged.is_empty() {
+        return Ok(());
+    }
+    let callee = || format!("procedure `{}`", pr.name);
+    crate::bounds::check_args(prog, callee, &pr.ranged, args)
 }
 
 /// Adds a procedure to an error's backtrace.

@@ -293,7 +293,7 @@ pub fn parse_event(spec: &str, prog: &Program, env: &Env) -> Result<Scheduled, S
             .ok_or_else(|| format!("argument `{pname}` must be a constant"))?;
         if let Ty::Domain(d, dname) = ty {
             let dom = &prog.domains[*d];
-            if dom.position(&v).is_none() && !dom.members.is_empty() {
+            if dom.position(&v).is_none() && !dom.is_empty() {
                 return Err(format!(
                     "argument `{pname}` is not a member of domain `{dname}`"
                 ));

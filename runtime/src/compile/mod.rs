@@ -105,32 +105,17 @@ impl<'a> Compiler<'a> {
                 .then(|| self.binding.domains.get(&d.name))
                 .flatten()
                 .map(|m| Members::Symbols(m.clone()));
-            let (members, index) = match bound.as_ref().unwrap_or(&d.members) {
+            let domain = match bound.as_ref().unwrap_or(&d.members) {
                 Members::Symbols(syms) => {
                     let ids: Vec<u32> = syms.iter().map(|s| self.symbol(s)).collect();
-                    let index = ids
-                        .iter()
-                        .enumerate()
-                        .map(|(i, s)| (*s, i as u32))
-                        .collect();
-                    (
-                        ids.into_iter().map(Value::Sym).collect(),
-                        DomainIndex::Symbols(index),
-                    )
+                    Domain::symbols(&d.name, &ids)
                 }
-                Members::Range(lo, hi) => (
-                    (*lo..=*hi).map(Value::Int).collect(),
-                    DomainIndex::Range(*lo),
-                ),
-                Members::Unknown => (Vec::new(), DomainIndex::Symbols(HashMap::new())),
+                Members::Range(lo, hi) => Domain::range(&d.name, *lo, *hi),
+                Members::Unknown => Domain::symbols(&d.name, &[]),
             };
             let id = self.prog.domains.len() as DomainId;
             self.prog.names.insert(d.name.clone(), Named::Domain(id));
-            self.prog.domains.push(Domain {
-                name: d.name.clone(),
-                members,
-                index,
-            });
+            self.prog.domains.push(domain);
         }
         let me = self.binding.self_name.clone();
         let agent = self.symbol(me.as_deref().unwrap_or("agent"));
@@ -152,6 +137,8 @@ impl<'a> Compiler<'a> {
                         locals: arity as u16,
                         body: None,
                         native: None,
+                        ranged: self.ranged(&f.params),
+                        ret_range: self.range_of(&f.ret),
                     });
                 }
                 DeclKind::Action(a) => {
@@ -170,6 +157,7 @@ impl<'a> Compiler<'a> {
                         senses: None,
                         is_extern: a.is_extern,
                         is_exogenous: a.is_exogenous,
+                        ranged: self.ranged(&a.params),
                     });
                 }
                 DeclKind::Proc(p) => {
@@ -182,6 +170,7 @@ impl<'a> Compiler<'a> {
                         locals: arity as u16,
                         body: 0,
                         loc: Loc::default(),
+                        ranged: self.ranged(&p.params),
                     });
                 }
                 _ => {}
@@ -204,13 +193,13 @@ impl<'a> Compiler<'a> {
             .collect();
         let size = doms.as_ref().map(|ds| {
             ds.iter()
-                .map(|d| self.prog.domains[*d as usize].members.len())
-                .product::<usize>()
+                .map(|d| self.prog.domains[*d as usize].len())
+                .fold(1u64, u64::saturating_mul)
         });
         let (dense, base) = match (doms, size) {
             (Some(ds), Some(n)) if n <= 1 << 20 => {
                 let base = self.prog.slots;
-                self.prog.slots += n;
+                self.prog.slots += n as usize;
                 (Some(ds), base)
             }
             _ => (None, 0),
@@ -223,7 +212,38 @@ impl<'a> Compiler<'a> {
             arity: f.params.len(),
             init: None,
             locals: f.params.len() as u16,
+            range: self.range_of(&f.ty),
         });
+    }
+
+    /// The integer-range domain a type names, or names the optional of.
+    fn range_of(&self, t: &ast::TypeExpr) -> Option<DomainId> {
+        let d = match self.env.resolve_type(t)? {
+            Ty::Domain(d, _) => d,
+            Ty::Opt(inner) => match *inner {
+                Ty::Domain(d, _) => d,
+                _ => return None,
+            },
+            _ => return None,
+        };
+        self.env.is_range(d).then_some(d as DomainId)
+    }
+
+    /// The parameters of integer-range domains.
+    fn ranged(&self, params: &[ast::Param]) -> Vec<RangedParam> {
+        params
+            .iter()
+            .enumerate()
+            .filter_map(|(index, p)| {
+                let domain = self.range_of(&p.ty)?;
+                let name = p.name.node.clone();
+                Some(RangedParam {
+                    index,
+                    name,
+                    domain,
+                })
+            })
+            .collect()
     }
 
     /// Starts a body: parameters take slots `0..n`.

@@ -38,6 +38,7 @@ pub fn compile_proc(
             locals: 0,
             body: 0,
             loc: c.loc(body.span),
+            ranged: Vec::new(),
         });
         c.begin(&[]);
         c.proc = Some(id);

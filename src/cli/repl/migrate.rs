@@ -87,7 +87,7 @@ pub fn instances(p: &Program, s: &State, f: FluentId) -> Vec<(Vec<Value>, Value)
     let mut tuple = vec![0usize; doms.len()];
     let sizes: Vec<usize> = doms
         .iter()
-        .map(|d| p.domains[*d as usize].members.len())
+        .map(|d| p.domains[*d as usize].len() as usize)
         .collect();
     if sizes.contains(&0) {
         return out;
@@ -96,7 +96,7 @@ pub fn instances(p: &Program, s: &State, f: FluentId) -> Vec<(Vec<Value>, Value)
         let args: Vec<Value> = tuple
             .iter()
             .zip(doms)
-            .map(|(k, d)| p.domains[*d as usize].members[*k].clone())
+            .filter_map(|(k, d)| p.domains[*d as usize].get(*k))
             .collect();
         if let Some(v) = s.get(p, f, &args) {
             out.push((args, v.clone()));

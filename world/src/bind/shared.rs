@@ -21,13 +21,13 @@ pub fn instances(prog: &Program, state: &State) -> Vec<(FluentId, Vec<Value>, Va
         let mut tuples: Vec<Vec<Value>> = vec![Vec::new()];
         if let Some(doms) = &fl.dense {
             for d in doms {
-                let members = &prog.domains[*d as usize].members;
+                let dom = &prog.domains[*d as usize];
                 tuples = tuples
                     .into_iter()
                     .flat_map(|t| {
-                        members.iter().map(move |m| {
+                        dom.iter().map(move |m| {
                             let mut t = t.clone();
-                            t.push(m.clone());
+                            t.push(m);
                             t
                         })
                     })

@@ -1,0 +1,64 @@
+//! The limits that protect the machine rather than budget the program: how deep Trans and
+//! Final may nest, and how many values one enumeration of a domain may visit. Each has a
+//! default, a command-line option to raise it, and an error that names both.
+
+use crate::domain::Domain;
+use crate::error::RunError;
+
+/// The default of [`Limits::depth`].
+pub const DEFAULT_DEPTH: u32 = 10_000;
+/// The default of [`Limits::enumerate`].
+pub const DEFAULT_ENUMERATE: u64 = 1_000_000;
+
+/// Limits of evaluating a program, kept in its [`Program`](crate::ir::Program): set them
+/// before running it.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Limits {
+    /// How many procedure calls and nested `conc`, `pconc` and `with_ctrl` branches one
+    /// computation of Trans or Final may be inside at once (`--max-depth`; default
+    /// [`DEFAULT_DEPTH`]). A procedure that does an action before calling itself again is
+    /// not inside that call any more when the call runs, so it needs no depth.
+    pub depth: u32,
+    /// How many values one `pick`, quantifier, aggregate or `for` effect may enumerate from a
+    /// domain (`--max-enumerate`; default [`DEFAULT_ENUMERATE`]).
+    pub enumerate: u64,
+}
+
+impl Default for Limits {
+    fn default() -> Self {
+        Limits {
+            depth: DEFAULT_DEPTH,
+            enumerate: DEFAULT_ENUMERATE,
+        }
+    }
+}
+
+impl Limits {
+    /// Ok when `dom` may be enumerated; else the error naming the domain and the limit.
+    pub fn enumerable(&self, dom: &Domain) -> Result<(), RunError> {
+        if dom.len() <= self.enumerate {
+            return Ok(());
+        }
+        Err(RunError::new(format!(
+            "enumerating domain {} would visit {} values, more than the enumeration limit of {}",
+            dom.describe(),
+            dom.len(),
+            self.enumerate
+        ))
+        .with_hint("raise the limit with `--max-enumerate N`, or range over a smaller domain"))
+    }
+
+    /// The error of Trans or Final nested deeper than [`Limits::depth`].
+    #[must_use]
+    pub fn too_deep(&self) -> RunError {
+        RunError::new(format!(
+            "the program is nested deeper than the depth limit of {} procedure calls and \
+             concurrent branches",
+            self.depth
+        ))
+        .with_hint(
+            "raise the limit with `--max-depth N`; a procedure that calls itself before doing \
+             an action nests one level per call (do the action first)",
+        )
+    }
+}
