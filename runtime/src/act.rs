@@ -198,28 +198,37 @@ fn apply_in(
             act.name, prog.fluents[fl as usize].name
         )));
     }
-    if let Some(d) = &act.duration {
-        let secs = ctx.eval(d, f)?.as_f64().unwrap_or(0.0);
-        if secs < 0.0 {
-            return Err(RunError::new(format!(
-                "`{}` has a negative duration ({secs})",
-                act.name
-            )));
-        }
-        next.time += secs;
-    }
+    next.time += duration_in(&ctx, act, f)?;
     Ok(next)
 }
 
-/// The duration of `a` in `s` (0 without a `duration`).
+/// The duration of `a` in `s` (0 without a `duration`); a duration that is negative,
+/// infinite or NaN is an error naming the action.
 pub fn duration(prog: &Program, s: &State, a: ActionId, args: &[Value]) -> Result<f64, RunError> {
     let act = &prog.actions[a as usize];
-    match &act.duration {
-        Some(d) => Ok(frame(act, args, |f| Ctx::new(prog, s).eval(d, f))?
-            .as_f64()
-            .unwrap_or(0.0)),
-        None => Ok(0.0),
+    frame(act, args, |f| duration_in(&Ctx::new(prog, s), act, f))
+}
+
+/// [`duration`] with the action's frame in `f`.
+fn duration_in(ctx: &Ctx<'_>, act: &Action, f: &mut Vec<Value>) -> Result<f64, RunError> {
+    let Some(d) = &act.duration else {
+        return Ok(0.0);
+    };
+    let secs = ctx.eval(d, f)?.as_f64().unwrap_or(0.0);
+    if secs.is_finite() && secs >= 0.0 {
+        return Ok(secs);
     }
+    let what = if secs.is_nan() {
+        "is not a number (NaN)".to_string()
+    } else if secs.is_infinite() {
+        format!("is infinite ({secs})")
+    } else {
+        format!("is negative ({secs})")
+    };
+    Err(
+        RunError::new(format!("the duration of `{}` {what}", act.name))
+            .with_hint("a `duration` must be a finite number of seconds, 0 or more"),
+    )
 }
 
 type Write = (FluentId, Vec<Value>, Value);

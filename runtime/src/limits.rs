@@ -9,6 +9,8 @@ use crate::error::RunError;
 pub const DEFAULT_DEPTH: u32 = 10_000;
 /// The default of [`Limits::enumerate`].
 pub const DEFAULT_ENUMERATE: u64 = 1_000_000;
+/// The default of [`Limits::instant`].
+pub const DEFAULT_INSTANT: u64 = 100_000;
 
 /// Limits of evaluating a program, kept in its [`Program`](crate::ir::Program): set them
 /// before running it.
@@ -22,6 +24,10 @@ pub struct Limits {
     /// How many values one `pick`, quantifier, aggregate or `for` effect may enumerate from a
     /// domain (`--max-enumerate`; default [`DEFAULT_ENUMERATE`]).
     pub enumerate: u64,
+    /// How many transitions an online run may take at one simulated instant while a
+    /// `wait_for` waits (`--max-instant-steps`; default [`DEFAULT_INSTANT`]): more means
+    /// time stands still, typically a loop of actions without duration beside a wait.
+    pub instant: u64,
 }
 
 impl Default for Limits {
@@ -29,6 +35,7 @@ impl Default for Limits {
         Limits {
             depth: DEFAULT_DEPTH,
             enumerate: DEFAULT_ENUMERATE,
+            instant: DEFAULT_INSTANT,
         }
     }
 }
@@ -46,6 +53,25 @@ impl Limits {
             self.enumerate
         ))
         .with_hint("raise the limit with `--max-enumerate N`, or range over a smaller domain"))
+    }
+
+    /// The error of a run that took more than [`Limits::instant`] transitions at time `t`
+    /// while a `wait_for` waited; `last` names the last action done then, if any.
+    #[must_use]
+    pub fn time_stands_still(&self, t: f64, last: Option<&str>) -> RunError {
+        let why = match last {
+            Some(a) => format!("; the last action done, `{a}`, takes no time"),
+            None => "; no action was done".to_string(),
+        };
+        RunError::new(format!(
+            "time stands still: more than {} steps at t = {} while a `wait_for` waits{why}",
+            self.instant,
+            crate::value::real(t)
+        ))
+        .with_hint(
+            "give the actions of the loop a `duration` that lets time pass, or raise the \
+             limit with `--max-instant-steps N`",
+        )
     }
 
     /// The error of Trans or Final nested deeper than [`Limits::depth`].

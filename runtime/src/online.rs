@@ -15,6 +15,7 @@ use rand_chacha::ChaCha8Rng;
 use readylog_lang::SourceMap;
 
 pub mod debug;
+mod instant;
 
 /// Limits of one run.
 #[derive(Clone, Copy, Debug)]
@@ -67,6 +68,8 @@ pub struct Runner<'p> {
     /// computed at the configuration an action was halted in, so that the next step does
     /// not compute them again (a `solve` there would plan twice for one break).
     looked: Option<Looked>,
+    /// The instant the run is at, to find time standing still.
+    instant: instant::Instant,
 }
 
 /// Transitions computed at a configuration: remainder, state, transitions, notes.
@@ -95,6 +98,7 @@ impl<'p> Runner<'p> {
             steps: 0,
             actions: 0,
             looked: None,
+            instant: instant::Instant::default(),
         }
     }
 
@@ -137,6 +141,8 @@ impl<'p> Runner<'p> {
             self.flush_notes(sink);
             if let Some(i) = trs.iter().position(|t| !matches!(t.step, Step::Wait(..))) {
                 let i = self.choose(&trs, i);
+                self.instant
+                    .step(self.prog(), self.state.time, &trs, &trs[i])?;
                 self.take(trs[i].clone(), env, sink)?;
                 continue;
             }
@@ -454,6 +460,9 @@ impl<'p> Runner<'p> {
             if trs.is_empty() && !open_world {
                 return Ok(false);
             }
+            if !open_world {
+                self.waits_can_end(trs)?;
+            }
             // A `wait_for` that holds only after the time limit: the run ends at the limit.
             target = self.opts.until + 1e-9;
         }
@@ -476,6 +485,49 @@ impl<'p> Runner<'p> {
             });
         }
         Ok(true)
+    }
+
+    /// With no event due and no instant found at which a waited condition holds: an error
+    /// when no waited condition can change with time (it never becomes true), or when the
+    /// run has no time limit to end at (`--until inf`).
+    fn waits_can_end(&self, trs: &[Tr]) -> Result<(), RunError> {
+        let prog = self.prog();
+        let waits: Vec<(&Ex, Loc)> = trs
+            .iter()
+            .filter_map(|t| match &t.step {
+                Step::Wait(stmt, _) => match &prog.stmts[*stmt as usize] {
+                    (Stmt::WaitFor(c), loc) => Some((c, *loc)),
+                    _ => None,
+                },
+                _ => None,
+            })
+            .collect();
+        let Some(&(_, loc)) = waits.first() else {
+            return Ok(());
+        };
+        let timed = waits
+            .iter()
+            .any(|(c, _)| crate::wait::changes_with_time(prog, &self.state, c));
+        if !timed {
+            return Err(RunError::new(
+                "no legal execution: the `wait_for` can never become true: no event is due \
+                 and nothing in its condition changes with time",
+            )
+            .at(loc)
+            .with_hint(
+                "a `wait_for` ends by an exogenous event, a sensed value or time (`now`, a \
+                 moving continuous fluent); this one waits for none of them",
+            ));
+        }
+        if self.opts.until.is_infinite() {
+            return Err(RunError::new(
+                "the `wait_for` never holds: no instant at which its condition becomes true \
+                 was found, and `--until inf` gives the run no time limit to end at",
+            )
+            .at(loc)
+            .with_hint("give the run a time limit with `--until T`"));
+        }
+        Ok(())
     }
 
     /// The transitions of the configuration now, with their notes in `sem.notes`: those the

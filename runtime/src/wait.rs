@@ -5,8 +5,8 @@ use crate::error::RunError;
 use crate::eval::Ctx;
 use crate::ir::*;
 use crate::state::State;
-use crate::value::Value;
-use readylog_lang::ast::BinOp;
+use crate::value::{Traj, Value};
+use readylog_lang::ast::{BinOp, FluentKind};
 
 /// The earliest time at or after `s.time` and at most `limit` when `c` holds, assuming the
 /// state changes only with time (no actions or events). `None` when it never holds by then.
@@ -149,5 +149,69 @@ fn next_up(t: f64) -> f64 {
         } else {
             t.to_bits() - 1
         })
+    }
+}
+
+/// Whether time alone can change the value of `c` in `s`: it reads `now`, or a continuous
+/// fluent whose trajectory is still moving, directly or in the functions it calls (a world's
+/// function may read anything, so a call of one counts too). When it cannot, and no event
+/// is due, a `wait_for c` that does not hold never will.
+#[must_use]
+pub fn changes_with_time(prog: &Program, s: &State, c: &Ex) -> bool {
+    let mut todo = vec![(c, 0u32)];
+    while let Some((e, depth)) = todo.pop() {
+        if depth > 64 || reads_time(prog, s, e) {
+            return true;
+        }
+        if let Ex::Fn(f, _) = e {
+            if let Some(body) = &prog.fns[*f as usize].body {
+                todo.push((body, depth + 1));
+            }
+        }
+        for x in children(e) {
+            todo.push((x, depth));
+        }
+    }
+    false
+}
+
+/// Whether `e` itself (not its parts) reads the time: `now`, a moving continuous fluent, or
+/// a function the environment provides.
+fn reads_time(prog: &Program, s: &State, e: &Ex) -> bool {
+    match e {
+        Ex::Now => true,
+        Ex::Fluent(f, args) if prog.fluents[*f as usize].kind == FluentKind::Continuous => {
+            !args.is_empty() || s.get(prog, *f, &[]).is_some_and(|v| moving(v, s.time))
+        }
+        Ex::Fn(f, _) => prog.fns[*f as usize].native.is_some(),
+        _ => false,
+    }
+}
+
+/// Whether a continuous fluent's value changes after time `now`.
+fn moving(v: &Value, now: f64) -> bool {
+    match v {
+        Value::Traj(Traj::Linear { rate, .. }) => *rate != 0.0,
+        Value::Traj(t @ Traj::Toward { to, speed, .. }) => *speed > 0.0 && t.at(now) != *to,
+        _ => false,
+    }
+}
+
+/// The sub-expressions of `e`.
+fn children(e: &Ex) -> Vec<&Ex> {
+    match e {
+        Ex::Fluent(_, xs) | Ex::Fn(_, xs) | Ex::Builtin(_, xs) | Ex::List(xs) | Ex::Traj(_, xs) => {
+            xs.iter().collect()
+        }
+        Ex::Not(x) | Ex::Neg(x) | Ex::Field(x, _) | Ex::Unwrap(x, _) => vec![&**x],
+        Ex::And(a, b) | Ex::Or(a, b) | Ex::Bin(_, a, b) | Ex::Index(a, b) | Ex::Coalesce(a, b) => {
+            vec![&**a, &**b]
+        }
+        Ex::If(k, a, b) => vec![&**k, &**a, &**b],
+        Ex::Quant(_, _, range, body) => match range {
+            Range::List(l) => vec![&**l, &**body],
+            Range::Domain(_) => vec![&**body],
+        },
+        Ex::Const(_) | Ex::Local(_) | Ex::Now | Ex::SelfRef => Vec::new(),
     }
 }

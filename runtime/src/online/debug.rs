@@ -86,6 +86,8 @@ impl Runner<'_> {
                     }
                 }
                 let i = self.choose(&trs, i);
+                self.instant
+                    .step(self.prog(), self.state.time, &trs, &trs[i])?;
                 self.take(trs[i].clone(), env, sink)?;
                 taken += 1;
                 check_breaks = true;
