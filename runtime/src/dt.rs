@@ -25,6 +25,8 @@ use std::sync::Arc;
 
 mod dag;
 mod expansion;
+mod recipe;
+pub(crate) mod tape;
 
 pub use dag::{DagBranch, DagNode, PolicyDag};
 
@@ -221,6 +223,8 @@ pub struct Solver<'a, 'p> {
     pool: Vec<Expansion>,
     /// The reward, compiled.
     reward: Option<crate::code::Code>,
+    /// Per remainder, its expansions by the answers to their questions.
+    recipes: recipe::Recipes,
 }
 
 /// The deepest `solve` recursion (configurations on one path of the plan, silent steps
@@ -287,6 +291,7 @@ impl<'a, 'p> Solver<'a, 'p> {
             frame: Vec::new(),
             trs: Vec::new(),
             pool: Vec::new(),
+            recipes: recipe::Recipes::default(),
         }
     }
 
@@ -394,7 +399,7 @@ impl<'a, 'p> Solver<'a, 'p> {
             }
         }
         let mut e = self.pool.pop().unwrap_or_default();
-        let r = expansion::expand(self.sem, n, s, &mut self.trs, &mut e);
+        let r = self.expand_into(n, s, &mut e);
         if !self.cfg.memo {
             return match r {
                 Ok(()) => Ok(Held::Owned(e)),
@@ -408,6 +413,16 @@ impl<'a, 'p> Solver<'a, 'p> {
         let e = Rc::new(e);
         self.expansions.insert((n, s.clone()), e.clone());
         Ok(Held::Shared(e))
+    }
+
+    /// Writes the expansion of `(n, s)` into `e`, by its recipe when it has one.
+    fn expand_into(&mut self, n: NodeId, s: &State, e: &mut Expansion) -> Result<(), RunError> {
+        let got = self.recipes.stop_or_trans(self.sem, n, s, &mut self.trs)?;
+        let (fin, trs) = match got {
+            recipe::Got::Leaf(i) => self.recipes.leaf(i),
+            recipe::Got::Fresh(fin) => (fin, &self.trs[..]),
+        };
+        expansion::expand(self.sem, fin, trs, s, e)
     }
 
     /// Gives an owned expansion's buffers back to the pool.

@@ -18,8 +18,12 @@ impl Semantics<'_> {
                 && !(self.stop_rule && self.can_step(a, s)?)
                 && (self.is_interrupt(b) || self.is_final(b, s)?)),
             Node::WithCtrl { body, .. } => self.is_final(body, s),
-            Node::Policy(pos) => self.policy_final(pos, s),
+            Node::Policy(pos) => {
+                self.opaque();
+                self.policy_final(pos, s)
+            }
             Node::Planned { plan, pos, .. } => {
+                self.opaque();
                 let p = &self.plans[plan as usize];
                 Ok(pos as usize >= p.steps.len())
             }
@@ -120,6 +124,7 @@ impl Semantics<'_> {
         let prog = self.prog;
         let (stmt, loc) = &prog.stmts[sid as usize];
         let at = |e: RunError| e.at(*loc);
+        self.visit(sid);
         match stmt {
             Stmt::Nil | Stmt::Star(_) => Ok(true),
             Stmt::Action(..)

@@ -117,6 +117,9 @@ pub struct Semantics<'p> {
     /// While set, `is_final` answers whether `solve` may stop: a `pconc` branch that can
     /// step takes precedence over stopping ([`Semantics::stop_or_trans`]).
     pub(crate) stop_rule: bool,
+    /// While `solve` records an expansion: the questions asked of the state
+    /// (`dt/tape.rs`).
+    pub(crate) tape: Option<crate::dt::tape::Tape>,
     depth: u32,
     /// A buffer for the arguments of actions.
     args: Vec<Value>,
@@ -145,6 +148,7 @@ impl<'p> Semantics<'p> {
             replans: Default::default(),
             plans_made: 0,
             stop_rule: false,
+            tape: None,
             depth: 0,
             args: Vec::new(),
             no_args: Arc::from(Vec::new()),
@@ -188,17 +192,19 @@ impl<'p> Semantics<'p> {
     /// The condition `e` of statement `sid` in frame `env` and state `s` (by its compiled
     /// form when the statement has one).
     pub(crate) fn cond(
-        &self,
+        &mut self,
         sid: StmtId,
         e: &Ex,
         env: EnvId,
         s: &State,
     ) -> Result<bool, RunError> {
         let ctx = Ctx::new(self.prog, s);
-        match self.prog.code().conds.get(sid as usize) {
+        let b = match self.prog.code().conds.get(sid as usize) {
             Some(Some(c)) => self.with_env(env, |f| ctx.run_cond(c, f)),
             _ => self.with_env(env, |f| ctx.truth(e, f)),
-        }
+        }?;
+        self.heard_cond(sid, e, env, b);
+        Ok(b)
     }
 
     fn loc(&self, stmt: StmtId) -> Loc {
@@ -313,8 +319,14 @@ impl<'p> Semantics<'p> {
                 env,
                 plan,
                 pos,
-            } => self.trans_planned(stmt, env, plan, pos, s, out),
-            Node::Policy(pos) => self.trans_policy(pos, s, out),
+            } => {
+                self.opaque();
+                self.trans_planned(stmt, env, plan, pos, s, out)
+            }
+            Node::Policy(pos) => {
+                self.opaque();
+                self.trans_policy(pos, s, out)
+            }
         }
     }
 
@@ -327,6 +339,7 @@ impl<'p> Semantics<'p> {
         out: &mut Vec<Tr>,
     ) -> Result<(), RunError> {
         let sid = self.prog.lists[list as usize][pos as usize];
+        self.visit(sid);
         if let Stmt::Let(slot, e) = &self.prog.stmts[sid as usize].0 {
             let env2 = self
                 .bind_let(*slot, e, env, s)
@@ -373,11 +386,14 @@ impl<'p> Semantics<'p> {
         let prog = self.prog;
         let (stmt, loc) = &prog.stmts[sid as usize];
         let at = |e: RunError| e.at(*loc);
+        self.visit(sid);
         match stmt {
             Stmt::Action(a, _) if prog.code().const_args[sid as usize].is_some() => {
                 let args = prog.code().const_args[sid as usize].as_ref();
                 let args = args.expect("constant arguments");
-                if self.possible(*a, args, s).map_err(at)? {
+                let possible = self.possible(*a, args, s).map_err(at)?;
+                self.heard(crate::dt::tape::Ask::Possible(sid), possible);
+                if possible {
                     out.push(Tr {
                         step: Step::Action(*a, args.clone()),
                         next: 0,

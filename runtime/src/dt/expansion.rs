@@ -73,30 +73,30 @@ impl Alt {
     }
 }
 
-/// Writes into `ex` (cleared first) the expansion of `(n, s)`: `is_final`, then every
-/// transition with its successors; `trs` is a buffer for the transitions.
+/// Writes into `ex` (cleared first) the expansion of a configuration in state `s` whose
+/// `Semantics::stop_or_trans` gave `fin` and the transitions `trs`: every transition with
+/// its successors.
 pub(super) fn expand(
     sem: &mut Semantics<'_>,
-    n: NodeId,
+    fin: bool,
+    trs: &[Tr],
     s: &State,
-    trs: &mut Vec<Tr>,
     ex: &mut Expansion,
 ) -> Result<(), RunError> {
     ex.alts.clear();
     ex.outs.clear();
-    trs.clear();
-    ex.fin = sem.stop_or_trans(n, s, trs)?;
-    let mut trs = trs.drain(..);
+    ex.fin = fin;
+    let mut trs = trs.iter();
     while let Some(t) = trs.next() {
-        match t.step {
+        match &t.step {
             Step::Action(a, args) => {
                 let start = ex.outs.len() as u32;
-                outcomes(sem, a, &args, s, &mut ex.outs)?;
+                outcomes(sem, *a, args, s, &mut ex.outs)?;
                 let end = ex.outs.len() as u32;
                 if end > start {
                     ex.alts.push(Alt::Act {
-                        action: a,
-                        args,
+                        action: *a,
+                        args: args.clone(),
                         next: t.next,
                         outs: (start, end),
                     });
@@ -104,9 +104,9 @@ pub(super) fn expand(
             }
             Step::Tau | Step::Report(_) | Step::Cut(_) => ex.alts.push(Alt::Silent(t.next)),
             Step::Wait(..) => {
-                if let Some((_, after)) = sem.successors(&t, s)?.into_iter().next() {
+                if let Some((_, after)) = sem.successors(t, s)?.into_iter().next() {
                     ex.alts.push(Alt::Wait {
-                        step: t.step,
+                        step: t.step.clone(),
                         after,
                         next: t.next,
                     });
@@ -116,7 +116,7 @@ pub(super) fn expand(
                 // `prob` gives its two sides as consecutive transitions.
                 let tails = trs.next().map_or(t.next, |u| u.next);
                 ex.alts.push(Alt::Chance {
-                    p,
+                    p: *p,
                     heads: t.next,
                     tails,
                 });

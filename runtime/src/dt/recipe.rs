@@ -1,0 +1,181 @@
+//! Per remainder, its expansions as a decision tree over the questions they ask of the
+//! state (`dt/tape.rs`), so that expanding a configuration again evaluates only its
+//! conditions and preconditions instead of walking its statements and interning its
+//! successors.
+//!
+//! The first expansion of a remainder runs `Semantics::stop_or_trans` with a tape: the
+//! questions asked, in order, with their answers, lead to what it gave (finality and
+//! transitions). A later expansion of the same remainder asks the recorded questions in the
+//! new state, following the answers, and takes what it finds at the end; an answer never
+//! seen before expands directly with a tape again and adds that path. A remainder whose
+//! expansion read the state other than by questions (its tape turned opaque) is always
+//! expanded directly, as is any configuration where a question fails (the direct expansion
+//! then gives the error with its location and backtrace).
+
+use super::tape::{Ask, Tape};
+use crate::error::RunError;
+use crate::node::NodeId;
+use crate::state::State;
+use crate::trans::{Semantics, Tr};
+
+/// No step yet (a root or a branch not yet taken).
+const UNSEEN: u32 = u32::MAX;
+/// A root whose expansions are not replayable.
+const OPAQUE: u32 = u32::MAX - 1;
+/// The most steps kept: past this, new paths are expanded directly and not recorded.
+const MAX_STEPS: usize = 1 << 20;
+
+/// A step of a decision tree.
+#[derive(Debug)]
+enum Step {
+    /// Ask a question; the next step by its answer (false, true).
+    Ask { ask: Ask, next: [u32; 2] },
+    /// What the expansion gives: may stop, transitions.
+    Leaf { fin: bool, trs: Vec<Tr> },
+}
+
+/// Where an expansion's result is.
+#[derive(Clone, Copy, Debug)]
+pub(super) enum Got {
+    /// In the recipe: [`Recipes::leaf`].
+    Leaf(u32),
+    /// Expanded directly into the caller's buffer, with its finality.
+    Fresh(bool),
+}
+
+/// The decision trees of the remainders expanded so far, by remainder.
+#[derive(Debug, Default)]
+pub(super) struct Recipes {
+    roots: Vec<u32>,
+    steps: Vec<Step>,
+}
+
+/// Where to link a new step: a root, or a branch of a step.
+#[derive(Clone, Copy)]
+enum Link {
+    Root(NodeId),
+    Branch(u32, bool),
+}
+
+impl Recipes {
+    /// What `Semantics::stop_or_trans` gives at `(n, s)`: a leaf of the recipe, or the
+    /// result expanded into `buf`.
+    pub(super) fn stop_or_trans(
+        &mut self,
+        sem: &mut Semantics<'_>,
+        n: NodeId,
+        s: &State,
+        buf: &mut Vec<Tr>,
+    ) -> Result<Got, RunError> {
+        let mut at = self.roots.get(n as usize).copied().unwrap_or(UNSEEN);
+        if at == OPAQUE {
+            return direct(sem, n, s, buf);
+        }
+        while at != UNSEEN {
+            match &self.steps[at as usize] {
+                Step::Leaf { .. } => return Ok(Got::Leaf(at)),
+                Step::Ask { ask, next } => match ask.answer(sem, s) {
+                    Ok(b) => at = next[usize::from(b)],
+                    Err(_) => return direct(sem, n, s, buf),
+                },
+            }
+        }
+        self.record(sem, n, s, buf)
+    }
+
+    /// The finality and transitions of leaf `i`.
+    pub(super) fn leaf(&self, i: u32) -> (bool, &[Tr]) {
+        match &self.steps[i as usize] {
+            Step::Leaf { fin, trs } => (*fin, trs),
+            Step::Ask { .. } => (false, &[]),
+        }
+    }
+
+    /// Expands `(n, s)` with a tape and adds its path.
+    fn record(
+        &mut self,
+        sem: &mut Semantics<'_>,
+        n: NodeId,
+        s: &State,
+        buf: &mut Vec<Tr>,
+    ) -> Result<Got, RunError> {
+        buf.clear();
+        let was = sem.tape.replace(Tape::default());
+        let r = sem.stop_or_trans(n, s, buf);
+        let tape = std::mem::replace(&mut sem.tape, was).unwrap_or_default();
+        let fin = r?;
+        if tape.opaque {
+            self.set_root(n, OPAQUE);
+            return Ok(Got::Fresh(fin));
+        }
+        if self.steps.len() + tape.asks.len() >= MAX_STEPS {
+            return Ok(Got::Fresh(fin));
+        }
+        Ok(match self.insert(n, &tape.asks, fin, buf) {
+            Some(i) => Got::Leaf(i),
+            None => Got::Fresh(fin),
+        })
+    }
+
+    /// Adds the path of `asks` from the root of `n` to a new leaf; `None` (and the root
+    /// made opaque) when the path does not fit the tree, which a deterministic expansion
+    /// never does.
+    fn insert(&mut self, n: NodeId, asks: &[(Ask, bool)], fin: bool, trs: &[Tr]) -> Option<u32> {
+        let mut link = Link::Root(n);
+        let mut at = self.roots.get(n as usize).copied().unwrap_or(UNSEEN);
+        let mut k = 0;
+        while at != UNSEEN {
+            match (&self.steps[at as usize], asks.get(k)) {
+                (Step::Ask { ask, next }, Some(&(q, b))) if *ask == q => {
+                    link = Link::Branch(at, b);
+                    at = next[usize::from(b)];
+                    k += 1;
+                }
+                _ => {
+                    self.set_root(n, OPAQUE);
+                    return None;
+                }
+            }
+        }
+        for &(ask, b) in &asks[k..] {
+            let i = self.push(link, Step::Ask { ask, next: [UNSEEN; 2] });
+            link = Link::Branch(i, b);
+        }
+        let trs = trs.to_vec();
+        Some(self.push(link, Step::Leaf { fin, trs }))
+    }
+
+    /// Adds a step where `link` points.
+    fn push(&mut self, link: Link, step: Step) -> u32 {
+        let i = self.steps.len() as u32;
+        self.steps.push(step);
+        match link {
+            Link::Root(n) => self.set_root(n, i),
+            Link::Branch(at, b) => {
+                if let Step::Ask { next, .. } = &mut self.steps[at as usize] {
+                    next[usize::from(b)] = i;
+                }
+            }
+        }
+        i
+    }
+
+    fn set_root(&mut self, n: NodeId, v: u32) {
+        let n = n as usize;
+        if self.roots.len() <= n {
+            self.roots.resize(n + 1, UNSEEN);
+        }
+        self.roots[n] = v;
+    }
+}
+
+/// `Semantics::stop_or_trans` into `buf`, without a tape.
+fn direct(
+    sem: &mut Semantics<'_>,
+    n: NodeId,
+    s: &State,
+    buf: &mut Vec<Tr>,
+) -> Result<Got, RunError> {
+    buf.clear();
+    sem.stop_or_trans(n, s, buf).map(Got::Fresh)
+}

@@ -1,0 +1,128 @@
+//! What `trans` and `final` ask of a state while `solve` expands a configuration.
+//!
+//! For most statements, what `Semantics::stop_or_trans` gives at a remainder depends on
+//! the state only through the conditions it evaluates (`test`, `if`, `while`, ...) and the
+//! actions it finds possible, asked in an order fixed by the answers so far. While a tape
+//! is set, those questions and answers are recorded; a statement that reads the state in
+//! any other way (arguments computed from fluents, `let`, `pick`, `prob`, `wait_for`,
+//! `search`, an executing plan or policy...) makes the tape opaque: its expansion cannot
+//! be replayed from the answers alone (see `dt/recipe.rs`).
+
+use crate::error::RunError;
+use crate::ir::{Program, Stmt, StmtId};
+use crate::node::EnvId;
+use crate::state::State;
+use crate::trans::Semantics;
+
+/// A question an expansion asks of the state.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum Ask {
+    /// The condition of statement `sid` in frame `env` (`Semantics::cond`).
+    Cond(StmtId, EnvId),
+    /// Whether the action of action statement `sid`, whose arguments are constants, is
+    /// possible (`Semantics::possible`).
+    Possible(StmtId),
+}
+
+/// The questions asked so far with their answers, in order.
+#[derive(Debug, Default)]
+pub(crate) struct Tape {
+    /// The questions and answers.
+    pub asks: Vec<(Ask, bool)>,
+    /// Something read the state other than by a question.
+    pub opaque: bool,
+}
+
+impl Ask {
+    /// The answer in `s` (as the expansion that asked it computed it).
+    pub(crate) fn answer(self, sem: &mut Semantics<'_>, s: &State) -> Result<bool, RunError> {
+        let prog = sem.prog;
+        match self {
+            Ask::Cond(sid, env) => match cond_of(prog, sid) {
+                Some(c) => sem.cond(sid, c, env, s),
+                None => Err(RunError::new("a recorded condition has no statement")),
+            },
+            Ask::Possible(sid) => match (&prog.stmts[sid as usize].0, const_args(prog, sid)) {
+                (Stmt::Action(a, _), Some(args)) => sem.possible(*a, args, s),
+                _ => Err(RunError::new("a recorded action has no constant arguments")),
+            },
+        }
+    }
+}
+
+/// The condition of statement `sid`, for the kinds whose condition `Semantics::cond`
+/// evaluates.
+fn cond_of(prog: &Program, sid: StmtId) -> Option<&crate::ir::Ex> {
+    match &prog.stmts[sid as usize].0 {
+        Stmt::Test(c) | Stmt::If(c, ..) | Stmt::While(c, _) | Stmt::Whenever(c, _) => Some(c),
+        Stmt::WithCtrl(c, _) => Some(c),
+        _ => None,
+    }
+}
+
+/// The shared constant arguments of action statement `sid`, if it has them.
+fn const_args(prog: &Program, sid: StmtId) -> Option<&std::sync::Arc<[crate::value::Value]>> {
+    prog.code().const_args[sid as usize].as_ref()
+}
+
+/// Whether `trans` and `final` of statement `sid` read the state only by questions (and
+/// by the statements below it, checked as they are reached).
+fn replayable(prog: &Program, sid: StmtId) -> bool {
+    match &prog.stmts[sid as usize].0 {
+        Stmt::Action(..) => const_args(prog, sid).is_some(),
+        Stmt::Call(_, args) => args.is_empty(),
+        Stmt::Nil
+        | Stmt::Fail
+        | Stmt::Test(_)
+        | Stmt::If(..)
+        | Stmt::While(..)
+        | Stmt::Loop(_)
+        | Stmt::Star(_)
+        | Stmt::Whenever(..)
+        | Stmt::Choose(_)
+        | Stmt::Conc(_)
+        | Stmt::PConc(_)
+        | Stmt::WithCtrl(..) => true,
+        Stmt::Let(..)
+        | Stmt::Pick(..)
+        | Stmt::WaitFor(_)
+        | Stmt::Prob(..)
+        | Stmt::Search(..)
+        | Stmt::Solve(..)
+        | Stmt::Report(_) => false,
+    }
+}
+
+impl Semantics<'_> {
+    /// Records the answer to a question, while a tape is set.
+    pub(crate) fn heard(&mut self, ask: Ask, answer: bool) {
+        if let Some(t) = &mut self.tape {
+            t.asks.push((ask, answer));
+        }
+    }
+
+    /// Records that the condition `e` of statement `sid` was `answer`; the tape turns
+    /// opaque when `e` is not the statement's own condition.
+    pub(crate) fn heard_cond(&mut self, sid: StmtId, e: &crate::ir::Ex, env: EnvId, answer: bool) {
+        if self.tape.is_some() {
+            match cond_of(self.prog, sid) {
+                Some(c) if std::ptr::eq(c, e) => self.heard(Ask::Cond(sid, env), answer),
+                _ => self.opaque(),
+            }
+        }
+    }
+
+    /// Marks the tape opaque: the expansion read the state other than by a question.
+    pub(crate) fn opaque(&mut self) {
+        if let Some(t) = &mut self.tape {
+            t.opaque = true;
+        }
+    }
+
+    /// Marks the tape opaque when statement `sid` reads the state other than by questions.
+    pub(crate) fn visit(&mut self, sid: StmtId) {
+        if self.tape.is_some() && !replayable(self.prog, sid) {
+            self.opaque();
+        }
+    }
+}
