@@ -34,11 +34,55 @@ impl<'a> Call<'a> {
 
     /// Whether `requires` holds in `s`.
     pub(crate) fn possible(&self, s: &State) -> Result<bool, RunError> {
-        let (prog, act) = (self.prog, self.act);
-        match (&act.requires, self.code.and_then(|c| c.requires.as_ref())) {
-            (Some(_), Some(c)) => frame(act, self.args, |f| Ctx::new(prog, s).run_cond(c, f)),
-            (Some(c), None) => frame(act, self.args, |f| Ctx::new(prog, s).truth(c, f)),
-            (None, _) => Ok(true),
+        match &self.act.requires {
+            Some(_) => frame(self.act, self.args, |f| self.requires_in(s, f)),
+            None => Ok(true),
+        }
+    }
+
+    /// [`Call::possible`], with `f` (any contents) as the frame.
+    pub(crate) fn possible_in(&self, s: &State, f: &mut Vec<Value>) -> Result<bool, RunError> {
+        match &self.act.requires {
+            Some(_) => {
+                self.fill(f);
+                self.requires_in(s, f)
+            }
+            None => Ok(true),
+        }
+    }
+
+    /// Whether the action can be done in `s`: `requires` holds and, for a stochastic action,
+    /// some outcome is possible; `f` (any contents) is the frame.
+    pub(crate) fn can_do_in(&self, s: &State, f: &mut Vec<Value>) -> Result<bool, RunError> {
+        if !self.possible_in(s, f)? {
+            return Ok(false);
+        }
+        if self.act.outcomes.is_empty() {
+            return Ok(true);
+        }
+        let mut some = false;
+        self.each_outcome(s, |_, _| some = true)?;
+        Ok(some)
+    }
+
+    /// `requires` (which the action has) in `s`, with the action's frame in `f`.
+    fn requires_in(&self, s: &State, f: &mut Vec<Value>) -> Result<bool, RunError> {
+        let ctx = Ctx::new(self.prog, s);
+        match (&self.act.requires, self.code.and_then(|c| c.requires.as_ref())) {
+            (_, Some(c)) => ctx.run_cond(c, f),
+            (Some(c), None) => ctx.truth(c, f),
+            (None, None) => Ok(true),
+        }
+    }
+
+    /// Makes `f` the frame of the call: the arguments, then `none` for the locals (what
+    /// [`frame`] gives).
+    fn fill(&self, f: &mut Vec<Value>) {
+        f.clear();
+        f.extend_from_slice(self.args);
+        let size = self.act.locals.max(self.act.arity as u16) as usize;
+        if f.len() < size {
+            f.resize(size, Value::None);
         }
     }
 
@@ -71,9 +115,23 @@ impl<'a> Call<'a> {
 
     /// The state after doing the action with `outcome` (an index into its outcomes) in `s`.
     pub(crate) fn apply(&self, s: &State, outcome: Option<usize>) -> Result<State, RunError> {
-        frame(self.act, self.args, |f| {
-            apply_in(self.prog, s, self.act, self.code, outcome, f)
+        let (prog, act, code) = (self.prog, self.act, self.code);
+        frame(act, self.args, |f| {
+            apply_in(prog, s, act, code, outcome, f, None)
         })
+    }
+
+    /// [`Call::apply`] with `f` (any contents) as the frame, writing the new state into the
+    /// allocation of `spare` (from `State::into_spare`) when it can.
+    pub(crate) fn apply_reusing(
+        &self,
+        s: &State,
+        outcome: Option<usize>,
+        f: &mut Vec<Value>,
+        spare: Option<std::sync::Arc<[Value]>>,
+    ) -> Result<State, RunError> {
+        self.fill(f);
+        apply_in(self.prog, s, self.act, self.code, outcome, f, spare)
     }
 }
 
@@ -155,6 +213,7 @@ fn apply_in(
     code: Option<&ActionCode>,
     outcome: Option<usize>,
     f: &mut Vec<Value>,
+    spare: Option<std::sync::Arc<[Value]>>,
 ) -> Result<State, RunError> {
     let ctx = Ctx::new(prog, s);
     let effs = match outcome {
@@ -168,7 +227,7 @@ fn apply_in(
     let mut next = if effs.is_empty() {
         s.clone()
     } else {
-        s.copy_for_write()
+        s.copy_for_write_into(spare)
     };
     // Effects are simultaneous: every value is computed in `s`, so each write can go into
     // `next` at once; the first write outside its fluent's domains is reported, after any
@@ -390,8 +449,8 @@ mod tests {
         let act = &prog.actions[a as usize];
         let code = prog.code().action(prog, a, args);
         let outcome = (!act.outcomes.is_empty()).then_some(0);
-        let walked = frame(act, args, |f| apply_in(prog, s, act, None, outcome, f));
-        let compiled = frame(act, args, |f| apply_in(prog, s, act, code, outcome, f));
+        let walked = frame(act, args, |f| apply_in(prog, s, act, None, outcome, f, None));
+        let compiled = frame(act, args, |f| apply_in(prog, s, act, code, outcome, f, None));
         [walked, compiled]
     }
 

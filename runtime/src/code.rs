@@ -12,6 +12,8 @@ use crate::ir::*;
 use crate::value::Value;
 use readylog_lang::ast::BinOp;
 
+mod ints;
+
 /// A compiled expression: its value in a context, with locals in the frame at `fr[base]`.
 pub(crate) type Code = Box<dyn Fn(&Ctx<'_>, &mut Vec<Value>, usize) -> R + Send + Sync>;
 /// Compiled code giving a `T`: `Code` and `Cond` are its two kinds.
@@ -105,8 +107,19 @@ pub(crate) fn code(p: &Program, e: &Ex) -> Code {
     }
 }
 
-/// Compiles a condition.
+/// Compiles a condition: a chain of integer comparisons (or a call of a function whose
+/// body is one) as such ([`ints`]), anything else by its form.
 pub(crate) fn cond(p: &Program, e: &Ex) -> Cond {
+    let fast = match e {
+        Ex::Fn(f, args) => ints::call(p, *f, args, || call_cond(p, *f, args)),
+        Ex::And(..) => ints::chain(p, e, || cond_plain(p, e)),
+        _ => None,
+    };
+    fast.unwrap_or_else(|| cond_plain(p, e))
+}
+
+/// Compiles a condition by its form.
+fn cond_plain(p: &Program, e: &Ex) -> Cond {
     match e {
         Ex::Not(x) => {
             let x = cond(p, x);

@@ -225,6 +225,8 @@ pub struct Solver<'a, 'p> {
     reward: Option<crate::code::Code>,
     /// Per remainder, its expansions by the answers to their questions.
     recipes: recipe::Recipes,
+    /// Buffers for expansions: spare state vectors, an action frame.
+    bufs: expansion::Bufs,
 }
 
 /// The deepest `solve` recursion (configurations on one path of the plan, silent steps
@@ -292,6 +294,7 @@ impl<'a, 'p> Solver<'a, 'p> {
             trs: Vec::new(),
             pool: Vec::new(),
             recipes: recipe::Recipes::default(),
+            bufs: expansion::Bufs::default(),
         }
     }
 
@@ -417,12 +420,13 @@ impl<'a, 'p> Solver<'a, 'p> {
 
     /// Writes the expansion of `(n, s)` into `e`, by its recipe when it has one.
     fn expand_into(&mut self, n: NodeId, s: &State, e: &mut Expansion) -> Result<(), RunError> {
-        let got = self.recipes.stop_or_trans(self.sem, n, s, &mut self.trs)?;
-        let (fin, trs) = match got {
+        let frame = &mut self.bufs.frame;
+        let got = self.recipes.stop_or_trans(self.sem, n, s, &mut self.trs, frame)?;
+        let found = match got {
             recipe::Got::Leaf(i) => self.recipes.leaf(i),
             recipe::Got::Fresh(fin) => (fin, &self.trs[..]),
         };
-        expansion::expand(self.sem, fin, trs, s, e)
+        expansion::expand(self.sem, found, s, e, &mut self.bufs)
     }
 
     /// Gives an owned expansion's buffers back to the pool.

@@ -118,6 +118,31 @@ impl State {
         }
     }
 
+    /// [`State::copy_for_write`] into the allocation of `spare` (a dense vector given up
+    /// by [`State::into_spare`]) when it has the right length.
+    #[must_use]
+    pub(crate) fn copy_for_write_into(&self, spare: Option<Arc<[Value]>>) -> State {
+        let Some(mut dense) = spare.filter(|d| d.len() == self.dense.len()) else {
+            return self.copy_for_write();
+        };
+        match Arc::get_mut(&mut dense) {
+            Some(d) => d.clone_from_slice(&self.dense),
+            None => return self.copy_for_write(),
+        }
+        State {
+            dense,
+            sparse: self.sparse.clone(),
+            time: self.time,
+        }
+    }
+
+    /// The dense vector, when nothing else holds it, for [`State::copy_for_write_into`]
+    /// to reuse its allocation.
+    pub(crate) fn into_spare(self) -> Option<Arc<[Value]>> {
+        let mut dense = self.dense;
+        Arc::get_mut(&mut dense).is_some().then_some(dense)
+    }
+
     /// The sparse entries (empty when there are none).
     fn sparse_list(&self) -> &[SparseEntry] {
         self.sparse.as_deref().map_or(&[], Vec::as_slice)

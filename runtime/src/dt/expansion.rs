@@ -24,10 +24,25 @@ pub(super) struct Expansion {
 }
 
 impl Expansion {
+    /// Empties the outcomes, keeping the dense vectors of their states that nothing else
+    /// holds in `spare` for the next successors to reuse.
+    pub fn recycle(&mut self, spare: &mut Vec<Arc<[Value]>>) {
+        spare.extend(self.outs.drain(..).filter_map(|(_, _, s)| s.into_spare()));
+    }
+
     /// The outcomes of an action alternative (`start..end` of [`Expansion::outs`]).
     pub fn outs_of(&self, range: (u32, u32)) -> &[(Option<usize>, f64, State)] {
         &self.outs[range.0 as usize..range.1 as usize]
     }
+}
+
+/// Buffers reused from one expansion to the next.
+#[derive(Debug, Default)]
+pub(super) struct Bufs {
+    /// Dense vectors of states no longer used, for successor states to be written into.
+    pub spare: Vec<Arc<[Value]>>,
+    /// The frame of the action being asked about or applied.
+    pub frame: Vec<Value>,
 }
 
 /// One alternative of a configuration.
@@ -78,20 +93,20 @@ impl Alt {
 /// its successors.
 pub(super) fn expand(
     sem: &mut Semantics<'_>,
-    fin: bool,
-    trs: &[Tr],
+    (fin, trs): (bool, &[Tr]),
     s: &State,
     ex: &mut Expansion,
+    bufs: &mut Bufs,
 ) -> Result<(), RunError> {
     ex.alts.clear();
-    ex.outs.clear();
+    ex.recycle(&mut bufs.spare);
     ex.fin = fin;
     let mut trs = trs.iter();
     while let Some(t) = trs.next() {
         match &t.step {
             Step::Action(a, args) => {
                 let start = ex.outs.len() as u32;
-                outcomes(sem, *a, args, s, &mut ex.outs)?;
+                outcomes(sem, *a, args, s, &mut ex.outs, bufs)?;
                 let end = ex.outs.len() as u32;
                 if end > start {
                     ex.alts.push(Alt::Act {
@@ -134,11 +149,12 @@ fn outcomes(
     args: &[Value],
     s: &State,
     outs: &mut Vec<(Option<usize>, f64, State)>,
+    bufs: &mut Bufs,
 ) -> Result<(), RunError> {
     let prog = sem.prog;
     let call = crate::act::Call::new(prog, a, args);
     if prog.actions[a as usize].outcomes.is_empty() {
-        outs.push((None, 1.0, call.apply(s, None)?));
+        outs.push((None, 1.0, call.apply_reusing(s, None, &mut bufs.frame, bufs.spare.pop())?));
         return Ok(());
     }
     let mut probs = [(0usize, 0.0f64); 8];
@@ -154,7 +170,7 @@ fn outcomes(
     })
     .map_err(|e| RunError::new(format!("{} (state at t = {})", e.message, s.time)))?;
     for &(i, p) in probs[..n].iter().chain(&more) {
-        outs.push((Some(i), p, call.apply(s, Some(i))?));
+        outs.push((Some(i), p, call.apply_reusing(s, Some(i), &mut bufs.frame, bufs.spare.pop())?));
     }
     Ok(())
 }

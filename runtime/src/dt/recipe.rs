@@ -59,13 +59,14 @@ enum Link {
 
 impl Recipes {
     /// What `Semantics::stop_or_trans` gives at `(n, s)`: a leaf of the recipe, or the
-    /// result expanded into `buf`.
+    /// result expanded into `buf`; `frame` is a frame for the questions.
     pub(super) fn stop_or_trans(
         &mut self,
         sem: &mut Semantics<'_>,
         n: NodeId,
         s: &State,
         buf: &mut Vec<Tr>,
+        frame: &mut Vec<crate::value::Value>,
     ) -> Result<Got, RunError> {
         let mut at = self.roots.get(n as usize).copied().unwrap_or(UNSEEN);
         if at == OPAQUE {
@@ -74,7 +75,7 @@ impl Recipes {
         while at != UNSEEN {
             match &self.steps[at as usize] {
                 Step::Leaf { .. } => return Ok(Got::Leaf(at)),
-                Step::Ask { ask, next } => match ask.answer(sem, s) {
+                Step::Ask { ask, next } => match ask.answer(sem, s, frame) {
                     Ok(b) => at = next[usize::from(b)],
                     Err(_) => return direct(sem, n, s, buf),
                 },

@@ -34,8 +34,14 @@ pub(crate) struct Tape {
 }
 
 impl Ask {
-    /// The answer in `s` (as the expansion that asked it computed it).
-    pub(crate) fn answer(self, sem: &mut Semantics<'_>, s: &State) -> Result<bool, RunError> {
+    /// The answer in `s` (as the expansion that asked it computed it); `f` is a frame to
+    /// use (any contents).
+    pub(crate) fn answer(
+        self,
+        sem: &mut Semantics<'_>,
+        s: &State,
+        f: &mut Vec<crate::value::Value>,
+    ) -> Result<bool, RunError> {
         let prog = sem.prog;
         match self {
             Ask::Cond(sid, env) => match cond_of(prog, sid) {
@@ -43,7 +49,9 @@ impl Ask {
                 None => Err(RunError::new("a recorded condition has no statement")),
             },
             Ask::Possible(sid) => match (&prog.stmts[sid as usize].0, const_args(prog, sid)) {
-                (Stmt::Action(a, _), Some(args)) => sem.possible(*a, args, s),
+                (Stmt::Action(a, _), Some(args)) => {
+                    crate::act::Call::new(prog, *a, args).can_do_in(s, f)
+                }
                 _ => Err(RunError::new("a recorded action has no constant arguments")),
             },
         }

@@ -1,0 +1,176 @@
+//! Conditions that are chains of integer comparisons (`x >= 1 and x <= 4 and ...`), and
+//! calls of functions whose bodies are such chains over their parameters
+//! (`inside(rx + dx, ry + dy)`), evaluated in one closure over unboxed integers.
+//!
+//! An operand is a local, a dense fluent without parameters or a constant, plus or minus
+//! a constant. The chain runs while every operand is an `int` and no sum overflows;
+//! otherwise the whole condition is handed to its ordinary compiled form, which gives the
+//! value or the error (conditions read the state without changing it, so running it from
+//! the start again gives what it would have given).
+
+use super::{Cond, int_cmp};
+use crate::eval::Ctx;
+use crate::ir::*;
+use crate::value::Value;
+use readylog_lang::ast::BinOp;
+
+/// Where an operand's integer is read.
+#[derive(Clone, Copy, Debug)]
+enum Src {
+    /// A local of the frame (relative to the frame's base), or an argument of the call.
+    Local(usize),
+    /// A dense slot of the state.
+    Slot(usize),
+    /// A constant.
+    Const(i64),
+}
+
+/// An operand: its source plus a constant.
+#[derive(Clone, Copy, Debug)]
+struct Term {
+    src: Src,
+    add: i64,
+}
+
+/// One part of the chain.
+#[derive(Clone, Copy, Debug)]
+enum Part {
+    /// A comparison of two operands.
+    Cmp(BinOp, Term, Term),
+    /// A dense `bool` fluent without parameters (`holding`), or its negation (`false`).
+    Flag(usize, bool),
+}
+
+/// The most arguments a compiled call takes.
+const MAX_ARGS: usize = 4;
+
+/// `e` as a chain of integer comparisons, with `plain` (its ordinary compiled form) for
+/// what the chain cannot do; `None` when `e` is not such a chain.
+pub(super) fn chain(p: &Program, e: &Ex, plain: impl FnOnce() -> Cond) -> Option<Cond> {
+    let parts = comparisons(p, e, None)?;
+    let plain = plain();
+    Some(Box::new(move |c, fr, base| {
+        match run(&parts, c, |i| local(fr, base + i)) {
+            Some(t) => Ok(t),
+            None => plain(c, fr, base),
+        }
+    }))
+}
+
+/// A call of `f` with `args` as a chain over the arguments' integers, with `plain` (the
+/// call's ordinary compiled form) for what it cannot do; `None` when `f`'s body is not a
+/// chain over its parameters or an argument is not an operand.
+pub(super) fn call(
+    p: &Program,
+    f: FnId,
+    args: &[Ex],
+    plain: impl FnOnce() -> Cond,
+) -> Option<Cond> {
+    let func = &p.fns[f as usize];
+    let simple = func.native.is_none() && func.ranged.is_empty() && func.ret_range.is_none();
+    if !simple || args.len() != func.arity || args.len() > MAX_ARGS || func.locals as usize > func.arity {
+        return None;
+    }
+    let parts = comparisons(p, func.body.as_ref()?, Some(func.arity))?;
+    let terms: Vec<Term> = args.iter().map(|a| term(p, a, None)).collect::<Option<_>>()?;
+    let plain = plain();
+    Some(Box::new(move |c, fr, base| {
+        let mut vals = [0i64; MAX_ARGS];
+        for (v, t) in vals.iter_mut().zip(&terms) {
+            match value(*t, c, |i| local(fr, base + i)) {
+                Some(x) => *v = x,
+                None => return plain(c, fr, base),
+            }
+        }
+        match run(&parts, c, |i| vals.get(i).copied()) {
+            Some(t) => Ok(t),
+            None => plain(c, fr, base),
+        }
+    }))
+}
+
+/// The integer in local `i` of `fr`.
+#[inline]
+fn local(fr: &[Value], i: usize) -> Option<i64> {
+    match fr.get(i) {
+        Some(Value::Int(x)) => Some(*x),
+        _ => None,
+    }
+}
+
+/// The chain's value, or `None` when an operand is not an integer or a sum overflows.
+#[inline]
+fn run(parts: &[Part], c: &Ctx<'_>, local: impl Fn(usize) -> Option<i64>) -> Option<bool> {
+    for k in parts {
+        let holds = match *k {
+            Part::Cmp(op, a, b) => int_cmp(op, value(a, c, &local)?, value(b, c, &local)?)?,
+            Part::Flag(s, want) => match c.state.dense_slot(s) {
+                Value::Bool(b) => *b == want,
+                _ => return None,
+            },
+        };
+        if !holds {
+            return Some(false);
+        }
+    }
+    Some(true)
+}
+
+/// An operand's integer.
+#[inline]
+fn value(t: Term, c: &Ctx<'_>, local: impl Fn(usize) -> Option<i64>) -> Option<i64> {
+    let x = match t.src {
+        Src::Local(i) => local(i)?,
+        Src::Slot(s) => match c.state.dense_slot(s) {
+            Value::Int(x) => *x,
+            _ => return None,
+        },
+        Src::Const(k) => k,
+    };
+    x.checked_add(t.add)
+}
+
+/// The parts of an `and` chain of integer comparisons and flags; `params`: the locals are
+/// a call's parameters, fewer than this.
+fn comparisons(p: &Program, e: &Ex, params: Option<usize>) -> Option<Vec<Part>> {
+    let mut parts = Vec::new();
+    super::conjuncts(e, &mut parts);
+    parts.into_iter().map(|x| part(p, x, params)).collect()
+}
+
+/// One part of a chain.
+fn part(p: &Program, e: &Ex, params: Option<usize>) -> Option<Part> {
+    match e {
+        Ex::Bin(op, a, b) if int_cmp(*op, 0, 0).is_some() => Some(Part::Cmp(
+            *op,
+            term(p, a, params)?,
+            term(p, b, params)?,
+        )),
+        Ex::Fluent(f, xs) if xs.is_empty() => Some(Part::Flag(super::dense0(p, *f)?, true)),
+        Ex::Not(x) => match &**x {
+            Ex::Fluent(f, xs) if xs.is_empty() => Some(Part::Flag(super::dense0(p, *f)?, false)),
+            _ => None,
+        },
+        _ => None,
+    }
+}
+
+/// `e` as an operand.
+fn term(p: &Program, e: &Ex, params: Option<usize>) -> Option<Term> {
+    let src = |src| Some(Term { src, add: 0 });
+    match e {
+        Ex::Const(Value::Int(k)) => src(Src::Const(*k)),
+        Ex::Local(i) if params.is_none_or(|n| (*i as usize) < n) => src(Src::Local(*i as usize)),
+        Ex::Fluent(f, xs) if xs.is_empty() => src(Src::Slot(super::dense0(p, *f)?)),
+        Ex::Bin(op @ (BinOp::Add | BinOp::Sub), a, b) => {
+            let Ex::Const(Value::Int(k)) = **b else {
+                return None;
+            };
+            let t = term(p, a, params)?;
+            let k = if *op == BinOp::Add { k } else { k.checked_neg()? };
+            (t.add == 0).then_some(Term { src: t.src, add: k })
+        }
+        _ => None,
+    }
+}
+
