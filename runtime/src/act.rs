@@ -24,12 +24,27 @@ pub(crate) struct Call<'a> {
 impl<'a> Call<'a> {
     /// Action `a` with arguments `args`.
     pub(crate) fn new(prog: &'a Program, a: ActionId, args: &'a [Value]) -> Self {
+        Call::with_code(prog, a, args, code_of(prog, a, args))
+    }
+
+    /// Action `a` with arguments `args` and its code, as [`code_of`] gave it.
+    pub(crate) fn with_code(
+        prog: &'a Program,
+        a: ActionId,
+        args: &'a [Value],
+        code: Option<&'a ActionCode>,
+    ) -> Self {
         Call {
             prog,
             act: &prog.actions[a as usize],
             args,
-            code: prog.code().action(prog, a, args),
+            code,
         }
+    }
+
+    /// Whether the action has no outcomes (its effects always happen).
+    pub(crate) fn deterministic(&self) -> bool {
+        self.act.outcomes.is_empty()
     }
 
     /// Whether `requires` holds in `s`.
@@ -80,6 +95,11 @@ impl<'a> Call<'a> {
     fn fill(&self, f: &mut Vec<Value>) {
         f.clear();
         f.extend_from_slice(self.args);
+        self.pad(f);
+    }
+
+    /// Pads the frame `f` with `none` to the action's locals.
+    fn pad(&self, f: &mut Vec<Value>) {
         let size = self.act.locals.max(self.act.arity as u16) as usize;
         if f.len() < size {
             f.resize(size, Value::None);
@@ -121,18 +141,31 @@ impl<'a> Call<'a> {
         })
     }
 
-    /// [`Call::apply`] with `f` (any contents) as the frame, writing the new state into the
-    /// allocation of `spare` (from `State::into_spare`) when it can.
+    /// [`Call::apply`] with `f` as the frame, writing the new state into the allocation of
+    /// `spare` (from `State::into_spare`) when it can. `f` has any contents when `fresh`,
+    /// else it is the frame of an earlier `apply_reusing` of this call (effects write only
+    /// the locals after the arguments, which are reset).
     pub(crate) fn apply_reusing(
         &self,
         s: &State,
         outcome: Option<usize>,
-        f: &mut Vec<Value>,
+        (f, fresh): (&mut Vec<Value>, bool),
         spare: Option<std::sync::Arc<[Value]>>,
     ) -> Result<State, RunError> {
-        self.fill(f);
+        if fresh || f.len() < self.args.len() {
+            self.fill(f);
+        } else {
+            f.truncate(self.args.len());
+            self.pad(f);
+        }
         apply_in(self.prog, s, self.act, self.code, outcome, f, spare)
     }
+}
+
+/// The code of action `a` called with `args` (specialised to them when they are the
+/// constant arguments of an action statement).
+pub(crate) fn code_of<'p>(prog: &'p Program, a: ActionId, args: &[Value]) -> Option<&'p ActionCode> {
+    prog.code().action(prog, a, args)
 }
 
 /// Whether `requires` holds.

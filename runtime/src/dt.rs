@@ -224,7 +224,7 @@ pub struct Solver<'a, 'p> {
     /// The reward, compiled.
     reward: Option<crate::code::Code>,
     /// Per remainder, its expansions by the answers to their questions.
-    recipes: recipe::Recipes,
+    recipes: recipe::Recipes<'p>,
     /// Buffers for expansions: spare state vectors, an action frame.
     bufs: expansion::Bufs,
 }
@@ -424,7 +424,7 @@ impl<'a, 'p> Solver<'a, 'p> {
         let got = self.recipes.stop_or_trans(self.sem, n, s, &mut self.trs, frame)?;
         let found = match got {
             recipe::Got::Leaf(i) => self.recipes.leaf(i),
-            recipe::Got::Fresh(fin) => (fin, &self.trs[..]),
+            recipe::Got::Fresh(fin) => (fin, &self.trs[..], &[][..]),
         };
         expansion::expand(self.sem, found, s, e, &mut self.bufs)
     }

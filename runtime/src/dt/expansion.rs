@@ -3,6 +3,7 @@
 //! every horizon that reaches the same (remainder, state).
 
 use crate::error::RunError;
+use crate::code::ActionCode;
 use crate::ir::ActionId;
 use crate::node::NodeId;
 use crate::state::State;
@@ -35,6 +36,10 @@ impl Expansion {
         &self.outs[range.0 as usize..range.1 as usize]
     }
 }
+
+/// What `stop_or_trans` gave: finality, transitions, and the code of each action
+/// transition when known (else looked up).
+pub(super) type Found<'a, 'p> = (bool, &'a [Tr], &'a [Option<&'p ActionCode>]);
 
 /// Buffers reused from one expansion to the next.
 #[derive(Debug, Default)]
@@ -91,9 +96,9 @@ impl Alt {
 /// Writes into `ex` (cleared first) the expansion of a configuration in state `s` whose
 /// `Semantics::stop_or_trans` gave `fin` and the transitions `trs`: every transition with
 /// its successors.
-pub(super) fn expand(
-    sem: &mut Semantics<'_>,
-    (fin, trs): (bool, &[Tr]),
+pub(super) fn expand<'p>(
+    sem: &mut Semantics<'p>,
+    (fin, trs, codes): Found<'_, 'p>,
     s: &State,
     ex: &mut Expansion,
     bufs: &mut Bufs,
@@ -101,12 +106,19 @@ pub(super) fn expand(
     ex.alts.clear();
     ex.recycle(&mut bufs.spare);
     ex.fin = fin;
-    let mut trs = trs.iter();
-    while let Some(t) = trs.next() {
+    let prog = sem.prog;
+    let mut k = 0;
+    while let Some(t) = trs.get(k) {
+        k += 1;
         match &t.step {
             Step::Action(a, args) => {
                 let start = ex.outs.len() as u32;
-                outcomes(sem, *a, args, s, &mut ex.outs, bufs)?;
+                let code = match codes.get(k - 1) {
+                    Some(c) => *c,
+                    None => crate::act::code_of(prog, *a, args),
+                };
+                let call = crate::act::Call::with_code(prog, *a, args, code);
+                outcomes(&call, s, &mut ex.outs, bufs)?;
                 let end = ex.outs.len() as u32;
                 if end > start {
                     ex.alts.push(Alt::Act {
@@ -129,7 +141,8 @@ pub(super) fn expand(
             }
             Step::Chance { p, .. } => {
                 // `prob` gives its two sides as consecutive transitions.
-                let tails = trs.next().map_or(t.next, |u| u.next);
+                let tails = trs.get(k).map_or(t.next, |u| u.next);
+                k += 1;
                 ex.alts.push(Alt::Chance {
                     p: *p,
                     heads: t.next,
@@ -144,17 +157,14 @@ pub(super) fn expand(
 /// Appends the possible outcomes of an action with their probabilities and successor
 /// states to `outs`.
 fn outcomes(
-    sem: &Semantics<'_>,
-    a: ActionId,
-    args: &[Value],
+    call: &crate::act::Call<'_>,
     s: &State,
     outs: &mut Vec<(Option<usize>, f64, State)>,
     bufs: &mut Bufs,
 ) -> Result<(), RunError> {
-    let prog = sem.prog;
-    let call = crate::act::Call::new(prog, a, args);
-    if prog.actions[a as usize].outcomes.is_empty() {
-        outs.push((None, 1.0, call.apply_reusing(s, None, &mut bufs.frame, bufs.spare.pop())?));
+    if call.deterministic() {
+        let frame = (&mut bufs.frame, true);
+        outs.push((None, 1.0, call.apply_reusing(s, None, frame, bufs.spare.pop())?));
         return Ok(());
     }
     let mut probs = [(0usize, 0.0f64); 8];
@@ -169,8 +179,9 @@ fn outcomes(
         }
     })
     .map_err(|e| RunError::new(format!("{} (state at t = {})", e.message, s.time)))?;
-    for &(i, p) in probs[..n].iter().chain(&more) {
-        outs.push((Some(i), p, call.apply_reusing(s, Some(i), &mut bufs.frame, bufs.spare.pop())?));
+    for (k, &(i, p)) in probs[..n].iter().chain(&more).enumerate() {
+        let frame = (&mut bufs.frame, k == 0);
+        outs.push((Some(i), p, call.apply_reusing(s, Some(i), frame, bufs.spare.pop())?));
     }
     Ok(())
 }

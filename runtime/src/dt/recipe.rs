@@ -12,7 +12,10 @@
 //! expanded directly, as is any configuration where a question fails (the direct expansion
 //! then gives the error with its location and backtrace).
 
+use super::expansion::Found;
 use super::tape::{Ask, Tape};
+use crate::code::ActionCode;
+use crate::ir::Program;
 use crate::error::RunError;
 use crate::node::NodeId;
 use crate::state::State;
@@ -26,12 +29,20 @@ const OPAQUE: u32 = u32::MAX - 1;
 const MAX_STEPS: usize = 1 << 20;
 
 /// A step of a decision tree.
-#[derive(Debug)]
-enum Step {
-    /// Ask a question; the next step by its answer (false, true).
-    Ask { ask: Ask, next: [u32; 2] },
-    /// What the expansion gives: may stop, transitions.
-    Leaf { fin: bool, trs: Vec<Tr> },
+enum Step<'p> {
+    /// Ask a question (with the code of its action, for a precondition); the next step by
+    /// its answer (false, true).
+    Ask {
+        ask: Ask,
+        code: Option<&'p ActionCode>,
+        next: [u32; 2],
+    },
+    /// What the expansion gives: may stop, transitions, the code of each action among them.
+    Leaf {
+        fin: bool,
+        trs: Vec<Tr>,
+        codes: Vec<Option<&'p ActionCode>>,
+    },
 }
 
 /// Where an expansion's result is.
@@ -44,10 +55,10 @@ pub(super) enum Got {
 }
 
 /// The decision trees of the remainders expanded so far, by remainder.
-#[derive(Debug, Default)]
-pub(super) struct Recipes {
+#[derive(Default)]
+pub(super) struct Recipes<'p> {
     roots: Vec<u32>,
-    steps: Vec<Step>,
+    steps: Vec<Step<'p>>,
 }
 
 /// Where to link a new step: a root, or a branch of a step.
@@ -57,12 +68,12 @@ enum Link {
     Branch(u32, bool),
 }
 
-impl Recipes {
+impl<'p> Recipes<'p> {
     /// What `Semantics::stop_or_trans` gives at `(n, s)`: a leaf of the recipe, or the
     /// result expanded into `buf`; `frame` is a frame for the questions.
     pub(super) fn stop_or_trans(
         &mut self,
-        sem: &mut Semantics<'_>,
+        sem: &mut Semantics<'p>,
         n: NodeId,
         s: &State,
         buf: &mut Vec<Tr>,
@@ -75,7 +86,7 @@ impl Recipes {
         while at != UNSEEN {
             match &self.steps[at as usize] {
                 Step::Leaf { .. } => return Ok(Got::Leaf(at)),
-                Step::Ask { ask, next } => match ask.answer(sem, s, frame) {
+                Step::Ask { ask, code, next } => match ask.answer(sem, s, frame, *code) {
                     Ok(b) => at = next[usize::from(b)],
                     Err(_) => return direct(sem, n, s, buf),
                 },
@@ -84,18 +95,18 @@ impl Recipes {
         self.record(sem, n, s, buf)
     }
 
-    /// The finality and transitions of leaf `i`.
-    pub(super) fn leaf(&self, i: u32) -> (bool, &[Tr]) {
+    /// The finality, transitions and action codes of leaf `i`.
+    pub(super) fn leaf(&self, i: u32) -> Found<'_, 'p> {
         match &self.steps[i as usize] {
-            Step::Leaf { fin, trs } => (*fin, trs),
-            Step::Ask { .. } => (false, &[]),
+            Step::Leaf { fin, trs, codes } => (*fin, trs, codes),
+            Step::Ask { .. } => (false, &[], &[]),
         }
     }
 
     /// Expands `(n, s)` with a tape and adds its path.
     fn record(
         &mut self,
-        sem: &mut Semantics<'_>,
+        sem: &mut Semantics<'p>,
         n: NodeId,
         s: &State,
         buf: &mut Vec<Tr>,
@@ -112,7 +123,7 @@ impl Recipes {
         if self.steps.len() + tape.asks.len() >= MAX_STEPS {
             return Ok(Got::Fresh(fin));
         }
-        Ok(match self.insert(n, &tape.asks, fin, buf) {
+        Ok(match self.insert(sem.prog, n, &tape.asks, (fin, buf)) {
             Some(i) => Got::Leaf(i),
             None => Got::Fresh(fin),
         })
@@ -121,13 +132,19 @@ impl Recipes {
     /// Adds the path of `asks` from the root of `n` to a new leaf; `None` (and the root
     /// made opaque) when the path does not fit the tree, which a deterministic expansion
     /// never does.
-    fn insert(&mut self, n: NodeId, asks: &[(Ask, bool)], fin: bool, trs: &[Tr]) -> Option<u32> {
+    fn insert(
+        &mut self,
+        prog: &'p Program,
+        n: NodeId,
+        asks: &[(Ask, bool)],
+        (fin, trs): (bool, &[Tr]),
+    ) -> Option<u32> {
         let mut link = Link::Root(n);
         let mut at = self.roots.get(n as usize).copied().unwrap_or(UNSEEN);
         let mut k = 0;
         while at != UNSEEN {
             match (&self.steps[at as usize], asks.get(k)) {
-                (Step::Ask { ask, next }, Some(&(q, b))) if *ask == q => {
+                (Step::Ask { ask, next, .. }, Some(&(q, b))) if *ask == q => {
                     link = Link::Branch(at, b);
                     at = next[usize::from(b)];
                     k += 1;
@@ -139,15 +156,18 @@ impl Recipes {
             }
         }
         for &(ask, b) in &asks[k..] {
-            let i = self.push(link, Step::Ask { ask, next: [UNSEEN; 2] });
+            let code = ask.code(prog);
+            let next = [UNSEEN; 2];
+            let i = self.push(link, Step::Ask { ask, code, next });
             link = Link::Branch(i, b);
         }
+        let codes = trs.iter().map(|t| action_code(prog, t)).collect();
         let trs = trs.to_vec();
-        Some(self.push(link, Step::Leaf { fin, trs }))
+        Some(self.push(link, Step::Leaf { fin, trs, codes }))
     }
 
     /// Adds a step where `link` points.
-    fn push(&mut self, link: Link, step: Step) -> u32 {
+    fn push(&mut self, link: Link, step: Step<'p>) -> u32 {
         let i = self.steps.len() as u32;
         self.steps.push(step);
         match link {
@@ -167,6 +187,14 @@ impl Recipes {
             self.roots.resize(n + 1, UNSEEN);
         }
         self.roots[n] = v;
+    }
+}
+
+/// The code of a transition's action (none for other steps).
+fn action_code<'p>(prog: &'p Program, t: &Tr) -> Option<&'p ActionCode> {
+    match &t.step {
+        crate::trans::Step::Action(a, args) => crate::act::code_of(prog, *a, args),
+        _ => None,
     }
 }
 

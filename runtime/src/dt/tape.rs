@@ -36,11 +36,13 @@ pub(crate) struct Tape {
 impl Ask {
     /// The answer in `s` (as the expansion that asked it computed it); `f` is a frame to
     /// use (any contents).
+    /// `code` is the question's action's code, as [`Ask::code`] gives it.
     pub(crate) fn answer(
         self,
         sem: &mut Semantics<'_>,
         s: &State,
         f: &mut Vec<crate::value::Value>,
+        code: Option<&crate::code::ActionCode>,
     ) -> Result<bool, RunError> {
         let prog = sem.prog;
         match self {
@@ -50,10 +52,31 @@ impl Ask {
             },
             Ask::Possible(sid) => match (&prog.stmts[sid as usize].0, const_args(prog, sid)) {
                 (Stmt::Action(a, _), Some(args)) => {
-                    crate::act::Call::new(prog, *a, args).can_do_in(s, f)
+                    crate::act::Call::with_code(prog, *a, args, code).can_do_in(s, f)
                 }
                 _ => Err(RunError::new("a recorded action has no constant arguments")),
             },
+        }
+    }
+}
+
+impl Ask {
+    /// The code of the action a precondition question asks about (none for a condition).
+    pub(crate) fn code(self, prog: &Program) -> Option<&crate::code::ActionCode> {
+        match (self, self.possible_args(prog)) {
+            (Ask::Possible(sid), Some(args)) => match &prog.stmts[sid as usize].0 {
+                Stmt::Action(a, _) => crate::act::code_of(prog, *a, args),
+                _ => None,
+            },
+            _ => None,
+        }
+    }
+
+    /// The constant arguments of a precondition question's action.
+    fn possible_args(self, prog: &Program) -> Option<&std::sync::Arc<[crate::value::Value]>> {
+        match self {
+            Ask::Possible(sid) => const_args(prog, sid),
+            Ask::Cond(..) => None,
         }
     }
 }
