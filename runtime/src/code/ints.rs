@@ -174,3 +174,81 @@ fn term(p: &Program, e: &Ex, params: Option<usize>) -> Option<Term> {
     }
 }
 
+
+#[cfg(test)]
+mod tests {
+    use super::super::{cond, cond_plain};
+    use crate::eval::Ctx;
+    use crate::ir::*;
+    use crate::state::State;
+    use crate::test_program as program;
+    use crate::value::Value;
+
+    /// The condition of the `test` statement of procedure `main`.
+    fn test_cond(prog: &Program) -> &Ex {
+        let body = prog.procs[prog.proc_named("main").unwrap() as usize].body;
+        let sid = prog.lists[body as usize][0];
+        match &prog.stmts[sid as usize].0 {
+            Stmt::Test(c) => c,
+            s => panic!("not a test: {s:?}"),
+        }
+    }
+
+    /// The condition's truth by the tree walker, its plain compiled form and `cond`.
+    fn three(prog: &Program, e: &Ex, s: &State) -> [Result<bool, String>; 3] {
+        let ctx = Ctx::new(prog, s);
+        let msg = |r: Result<bool, crate::error::RunError>| r.map_err(|e| e.message);
+        [
+            msg(ctx.truth(e, &mut Vec::new())),
+            msg(ctx.run_cond(&cond_plain(prog, e), &mut Vec::new())),
+            msg(ctx.run_cond(&cond(prog, e), &mut Vec::new())),
+        ]
+    }
+
+    #[test]
+    fn chains_and_calls_give_the_walkers_values_and_errors() {
+        let src = |c: &str| {
+            format!(
+                "fluent x: int = 0
+                 fluent y: int = 0
+                 fluent on: bool = false
+                 fluent r: real = 0.0
+                 fn inside(a: int, b: int): bool = a >= 1 and a <= 4 and b >= 1 and b <= 4
+                 fn near(a: real): bool = a >= 1 and a <= 4
+                 proc main() {{ test({c}); }}"
+            )
+        };
+        let conds = [
+            "x >= 1 and x <= 4 and y - 1 == 2 and not on",
+            "inside(x + 1, y - 1)",
+            "inside(x, 3) and on",
+            "x + 1 > 0 and not on and y < 3",
+            "near(r + 1)",
+        ];
+        let big = i64::MAX;
+        let ints = [(0, 0), (1, 2), (3, 4), (2, 3), (4, 5), (big, 2), (2, i64::MIN)];
+        for c in conds {
+            let prog = program(&src(c));
+            let e = test_cond(&prog);
+            let fast = match e {
+                Ex::Fn(f, args) => super::call(&prog, *f, args, || cond_plain(&prog, e)),
+                _ => super::chain(&prog, e, || cond_plain(&prog, e)),
+            };
+            // A call among other parts is not a chain (the call is compiled as one).
+            assert_eq!(fast.is_some(), !c.contains(") and"), "{c}: compiled as a chain");
+            let s0 = crate::act::initial_state(&prog).unwrap();
+            for (x, y) in ints {
+                for on in [false, true] {
+                    let mut s = s0.clone();
+                    s.set(&prog, 0, &[], Value::Int(x));
+                    s.set(&prog, 1, &[], Value::Int(y));
+                    s.set(&prog, 2, &[], Value::Bool(on));
+                    s.set(&prog, 3, &[], Value::Real(x as f64));
+                    let [walked, plain, got] = three(&prog, e, &s);
+                    assert_eq!(walked, plain, "{c} at {x}, {y}, {on}");
+                    assert_eq!(walked, got, "{c} at {x}, {y}, {on}");
+                }
+            }
+        }
+    }
+}

@@ -208,3 +208,77 @@ fn direct(
     buf.clear();
     sem.stop_or_trans(n, s, buf).map(Got::Fresh)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::test_program as program;
+    use crate::value::Value;
+
+    /// A remainder's expansion by its recipe, with the steps' remainders.
+    fn by_recipe<'p>(
+        r: &mut Recipes<'p>,
+        sem: &mut Semantics<'p>,
+        n: NodeId,
+        s: &State,
+    ) -> Result<(bool, Vec<String>), String> {
+        let (mut buf, mut frame) = (Vec::new(), Vec::new());
+        let got = r.stop_or_trans(sem, n, s, &mut buf, &mut frame);
+        let (fin, trs) = match got.map_err(|e| e.message)? {
+            Got::Leaf(i) => (r.leaf(i).0, r.leaf(i).1.to_vec()),
+            Got::Fresh(fin) => (fin, buf),
+        };
+        Ok((fin, trs.iter().map(|t| format!("{t:?}")).collect()))
+    }
+
+    /// The same, expanded directly.
+    fn direct(sem: &mut Semantics<'_>, n: NodeId, s: &State) -> Result<(bool, Vec<String>), String> {
+        let mut buf = Vec::new();
+        let fin = sem.stop_or_trans(n, s, &mut buf).map_err(|e| e.message)?;
+        Ok((fin, buf.iter().map(|t| format!("{t:?}")).collect()))
+    }
+
+    #[test]
+    fn replayed_expansions_are_the_direct_ones_in_every_state() {
+        let bodies = [
+            "while k < 3 { choose { up; } or { if on { down; } else { flip; } } or { test(k == 1); } }",
+            "loop { conc { up; } and { if k > 0 { down; } } } ",
+            "pconc { whenever on { flip; } } then { while k < 2 { up; } }",
+            "while k < 3 { let j = k + 1; up; }",
+            "while k < 3 { up; let j = k + 1; if j > 2 { down; } }",
+            "pick d in Two { if d == k { up; } else { down; } }",
+            "star { up; } down;",
+            "if 10 div (k - 1) > 0 { up; } else { down; }",
+        ];
+        for body in bodies {
+            let prog = program(&format!(
+                "domain Two = 0..1
+                 fluent k: int = 0
+                 fluent on: bool = false
+                 action up {{ requires k < 3; effect {{ k := k + 1; }} }}
+                 action down {{ requires k > 0; effect {{ k := k - 1; }} }}
+                 action flip {{ effect {{ on := not on; }} }}
+                 proc main() {{ {body} }}"
+            ));
+            let mut sem = Semantics::new(&prog);
+            let n = sem.call_node(prog.proc_named("main").unwrap(), Vec::new());
+            let s0 = crate::act::initial_state(&prog).unwrap();
+            let mut r = Recipes::default();
+            // Twice over every state: recorded the first time, replayed the second.
+            for _ in 0..2 {
+                for k in -1..4 {
+                    for on in [false, true] {
+                        let mut s = s0.clone();
+                        s.set(&prog, 0, &[], Value::Int(k));
+                        s.set(&prog, 1, &[], Value::Bool(on));
+                        let want = direct(&mut sem, n, &s);
+                        assert_eq!(by_recipe(&mut r, &mut sem, n, &s), want, "{body} at {k}, {on}");
+                    }
+                }
+            }
+            // Opaque where the first expansion reads the state other than by questions.
+            let replayed = !body.contains("{ let") && !body.contains("pick");
+            assert_eq!(r.roots.get(n as usize) != Some(&OPAQUE), replayed, "{body}");
+        }
+    }
+}
