@@ -121,6 +121,8 @@ pub struct Semantics<'p> {
     /// (`dt/tape.rs`).
     pub(crate) tape: Option<crate::dt::tape::Tape>,
     depth: u32,
+    /// Which remainders can never be final (so Final need not be asked of them).
+    never_final: crate::plan::never_final::NeverFinal,
     /// A buffer for the arguments of actions.
     args: Vec<Value>,
     /// The arguments of actions without any, shared.
@@ -150,6 +152,7 @@ impl<'p> Semantics<'p> {
             stop_rule: false,
             tape: None,
             depth: 0,
+            never_final: Default::default(),
             args: Vec::new(),
             no_args: Arc::from(Vec::new()),
         }
@@ -205,6 +208,11 @@ impl<'p> Semantics<'p> {
         }?;
         self.heard_cond(sid, e, env, b);
         Ok(b)
+    }
+
+    /// Whether remainder `n` is final in no state (its structure rules it out).
+    pub(crate) fn never_final(&mut self, n: NodeId) -> bool {
+        self.never_final.never(self.prog, &self.nodes, n)
     }
 
     fn loc(&self, stmt: StmtId) -> Loc {
@@ -270,7 +278,7 @@ impl<'p> Semantics<'p> {
                 let start = out.len();
                 self.trans(a, s, out)?;
                 self.wrap(&mut out[start..], |ns, x| ns.seq(x, b));
-                if self.is_final(a, s)? {
+                if !self.never_final(a) && self.is_final(a, s)? {
                     self.trans(b, s, out)?;
                 }
                 Ok(())
@@ -359,7 +367,7 @@ impl<'p> Semantics<'p> {
             }
             _ => ns.seq(x, rest),
         });
-        if rest != 0 && self.final_stmt(sid, env, s)? {
+        if rest != 0 && !self.never_final.stmt(self.prog, sid) && self.final_stmt(sid, env, s)? {
             self.trans(rest, s, out)?;
         }
         Ok(())
@@ -509,9 +517,7 @@ impl<'p> Semantics<'p> {
                 });
                 Ok(())
             }
-            Stmt::Search(budget, body) => {
-                self.trans_search(sid, budget.as_ref(), *body, env, s, out)
-            }
+            Stmt::Search(_, body) => self.trans_search(sid, *body, env, s, out),
             Stmt::Solve(_, body) => self.trans_solve(sid, *body, env, s, out),
             Stmt::Report(es) => {
                 let vals = Ctx::new(prog, s)
@@ -635,14 +641,17 @@ impl<'p> Semantics<'p> {
         }
         let items = ctx.range(range, &mut frame)?;
         let mut envs = Vec::new();
+        // The filter runs on a copy (it may write slots of its own), one buffer for all values.
+        let mut scratch = Vec::new();
         for v in items {
             frame[slot as usize] = v;
             if let Some(c) = cond {
-                if !ctx.truth(c, &mut frame.clone())? {
+                scratch.clone_from(&frame);
+                if !ctx.truth(c, &mut scratch)? {
                     continue;
                 }
             }
-            envs.push(self.nodes.env(frame.clone()));
+            envs.push(self.nodes.env_of(&frame));
         }
         Ok(envs)
     }

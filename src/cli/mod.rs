@@ -3,7 +3,9 @@
 mod bench;
 mod bench_continuous;
 mod bench_grid;
+mod bench_search;
 mod check;
+mod env_process;
 mod eval;
 mod fmt;
 mod output;
