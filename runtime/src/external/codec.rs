@@ -1,6 +1,6 @@
 //! Values on the wire, by the declared type they are for (docs/protocol.md, "Values").
 
-use crate::ir::{DomainIndex, Program};
+use crate::ir::Program;
 use crate::value::Value;
 use readylog_lang::check::Ty;
 use serde_json::{Value as Json, json};
@@ -46,14 +46,12 @@ fn numbers(j: &Json) -> Option<Vec<f64>> {
 /// A member of domain `d`: a symbol by its name, an integer of a range.
 fn member(prog: &Program, d: usize, j: &Json) -> Option<Value> {
     let dom = prog.domains.get(d)?;
-    let v = match (&dom.index, j) {
-        (DomainIndex::Symbols(_), Json::String(s)) => {
-            Value::Sym(prog.symbols.iter().position(|x| x == s)? as u32)
-        }
-        (DomainIndex::Range(_), Json::Number(n)) => Value::Int(n.as_i64()?),
+    let v = match (dom.bounds(), j) {
+        (None, Json::String(s)) => Value::Sym(prog.symbols.iter().position(|x| x == s)? as u32),
+        (Some(_), Json::Number(n)) => Value::Int(n.as_i64()?),
         _ => return None,
     };
-    dom.position(&v).map(|_| v)
+    dom.contains(&v).then_some(v)
 }
 
 /// What a value of type `ty` looks like on the wire, for messages: "`Floor` (an integer
@@ -82,19 +80,14 @@ fn members(prog: &Program, d: usize) -> String {
     let Some(dom) = prog.domains.get(d) else {
         return "a member of an unknown domain".to_string();
     };
-    let shown: Vec<String> = dom.members.iter().take(8).map(|m| wire(prog, m)).collect();
-    let more = if dom.members.len() > 8 { ", ..." } else { "" };
-    match (&dom.index, dom.members.is_empty()) {
+    let shown: Vec<String> = dom.iter().take(8).map(|m| wire(prog, &m)).collect();
+    let more = if dom.len() > 8 { ", ..." } else { "" };
+    match (dom.bounds(), dom.is_empty()) {
         (_, true) => "a member, but the domain has none: the handshake declares the members \
              of an `extern domain` in `domains`"
             .to_string(),
-        (DomainIndex::Range(lo), _) => {
-            format!(
-                "an integer from {lo} to {}",
-                lo + dom.members.len() as i64 - 1
-            )
-        }
-        (DomainIndex::Symbols(_), _) => format!("one of {}{more}", shown.join(", ")),
+        (Some((lo, hi)), _) => format!("an integer from {lo} to {hi}"),
+        (None, _) => format!("one of {}{more}", shown.join(", ")),
     }
 }
 
