@@ -83,7 +83,10 @@ impl<'a> Call<'a> {
     /// `requires` (which the action has) in `s`, with the action's frame in `f`.
     fn requires_in(&self, s: &State, f: &mut Vec<Value>) -> Result<bool, RunError> {
         let ctx = Ctx::new(self.prog, s);
-        match (&self.act.requires, self.code.and_then(|c| c.requires.as_ref())) {
+        match (
+            &self.act.requires,
+            self.code.and_then(|c| c.requires.as_ref()),
+        ) {
             (_, Some(c)) => ctx.run_cond(c, f),
             (Some(c), None) => ctx.truth(c, f),
             (None, None) => Ok(true),
@@ -164,7 +167,11 @@ impl<'a> Call<'a> {
 
 /// The code of action `a` called with `args` (specialised to them when they are the
 /// constant arguments of an action statement).
-pub(crate) fn code_of<'p>(prog: &'p Program, a: ActionId, args: &[Value]) -> Option<&'p ActionCode> {
+pub(crate) fn code_of<'p>(
+    prog: &'p Program,
+    a: ActionId,
+    args: &[Value],
+) -> Option<&'p ActionCode> {
     prog.code().action(prog, a, args)
 }
 
@@ -482,8 +489,12 @@ mod tests {
         let act = &prog.actions[a as usize];
         let code = prog.code().action(prog, a, args);
         let outcome = (!act.outcomes.is_empty()).then_some(0);
-        let walked = frame(act, args, |f| apply_in(prog, s, act, None, outcome, f, None));
-        let compiled = frame(act, args, |f| apply_in(prog, s, act, code, outcome, f, None));
+        let walked = frame(act, args, |f| {
+            apply_in(prog, s, act, None, outcome, f, None)
+        });
+        let compiled = frame(act, args, |f| {
+            apply_in(prog, s, act, code, outcome, f, None)
+        });
         [walked, compiled]
     }
 

@@ -421,7 +421,9 @@ impl<'a, 'p> Solver<'a, 'p> {
     /// Writes the expansion of `(n, s)` into `e`, by its recipe when it has one.
     fn expand_into(&mut self, n: NodeId, s: &State, e: &mut Expansion) -> Result<(), RunError> {
         let frame = &mut self.bufs.frame;
-        let got = self.recipes.stop_or_trans(self.sem, n, s, &mut self.trs, frame)?;
+        let got = self
+            .recipes
+            .stop_or_trans(self.sem, n, s, &mut self.trs, frame)?;
         let found = match got {
             recipe::Got::Leaf(i) => self.recipes.leaf(i),
             recipe::Got::Fresh(fin) => (fin, &self.trs[..], &[][..]),

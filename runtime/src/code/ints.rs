@@ -68,11 +68,18 @@ pub(super) fn call(
 ) -> Option<Cond> {
     let func = &p.fns[f as usize];
     let simple = func.native.is_none() && func.ranged.is_empty() && func.ret_range.is_none();
-    if !simple || args.len() != func.arity || args.len() > MAX_ARGS || func.locals as usize > func.arity {
+    if !simple
+        || args.len() != func.arity
+        || args.len() > MAX_ARGS
+        || func.locals as usize > func.arity
+    {
         return None;
     }
     let parts = comparisons(p, func.body.as_ref()?, Some(func.arity))?;
-    let terms: Vec<Term> = args.iter().map(|a| term(p, a, None)).collect::<Option<_>>()?;
+    let terms: Vec<Term> = args
+        .iter()
+        .map(|a| term(p, a, None))
+        .collect::<Option<_>>()?;
     let plain = plain();
     Some(Box::new(move |c, fr, base| {
         let mut vals = [0i64; MAX_ARGS];
@@ -141,11 +148,9 @@ fn comparisons(p: &Program, e: &Ex, params: Option<usize>) -> Option<Vec<Part>> 
 /// One part of a chain.
 fn part(p: &Program, e: &Ex, params: Option<usize>) -> Option<Part> {
     match e {
-        Ex::Bin(op, a, b) if int_cmp(*op, 0, 0).is_some() => Some(Part::Cmp(
-            *op,
-            term(p, a, params)?,
-            term(p, b, params)?,
-        )),
+        Ex::Bin(op, a, b) if int_cmp(*op, 0, 0).is_some() => {
+            Some(Part::Cmp(*op, term(p, a, params)?, term(p, b, params)?))
+        }
         Ex::Fluent(f, xs) if xs.is_empty() => Some(Part::Flag(super::dense0(p, *f)?, true)),
         Ex::Not(x) => match &**x {
             Ex::Fluent(f, xs) if xs.is_empty() => Some(Part::Flag(super::dense0(p, *f)?, false)),
@@ -167,13 +172,16 @@ fn term(p: &Program, e: &Ex, params: Option<usize>) -> Option<Term> {
                 return None;
             };
             let t = term(p, a, params)?;
-            let k = if *op == BinOp::Add { k } else { k.checked_neg()? };
+            let k = if *op == BinOp::Add {
+                k
+            } else {
+                k.checked_neg()?
+            };
             (t.add == 0).then_some(Term { src: t.src, add: k })
         }
         _ => None,
     }
 }
-
 
 #[cfg(test)]
 mod tests {
@@ -226,7 +234,15 @@ mod tests {
             "near(r + 1)",
         ];
         let big = i64::MAX;
-        let ints = [(0, 0), (1, 2), (3, 4), (2, 3), (4, 5), (big, 2), (2, i64::MIN)];
+        let ints = [
+            (0, 0),
+            (1, 2),
+            (3, 4),
+            (2, 3),
+            (4, 5),
+            (big, 2),
+            (2, i64::MIN),
+        ];
         for c in conds {
             let prog = program(&src(c));
             let e = test_cond(&prog);
@@ -235,7 +251,11 @@ mod tests {
                 _ => super::chain(&prog, e, || cond_plain(&prog, e)),
             };
             // A call among other parts is not a chain (the call is compiled as one).
-            assert_eq!(fast.is_some(), !c.contains(") and"), "{c}: compiled as a chain");
+            assert_eq!(
+                fast.is_some(),
+                !c.contains(") and"),
+                "{c}: compiled as a chain"
+            );
             let s0 = crate::act::initial_state(&prog).unwrap();
             for (x, y) in ints {
                 for on in [false, true] {

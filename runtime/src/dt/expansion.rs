@@ -2,8 +2,8 @@
 //! probability and successor state worked out, so a memoising solver can reuse them at
 //! every horizon that reaches the same (remainder, state).
 
-use crate::error::RunError;
 use crate::code::ActionCode;
+use crate::error::RunError;
 use crate::ir::ActionId;
 use crate::node::NodeId;
 use crate::state::State;
@@ -164,7 +164,11 @@ fn outcomes(
 ) -> Result<(), RunError> {
     if call.deterministic() {
         let frame = (&mut bufs.frame, true);
-        outs.push((None, 1.0, call.apply_reusing(s, None, frame, bufs.spare.pop())?));
+        outs.push((
+            None,
+            1.0,
+            call.apply_reusing(s, None, frame, bufs.spare.pop())?,
+        ));
         return Ok(());
     }
     let mut probs = [(0usize, 0.0f64); 8];
@@ -181,7 +185,11 @@ fn outcomes(
     .map_err(|e| RunError::new(format!("{} (state at t = {})", e.message, s.time)))?;
     for (k, &(i, p)) in probs[..n].iter().chain(&more).enumerate() {
         let frame = (&mut bufs.frame, k == 0);
-        outs.push((Some(i), p, call.apply_reusing(s, Some(i), frame, bufs.spare.pop())?));
+        outs.push((
+            Some(i),
+            p,
+            call.apply_reusing(s, Some(i), frame, bufs.spare.pop())?,
+        ));
     }
     Ok(())
 }

@@ -15,8 +15,8 @@
 use super::expansion::Found;
 use super::tape::{Ask, Tape};
 use crate::code::ActionCode;
-use crate::ir::Program;
 use crate::error::RunError;
+use crate::ir::Program;
 use crate::node::NodeId;
 use crate::state::State;
 use crate::trans::{Semantics, Tr};
@@ -232,7 +232,11 @@ mod tests {
     }
 
     /// The same, expanded directly.
-    fn direct(sem: &mut Semantics<'_>, n: NodeId, s: &State) -> Result<(bool, Vec<String>), String> {
+    fn direct(
+        sem: &mut Semantics<'_>,
+        n: NodeId,
+        s: &State,
+    ) -> Result<(bool, Vec<String>), String> {
         let mut buf = Vec::new();
         let fin = sem.stop_or_trans(n, s, &mut buf).map_err(|e| e.message)?;
         Ok((fin, buf.iter().map(|t| format!("{t:?}")).collect()))
@@ -272,7 +276,11 @@ mod tests {
                         s.set(&prog, 0, &[], Value::Int(k));
                         s.set(&prog, 1, &[], Value::Bool(on));
                         let want = direct(&mut sem, n, &s);
-                        assert_eq!(by_recipe(&mut r, &mut sem, n, &s), want, "{body} at {k}, {on}");
+                        assert_eq!(
+                            by_recipe(&mut r, &mut sem, n, &s),
+                            want,
+                            "{body} at {k}, {on}"
+                        );
                     }
                 }
             }
