@@ -24,21 +24,88 @@ pub(crate) struct Call<'a> {
 impl<'a> Call<'a> {
     /// Action `a` with arguments `args`.
     pub(crate) fn new(prog: &'a Program, a: ActionId, args: &'a [Value]) -> Self {
+        Call::with_code(prog, a, args, code_of(prog, a, args))
+    }
+
+    /// Action `a` with arguments `args` and its code, as [`code_of`] gave it.
+    pub(crate) fn with_code(
+        prog: &'a Program,
+        a: ActionId,
+        args: &'a [Value],
+        code: Option<&'a ActionCode>,
+    ) -> Self {
         Call {
             prog,
             act: &prog.actions[a as usize],
             args,
-            code: prog.code().action(prog, a, args),
+            code,
         }
+    }
+
+    /// Whether the action has no outcomes (its effects always happen).
+    pub(crate) fn deterministic(&self) -> bool {
+        self.act.outcomes.is_empty()
     }
 
     /// Whether `requires` holds in `s`.
     pub(crate) fn possible(&self, s: &State) -> Result<bool, RunError> {
-        let (prog, act) = (self.prog, self.act);
-        match (&act.requires, self.code.and_then(|c| c.requires.as_ref())) {
-            (Some(_), Some(c)) => frame(act, self.args, |f| Ctx::new(prog, s).run_cond(c, f)),
-            (Some(c), None) => frame(act, self.args, |f| Ctx::new(prog, s).truth(c, f)),
-            (None, _) => Ok(true),
+        match &self.act.requires {
+            Some(_) => frame(self.act, self.args, |f| self.requires_in(s, f)),
+            None => Ok(true),
+        }
+    }
+
+    /// [`Call::possible`], with `f` (any contents) as the frame.
+    pub(crate) fn possible_in(&self, s: &State, f: &mut Vec<Value>) -> Result<bool, RunError> {
+        match &self.act.requires {
+            Some(_) => {
+                self.fill(f);
+                self.requires_in(s, f)
+            }
+            None => Ok(true),
+        }
+    }
+
+    /// Whether the action can be done in `s`: `requires` holds and, for a stochastic action,
+    /// some outcome is possible; `f` (any contents) is the frame.
+    pub(crate) fn can_do_in(&self, s: &State, f: &mut Vec<Value>) -> Result<bool, RunError> {
+        if !self.possible_in(s, f)? {
+            return Ok(false);
+        }
+        if self.act.outcomes.is_empty() {
+            return Ok(true);
+        }
+        let mut some = false;
+        self.each_outcome(s, |_, _| some = true)?;
+        Ok(some)
+    }
+
+    /// `requires` (which the action has) in `s`, with the action's frame in `f`.
+    fn requires_in(&self, s: &State, f: &mut Vec<Value>) -> Result<bool, RunError> {
+        let ctx = Ctx::new(self.prog, s);
+        match (
+            &self.act.requires,
+            self.code.and_then(|c| c.requires.as_ref()),
+        ) {
+            (_, Some(c)) => ctx.run_cond(c, f),
+            (Some(c), None) => ctx.truth(c, f),
+            (None, None) => Ok(true),
+        }
+    }
+
+    /// Makes `f` the frame of the call: the arguments, then `none` for the locals (what
+    /// [`frame`] gives).
+    fn fill(&self, f: &mut Vec<Value>) {
+        f.clear();
+        f.extend_from_slice(self.args);
+        self.pad(f);
+    }
+
+    /// Pads the frame `f` with `none` to the action's locals.
+    fn pad(&self, f: &mut Vec<Value>) {
+        let size = self.act.locals.max(self.act.arity as u16) as usize;
+        if f.len() < size {
+            f.resize(size, Value::None);
         }
     }
 
@@ -71,10 +138,41 @@ impl<'a> Call<'a> {
 
     /// The state after doing the action with `outcome` (an index into its outcomes) in `s`.
     pub(crate) fn apply(&self, s: &State, outcome: Option<usize>) -> Result<State, RunError> {
-        frame(self.act, self.args, |f| {
-            apply_in(self.prog, s, self.act, self.code, outcome, f)
+        let (prog, act, code) = (self.prog, self.act, self.code);
+        frame(act, self.args, |f| {
+            apply_in(prog, s, act, code, outcome, f, None)
         })
     }
+
+    /// [`Call::apply`] with `f` as the frame, writing the new state into the allocation of
+    /// `spare` (from `State::into_spare`) when it can. `f` has any contents when `fresh`,
+    /// else it is the frame of an earlier `apply_reusing` of this call (effects write only
+    /// the locals after the arguments, which are reset).
+    pub(crate) fn apply_reusing(
+        &self,
+        s: &State,
+        outcome: Option<usize>,
+        (f, fresh): (&mut Vec<Value>, bool),
+        spare: Option<std::sync::Arc<[Value]>>,
+    ) -> Result<State, RunError> {
+        if fresh || f.len() < self.args.len() {
+            self.fill(f);
+        } else {
+            f.truncate(self.args.len());
+            self.pad(f);
+        }
+        apply_in(self.prog, s, self.act, self.code, outcome, f, spare)
+    }
+}
+
+/// The code of action `a` called with `args` (specialised to them when they are the
+/// constant arguments of an action statement).
+pub(crate) fn code_of<'p>(
+    prog: &'p Program,
+    a: ActionId,
+    args: &[Value],
+) -> Option<&'p ActionCode> {
+    prog.code().action(prog, a, args)
 }
 
 /// Whether `requires` holds.
@@ -155,6 +253,7 @@ fn apply_in(
     code: Option<&ActionCode>,
     outcome: Option<usize>,
     f: &mut Vec<Value>,
+    spare: Option<std::sync::Arc<[Value]>>,
 ) -> Result<State, RunError> {
     let ctx = Ctx::new(prog, s);
     let effs = match outcome {
@@ -168,7 +267,7 @@ fn apply_in(
     let mut next = if effs.is_empty() {
         s.clone()
     } else {
-        s.copy_for_write()
+        s.copy_for_write_into(spare)
     };
     // Effects are simultaneous: every value is computed in `s`, so each write can go into
     // `next` at once; the first write outside its fluent's domains is reported, after any
@@ -183,10 +282,10 @@ fn apply_in(
         }
     };
     match compiled {
-        Some(ces) => collect_code(&ctx, ces, f, &mut write)?,
+        Some(ces) => collect_code(&ctx, act, ces, f, &mut write)?,
         None => {
             let mut writes = Vec::new();
-            collect(&ctx, effs, f, &mut writes)?;
+            collect(&ctx, act, effs, f, &mut writes)?;
             for (fl, fargs, v) in writes {
                 write(To::Fluent(fl, &fargs), v);
             }
@@ -198,28 +297,37 @@ fn apply_in(
             act.name, prog.fluents[fl as usize].name
         )));
     }
-    if let Some(d) = &act.duration {
-        let secs = ctx.eval(d, f)?.as_f64().unwrap_or(0.0);
-        if secs < 0.0 {
-            return Err(RunError::new(format!(
-                "`{}` has a negative duration ({secs})",
-                act.name
-            )));
-        }
-        next.time += secs;
-    }
+    next.time += duration_in(&ctx, act, f)?;
     Ok(next)
 }
 
-/// The duration of `a` in `s` (0 without a `duration`).
+/// The duration of `a` in `s` (0 without a `duration`); a duration that is negative,
+/// infinite or NaN is an error naming the action.
 pub fn duration(prog: &Program, s: &State, a: ActionId, args: &[Value]) -> Result<f64, RunError> {
     let act = &prog.actions[a as usize];
-    match &act.duration {
-        Some(d) => Ok(frame(act, args, |f| Ctx::new(prog, s).eval(d, f))?
-            .as_f64()
-            .unwrap_or(0.0)),
-        None => Ok(0.0),
+    frame(act, args, |f| duration_in(&Ctx::new(prog, s), act, f))
+}
+
+/// [`duration`] with the action's frame in `f`.
+fn duration_in(ctx: &Ctx<'_>, act: &Action, f: &mut Vec<Value>) -> Result<f64, RunError> {
+    let Some(d) = &act.duration else {
+        return Ok(0.0);
+    };
+    let secs = ctx.eval(d, f)?.as_f64().unwrap_or(0.0);
+    if secs.is_finite() && secs >= 0.0 {
+        return Ok(secs);
     }
+    let what = if secs.is_nan() {
+        "is not a number (NaN)".to_string()
+    } else if secs.is_infinite() {
+        format!("is infinite ({secs})")
+    } else {
+        format!("is negative ({secs})")
+    };
+    Err(
+        RunError::new(format!("the duration of `{}` {what}", act.name))
+            .with_hint("a `duration` must be a finite number of seconds, 0 or more"),
+    )
 }
 
 type Write = (FluentId, Vec<Value>, Value);
@@ -235,6 +343,7 @@ enum To<'a> {
 /// [`collect`] for compiled effects, handing each write to `out`.
 fn collect_code(
     ctx: &Ctx<'_>,
+    act: &Action,
     effs: &[CEff],
     f: &mut Vec<Value>,
     out: &mut dyn FnMut(To<'_>, Value),
@@ -259,11 +368,11 @@ fn collect_code(
             }
             CEff::If(c, t, o) => {
                 let branch = if ctx.run_cond(c, f)? { t } else { o };
-                collect_code(ctx, branch, f, out)?;
+                collect_code(ctx, act, branch, f, out)?;
             }
             CEff::Other(e) => {
                 let mut writes = Vec::new();
-                collect(ctx, std::slice::from_ref(e), f, &mut writes)?;
+                collect(ctx, act, std::slice::from_ref(e), f, &mut writes)?;
                 for (fl, fargs, v) in writes {
                     out(To::Fluent(fl, &fargs), v);
                 }
@@ -273,8 +382,11 @@ fn collect_code(
     Ok(())
 }
 
+/// The writes of effects `effs` of action `act` (checked against the fluents' range
+/// domains), appended to `out`.
 fn collect(
     ctx: &Ctx<'_>,
+    act: &Action,
     effs: &[Eff],
     f: &mut Vec<Value>,
     out: &mut Vec<Write>,
@@ -284,11 +396,16 @@ fn collect(
             Eff::Assign(fl, args, v) => {
                 let args = ctx.args(args, f)?;
                 let v = ctx.eval(v, f)?;
-                out.push((*fl, args, v));
+                match ctx.prog.fluents[*fl as usize].range {
+                    Some(d) if !crate::bounds::fits(ctx.prog, d, &v) => {
+                        return Err(crate::bounds::assign_error(ctx.prog, &act.name, *fl, &v));
+                    }
+                    _ => out.push((*fl, args, v)),
+                }
             }
             Eff::If(c, t, o) => {
                 let branch = if ctx.truth(c, f)? { t } else { o };
-                collect(ctx, branch, f, out)?;
+                collect(ctx, act, branch, f, out)?;
             }
             Eff::For(slot, range, cond, body) => {
                 let s = *slot as usize;
@@ -302,7 +419,7 @@ fn collect(
                         None => true,
                     };
                     if ok {
-                        collect(ctx, body, f, out)?;
+                        collect(ctx, act, body, f, out)?;
                     }
                 }
             }
@@ -316,10 +433,7 @@ pub fn initial_state(prog: &Program) -> Result<State, RunError> {
     let mut s = State::empty(prog);
     for (i, fl) in prog.fluents.iter().enumerate() {
         let Some(doms) = &fl.dense else { continue };
-        let lists: Vec<&[Value]> = doms
-            .iter()
-            .map(|d| prog.domains[*d as usize].members.as_slice())
-            .collect();
+        let lists: Vec<&Domain> = doms.iter().map(|d| &prog.domains[*d as usize]).collect();
         let mut args = Vec::with_capacity(lists.len());
         for_each_tuple(&lists, &mut args, &mut |args| {
             let v = Ctx::new(prog, &s.clone()).default(i as FluentId, args)?;
@@ -332,23 +446,94 @@ pub fn initial_state(prog: &Program) -> Result<State, RunError> {
         let ctx = Ctx::new(prog, &ctx_state);
         let a = ctx.args(args, &mut Vec::new())?;
         let v = ctx.eval(v, &mut Vec::new())?;
+        initial_fits(prog, *f, &v)?;
         s.set(prog, *f, &a, v);
     }
     Ok(s)
 }
 
+/// Ok when `v` fits the range domain of fluent `f`, if it has one.
+fn initial_fits(prog: &Program, f: FluentId, v: &Value) -> Result<(), RunError> {
+    match prog.fluents[f as usize].range {
+        Some(d) if !crate::bounds::fits(prog, d, v) => Err(crate::bounds::init_error(prog, f, v)),
+        _ => Ok(()),
+    }
+}
+
 fn for_each_tuple(
-    lists: &[&[Value]],
+    lists: &[&Domain],
     args: &mut Vec<Value>,
     k: &mut dyn FnMut(&[Value]) -> Result<(), RunError>,
 ) -> Result<(), RunError> {
     if args.len() == lists.len() {
         return k(args);
     }
-    for v in lists[args.len()] {
-        args.push(v.clone());
+    for v in lists[args.len()].iter() {
+        args.push(v);
         for_each_tuple(lists, args, k)?;
         args.pop();
     }
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::test_program as program;
+
+    /// The state after action `a` by the effects interpreter and by the compiled effects.
+    fn both(prog: &Program, s: &State, a: &str, args: &[Value]) -> [Result<State, RunError>; 2] {
+        let Some(Named::Action(a)) = prog.names.get(a).copied() else {
+            panic!("no action {a}");
+        };
+        let act = &prog.actions[a as usize];
+        let code = prog.code().action(prog, a, args);
+        let outcome = (!act.outcomes.is_empty()).then_some(0);
+        let walked = frame(act, args, |f| {
+            apply_in(prog, s, act, None, outcome, f, None)
+        });
+        let compiled = frame(act, args, |f| {
+            apply_in(prog, s, act, code, outcome, f, None)
+        });
+        [walked, compiled]
+    }
+
+    #[test]
+    fn range_checks_of_effects_are_the_same_interpreted_and_compiled() {
+        let prog = program(
+            "domain Floor = 1..3
+             fluent at: Floor = 2
+             fluent light(f: Floor): Floor? = none
+             fluent n: int = 0
+             action up(k: int) { effect { at := at + k; } }
+             action mark(k: int) { effect { light(at) := at + k; } }
+             action both_bad { effect { n := 1 div n; at := n + 9; } }
+             action late(k: int) { effect { if k > 0 { at := k; } else { n := k; } } }
+             action coin(k: int) {
+               outcome heads prob 0.5 { at := k; }
+               outcome tails prob 0.5 { }
+             }",
+        );
+        let s = initial_state(&prog).unwrap();
+        let int = |i: i64| [Value::Int(i)];
+        for (a, args, fails) in [
+            ("up", int(1), false),
+            ("up", int(2), true),
+            ("up", int(-2), true),
+            ("mark", int(0), false),
+            ("mark", int(5), true),
+            ("both_bad", int(0), true),
+            ("late", int(3), false),
+            ("late", int(4), true),
+            ("late", int(-9), false),
+            ("coin", int(0), true),
+        ] {
+            let [w, c] = both(&prog, &s, a, &args[..if a == "both_bad" { 0 } else { 1 }]);
+            assert_eq!(w.is_err(), fails, "{a}({args:?}): {w:?}");
+            assert_eq!(w, c, "{a}({args:?})");
+        }
+        // The first failing effect is reported: the division, not the range.
+        let [w, _] = both(&prog, &s, "both_bad", &[]);
+        assert_eq!(w.unwrap_err().message, "integer division by zero");
+    }
 }

@@ -26,6 +26,8 @@ use std::sync::Arc;
 mod dag;
 mod expansion;
 mod nan;
+mod recipe;
+pub(crate) mod tape;
 
 pub use dag::{DagBranch, DagNode, PolicyDag};
 
@@ -222,6 +224,10 @@ pub struct Solver<'a, 'p> {
     pool: Vec<Expansion>,
     /// The reward, compiled.
     reward: Option<crate::code::Code>,
+    /// Per remainder, its expansions by the answers to their questions.
+    recipes: recipe::Recipes<'p>,
+    /// Buffers for expansions: spare state vectors, an action frame.
+    bufs: expansion::Bufs,
 }
 
 /// The deepest `solve` recursion (configurations on one path of the plan, silent steps
@@ -288,6 +294,8 @@ impl<'a, 'p> Solver<'a, 'p> {
             frame: Vec::new(),
             trs: Vec::new(),
             pool: Vec::new(),
+            recipes: recipe::Recipes::default(),
+            bufs: expansion::Bufs::default(),
         }
     }
 
@@ -398,7 +406,7 @@ impl<'a, 'p> Solver<'a, 'p> {
             }
         }
         let mut e = self.pool.pop().unwrap_or_default();
-        let r = expansion::expand(self.sem, n, s, &mut self.trs, &mut e);
+        let r = self.expand_into(n, s, &mut e);
         if !self.cfg.memo {
             return match r {
                 Ok(()) => Ok(Held::Owned(e)),
@@ -412,6 +420,19 @@ impl<'a, 'p> Solver<'a, 'p> {
         let e = Rc::new(e);
         self.expansions.insert((n, s.clone()), e.clone());
         Ok(Held::Shared(e))
+    }
+
+    /// Writes the expansion of `(n, s)` into `e`, by its recipe when it has one.
+    fn expand_into(&mut self, n: NodeId, s: &State, e: &mut Expansion) -> Result<(), RunError> {
+        let frame = &mut self.bufs.frame;
+        let got = self
+            .recipes
+            .stop_or_trans(self.sem, n, s, &mut self.trs, frame)?;
+        let found = match got {
+            recipe::Got::Leaf(i) => self.recipes.leaf(i),
+            recipe::Got::Fresh(fin) => (fin, &self.trs[..], &[][..]),
+        };
+        expansion::expand(self.sem, found, s, e, &mut self.bufs)
     }
 
     /// Gives an owned expansion's buffers back to the pool.

@@ -61,7 +61,7 @@ impl State {
         let mut idx = 0usize;
         for (d, a) in doms.iter().zip(args) {
             let dom = &prog.domains[*d as usize];
-            idx = idx * dom.members.len() + dom.position(a)?;
+            idx = idx * dom.len() as usize + dom.position(a)?;
         }
         Some(fl.base + idx)
     }
@@ -122,6 +122,31 @@ impl State {
             sparse: self.sparse.clone(),
             time: self.time,
         }
+    }
+
+    /// [`State::copy_for_write`] into the allocation of `spare` (a dense vector given up
+    /// by [`State::into_spare`]) when it has the right length.
+    #[must_use]
+    pub(crate) fn copy_for_write_into(&self, spare: Option<Arc<[Value]>>) -> State {
+        let Some(mut dense) = spare.filter(|d| d.len() == self.dense.len()) else {
+            return self.copy_for_write();
+        };
+        match Arc::get_mut(&mut dense) {
+            Some(d) => d.clone_from_slice(&self.dense),
+            None => return self.copy_for_write(),
+        }
+        State {
+            dense,
+            sparse: self.sparse.clone(),
+            time: self.time,
+        }
+    }
+
+    /// The dense vector, when nothing else holds it, for [`State::copy_for_write_into`]
+    /// to reuse its allocation.
+    pub(crate) fn into_spare(self) -> Option<Arc<[Value]>> {
+        let mut dense = self.dense;
+        Arc::get_mut(&mut dense).is_some().then_some(dense)
     }
 
     /// The sparse entries (empty when there are none).
@@ -198,7 +223,7 @@ impl State {
             let Some(doms) = &fl.dense else { continue };
             let n: usize = doms
                 .iter()
-                .map(|d| prog.domains[*d as usize].members.len())
+                .map(|d| prog.domains[*d as usize].len() as usize)
                 .product();
             let range = fl.base..(fl.base + n).min(self.dense.len());
             if self.dense.get(range.clone()) != other.dense.get(range) {

@@ -117,6 +117,9 @@ pub struct Semantics<'p> {
     /// While set, `is_final` answers whether `solve` may stop: a `pconc` branch that can
     /// step takes precedence over stopping ([`Semantics::stop_or_trans`]).
     pub(crate) stop_rule: bool,
+    /// While `solve` records an expansion: the questions asked of the state
+    /// (`dt/tape.rs`).
+    pub(crate) tape: Option<crate::dt::tape::Tape>,
     depth: u32,
     /// Which remainders can never be final (so Final need not be asked of them).
     never_final: crate::plan::never_final::NeverFinal,
@@ -147,6 +150,7 @@ impl<'p> Semantics<'p> {
             replans: Default::default(),
             plans_made: 0,
             stop_rule: false,
+            tape: None,
             depth: 0,
             never_final: Default::default(),
             args: Vec::new(),
@@ -191,17 +195,19 @@ impl<'p> Semantics<'p> {
     /// The condition `e` of statement `sid` in frame `env` and state `s` (by its compiled
     /// form when the statement has one).
     pub(crate) fn cond(
-        &self,
+        &mut self,
         sid: StmtId,
         e: &Ex,
         env: EnvId,
         s: &State,
     ) -> Result<bool, RunError> {
         let ctx = Ctx::new(self.prog, s);
-        match self.prog.code().conds.get(sid as usize) {
+        let b = match self.prog.code().conds.get(sid as usize) {
             Some(Some(c)) => self.with_env(env, |f| ctx.run_cond(c, f)),
             _ => self.with_env(env, |f| ctx.truth(e, f)),
-        }
+        }?;
+        self.heard_cond(sid, e, env, b);
+        Ok(b)
     }
 
     /// Whether remainder `n` is final in no state (its structure rules it out).
@@ -321,8 +327,14 @@ impl<'p> Semantics<'p> {
                 env,
                 plan,
                 pos,
-            } => self.trans_planned(stmt, env, plan, pos, s, out),
-            Node::Policy(pos) => self.trans_policy(pos, s, out),
+            } => {
+                self.opaque();
+                self.trans_planned(stmt, env, plan, pos, s, out)
+            }
+            Node::Policy(pos) => {
+                self.opaque();
+                self.trans_policy(pos, s, out)
+            }
         }
     }
 
@@ -335,6 +347,7 @@ impl<'p> Semantics<'p> {
         out: &mut Vec<Tr>,
     ) -> Result<(), RunError> {
         let sid = self.prog.lists[list as usize][pos as usize];
+        self.visit(sid);
         if let Stmt::Let(slot, e) = &self.prog.stmts[sid as usize].0 {
             let env2 = self
                 .bind_let(*slot, e, env, s)
@@ -381,11 +394,14 @@ impl<'p> Semantics<'p> {
         let prog = self.prog;
         let (stmt, loc) = &prog.stmts[sid as usize];
         let at = |e: RunError| e.at(*loc);
+        self.visit(sid);
         match stmt {
             Stmt::Action(a, _) if prog.code().const_args[sid as usize].is_some() => {
                 let args = prog.code().const_args[sid as usize].as_ref();
                 let args = args.expect("constant arguments");
-                if self.possible(*a, args, s).map_err(at)? {
+                let possible = self.possible(*a, args, s).map_err(at)?;
+                self.heard(crate::dt::tape::Ask::Possible(sid), possible);
+                if possible {
                     out.push(Tr {
                         step: Step::Action(*a, args.clone()),
                         next: 0,
@@ -398,6 +414,7 @@ impl<'p> Semantics<'p> {
                 vals.clear();
                 let r = self
                     .with_env(env, |f| Ctx::new(prog, s).args_into(args, f, &mut vals))
+                    .and_then(|()| action_args_fit(prog, *a, &vals))
                     .and_then(|()| self.possible(*a, &vals, s))
                     .map_err(at);
                 if let Ok(true) = r {
@@ -418,6 +435,7 @@ impl<'p> Semantics<'p> {
             Stmt::Call(p, args) => {
                 let args = self
                     .with_env(env, |f| Ctx::new(prog, s).args(args, f))
+                    .and_then(|a| proc_args_fit(prog, *p, &a).map(|()| a))
                     .map_err(at)?;
                 let body = self.call_node(*p, args);
                 self.trans(body, s, out).map_err(|e| backtrace(e, prog, *p))
@@ -682,6 +700,26 @@ fn pconc(ns: &mut Nodes, a: NodeId, b: NodeId) -> NodeId {
         (Node::Nil, Node::Nil) => a,
         _ => ns.intern(Node::PConc(a, b)),
     }
+}
+
+/// Ok when the arguments of action `a` fit the range domains of its parameters.
+fn action_args_fit(prog: &Program, a: ActionId, args: &[Value]) -> Result<(), RunError> {
+    let act = &prog.actions[a as usize];
+    if act.ranged.is_empty() {
+        return Ok(());
+    }
+    let callee = || format!("action `{}`", act.name);
+    crate::bounds::check_args(prog, callee, &act.ranged, args)
+}
+
+/// Ok when the arguments of procedure `p` fit the range domains of its parameters.
+pub(crate) fn proc_args_fit(prog: &Program, p: ProcId, args: &[Value]) -> Result<(), RunError> {
+    let pr = &prog.procs[p as usize];
+    if pr.ranged.is_empty() {
+        return Ok(());
+    }
+    let callee = || format!("procedure `{}`", pr.name);
+    crate::bounds::check_args(prog, callee, &pr.ranged, args)
 }
 
 /// Adds a procedure to an error's backtrace.

@@ -2,6 +2,7 @@
 //! probability and successor state worked out, so a memoising solver can reuse them at
 //! every horizon that reaches the same (remainder, state).
 
+use crate::code::ActionCode;
 use crate::error::RunError;
 use crate::ir::ActionId;
 use crate::node::NodeId;
@@ -24,10 +25,29 @@ pub(super) struct Expansion {
 }
 
 impl Expansion {
+    /// Empties the outcomes, keeping the dense vectors of their states that nothing else
+    /// holds in `spare` for the next successors to reuse.
+    pub fn recycle(&mut self, spare: &mut Vec<Arc<[Value]>>) {
+        spare.extend(self.outs.drain(..).filter_map(|(_, _, s)| s.into_spare()));
+    }
+
     /// The outcomes of an action alternative (`start..end` of [`Expansion::outs`]).
     pub fn outs_of(&self, range: (u32, u32)) -> &[(Option<usize>, f64, State)] {
         &self.outs[range.0 as usize..range.1 as usize]
     }
+}
+
+/// What `stop_or_trans` gave: finality, transitions, and the code of each action
+/// transition when known (else looked up).
+pub(super) type Found<'a, 'p> = (bool, &'a [Tr], &'a [Option<&'p ActionCode>]);
+
+/// Buffers reused from one expansion to the next.
+#[derive(Debug, Default)]
+pub(super) struct Bufs {
+    /// Dense vectors of states no longer used, for successor states to be written into.
+    pub spare: Vec<Arc<[Value]>>,
+    /// The frame of the action being asked about or applied.
+    pub frame: Vec<Value>,
 }
 
 /// One alternative of a configuration.
@@ -73,30 +93,37 @@ impl Alt {
     }
 }
 
-/// Writes into `ex` (cleared first) the expansion of `(n, s)`: `is_final`, then every
-/// transition with its successors; `trs` is a buffer for the transitions.
-pub(super) fn expand(
-    sem: &mut Semantics<'_>,
-    n: NodeId,
+/// Writes into `ex` (cleared first) the expansion of a configuration in state `s` whose
+/// `Semantics::stop_or_trans` gave `fin` and the transitions `trs`: every transition with
+/// its successors.
+pub(super) fn expand<'p>(
+    sem: &mut Semantics<'p>,
+    (fin, trs, codes): Found<'_, 'p>,
     s: &State,
-    trs: &mut Vec<Tr>,
     ex: &mut Expansion,
+    bufs: &mut Bufs,
 ) -> Result<(), RunError> {
     ex.alts.clear();
-    ex.outs.clear();
-    trs.clear();
-    ex.fin = sem.stop_or_trans(n, s, trs)?;
-    let mut trs = trs.drain(..);
-    while let Some(t) = trs.next() {
-        match t.step {
+    ex.recycle(&mut bufs.spare);
+    ex.fin = fin;
+    let prog = sem.prog;
+    let mut k = 0;
+    while let Some(t) = trs.get(k) {
+        k += 1;
+        match &t.step {
             Step::Action(a, args) => {
                 let start = ex.outs.len() as u32;
-                outcomes(sem, a, &args, s, &mut ex.outs)?;
+                let code = match codes.get(k - 1) {
+                    Some(c) => *c,
+                    None => crate::act::code_of(prog, *a, args),
+                };
+                let call = crate::act::Call::with_code(prog, *a, args, code);
+                outcomes(&call, s, &mut ex.outs, bufs)?;
                 let end = ex.outs.len() as u32;
                 if end > start {
                     ex.alts.push(Alt::Act {
-                        action: a,
-                        args,
+                        action: *a,
+                        args: args.clone(),
                         next: t.next,
                         outs: (start, end),
                     });
@@ -104,9 +131,9 @@ pub(super) fn expand(
             }
             Step::Tau | Step::Report(_) | Step::Cut(_) => ex.alts.push(Alt::Silent(t.next)),
             Step::Wait(..) => {
-                if let Some((_, after)) = sem.successors(&t, s)?.into_iter().next() {
+                if let Some((_, after)) = sem.successors(t, s)?.into_iter().next() {
                     ex.alts.push(Alt::Wait {
-                        step: t.step,
+                        step: t.step.clone(),
                         after,
                         next: t.next,
                     });
@@ -114,9 +141,10 @@ pub(super) fn expand(
             }
             Step::Chance { p, .. } => {
                 // `prob` gives its two sides as consecutive transitions.
-                let tails = trs.next().map_or(t.next, |u| u.next);
+                let tails = trs.get(k).map_or(t.next, |u| u.next);
+                k += 1;
                 ex.alts.push(Alt::Chance {
-                    p,
+                    p: *p,
                     heads: t.next,
                     tails,
                 });
@@ -129,16 +157,18 @@ pub(super) fn expand(
 /// Appends the possible outcomes of an action with their probabilities and successor
 /// states to `outs`.
 fn outcomes(
-    sem: &Semantics<'_>,
-    a: ActionId,
-    args: &[Value],
+    call: &crate::act::Call<'_>,
     s: &State,
     outs: &mut Vec<(Option<usize>, f64, State)>,
+    bufs: &mut Bufs,
 ) -> Result<(), RunError> {
-    let prog = sem.prog;
-    let call = crate::act::Call::new(prog, a, args);
-    if prog.actions[a as usize].outcomes.is_empty() {
-        outs.push((None, 1.0, call.apply(s, None)?));
+    if call.deterministic() {
+        let frame = (&mut bufs.frame, true);
+        outs.push((
+            None,
+            1.0,
+            call.apply_reusing(s, None, frame, bufs.spare.pop())?,
+        ));
         return Ok(());
     }
     let mut probs = [(0usize, 0.0f64); 8];
@@ -153,8 +183,13 @@ fn outcomes(
         }
     })
     .map_err(|e| RunError::new(format!("{} (state at t = {})", e.message, s.time)))?;
-    for &(i, p) in probs[..n].iter().chain(&more) {
-        outs.push((Some(i), p, call.apply(s, Some(i))?));
+    for (k, &(i, p)) in probs[..n].iter().chain(&more).enumerate() {
+        let frame = (&mut bufs.frame, k == 0);
+        outs.push((
+            Some(i),
+            p,
+            call.apply_reusing(s, Some(i), frame, bufs.spare.pop())?,
+        ));
     }
     Ok(())
 }
