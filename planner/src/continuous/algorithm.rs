@@ -75,7 +75,7 @@ impl Algorithm {
     /// first solution), 20 000 steps for the field descent, 50 000 sweeps for the harmonic
     /// potential, 20 000 iterations for the kinodynamic RRT.
     #[must_use]
-    pub fn default_budget(self) -> u64 {
+    pub(crate) fn default_budget(self) -> u64 {
         match self {
             Algorithm::RrtStar => 5_000,
             Algorithm::Apf => ApfParams::default().budget,

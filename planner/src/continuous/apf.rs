@@ -12,17 +12,17 @@ use crate::math::{Isometry2, Point2, Vector2};
 pub struct ApfParams {
     /// Attractive gain. The attraction is quadratic within 1 unit of the goal and conic
     /// (constant magnitude) beyond. Default 1.
-    pub k_att: f64,
+    pub(crate) k_att: f64,
     /// Repulsive gain. Default 1.
-    pub eta: f64,
+    pub(crate) eta: f64,
     /// Distance within which an obstacle repels (from the robot's edge). Default 2.
-    pub influence: f64,
+    pub(crate) influence: f64,
     /// Length of one descent step. Default 0.05.
-    pub step: f64,
+    pub(crate) step: f64,
     /// Steps allowed. Default 20 000.
-    pub budget: u64,
+    pub(crate) budget: u64,
     /// Steps over which too little progress means a local minimum. Default 100.
-    pub window: usize,
+    pub(crate) window: usize,
 }
 
 impl Default for ApfParams {
@@ -63,7 +63,7 @@ pub struct Descent {
 
 /// The negative gradient of the total potential at `q`.
 #[must_use]
-pub fn force(ws: &Workspace2d, goal: &Point2, q: &Point2, p: &ApfParams) -> Vector2 {
+pub(crate) fn force(ws: &Workspace2d, goal: &Point2, q: &Point2, p: &ApfParams) -> Vector2 {
     let to_goal = goal - q;
     let d = to_goal.norm();
     let mut f = if d > 1.0 {

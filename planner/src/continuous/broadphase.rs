@@ -6,7 +6,7 @@ use crate::math::Point2;
 
 /// Circles bucketed by grid cell (compressed rows: `start[c]..start[c + 1]` index `items`).
 #[derive(Clone, Debug)]
-pub struct CircleGrid {
+pub(crate) struct CircleGrid {
     min: Point2,
     inv_cell: f64,
     nx: usize,
@@ -18,7 +18,7 @@ pub struct CircleGrid {
 impl CircleGrid {
     /// Buckets the workspace's circles, grown by the robot radius, into an `n` by `n` grid.
     #[must_use]
-    pub fn new(ws: &Workspace2d, n: usize) -> Self {
+    pub(crate) fn new(ws: &Workspace2d, n: usize) -> Self {
         let n = n.max(1);
         let extent = (ws.max.x - ws.min.x).max(ws.max.y - ws.min.y).max(1e-9);
         let inv_cell = n as f64 / extent;
@@ -62,7 +62,7 @@ impl CircleGrid {
 
     /// The indices of the circles that may contain `p` (grown), for `p` inside the bounds.
     #[must_use]
-    pub fn candidates(&self, p: &Point2) -> &[u32] {
+    pub(crate) fn candidates(&self, p: &Point2) -> &[u32] {
         let x = (((p.x - self.min.x) * self.inv_cell).floor().max(0.0) as usize).min(self.nx - 1);
         let y = (((p.y - self.min.y) * self.inv_cell).floor().max(0.0) as usize).min(self.ny - 1);
         let c = y * self.nx + x;

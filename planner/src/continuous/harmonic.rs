@@ -18,12 +18,12 @@ use crate::math::Point2;
 pub struct HarmonicParams {
     /// Cell side in world units. A cell is free only if its whole square is free for the
     /// robot, so paths between free cell centres are valid. Default 0.25.
-    pub cell: f64,
+    pub(crate) cell: f64,
     /// Gauss-Seidel sweeps allowed. Default 50 000.
-    pub budget: u64,
+    pub(crate) budget: u64,
     /// Stop relaxing once the start is reached and no value changes by more than this
     /// fraction of itself in a sweep. Default 1e-4.
-    pub tolerance: f64,
+    pub(crate) tolerance: f64,
 }
 
 impl Default for HarmonicParams {
@@ -48,7 +48,7 @@ pub struct Harmonic {
     /// Whether each cell is free.
     pub free: Vec<bool>,
     /// Sweeps used.
-    pub sweeps: u64,
+    pub(crate) sweeps: u64,
     min: Point2,
     cell: f64,
 }
@@ -56,7 +56,7 @@ pub struct Harmonic {
 impl Harmonic {
     /// The centre of cell `(x, y)`.
     #[must_use]
-    pub fn centre(&self, x: usize, y: usize) -> Point2 {
+    pub(crate) fn centre(&self, x: usize, y: usize) -> Point2 {
         Point2::new(
             self.min.x + (x as f64 + 0.5) * self.cell,
             self.min.y + (y as f64 + 0.5) * self.cell,
@@ -65,7 +65,7 @@ impl Harmonic {
 
     /// The cell holding `p` (clamped to the grid).
     #[must_use]
-    pub fn cell_of(&self, p: &Point2) -> (usize, usize) {
+    pub(crate) fn cell_of(&self, p: &Point2) -> (usize, usize) {
         let x = ((p.x - self.min.x) / self.cell).floor().max(0.0) as usize;
         let y = ((p.y - self.min.y) / self.cell).floor().max(0.0) as usize;
         (x.min(self.nx - 1), y.min(self.ny - 1))

@@ -15,7 +15,7 @@ struct Node<const D: usize> {
 
 /// A k-d tree built by insertion; an index is the order in which its point was inserted.
 #[derive(Clone, Debug, Default)]
-pub struct KdTree<const D: usize> {
+pub(crate) struct KdTree<const D: usize> {
     nodes: Vec<Node<D>>,
 }
 
@@ -42,30 +42,18 @@ fn dist2<const D: usize>(a: &[f64; D], b: &[f64; D]) -> f64 {
 impl<const D: usize> KdTree<D> {
     /// An empty tree.
     #[must_use]
-    pub fn new() -> Self {
+    pub(crate) fn new() -> Self {
         KdTree { nodes: Vec::new() }
-    }
-
-    /// The number of points.
-    #[must_use]
-    pub fn len(&self) -> usize {
-        self.nodes.len()
-    }
-
-    /// True when the tree holds no point.
-    #[must_use]
-    pub fn is_empty(&self) -> bool {
-        self.nodes.is_empty()
     }
 
     /// The point with index `i`.
     #[must_use]
-    pub fn point(&self, i: usize) -> &[f64; D] {
+    pub(crate) fn point(&self, i: usize) -> &[f64; D] {
         &self.nodes[i].point
     }
 
     /// Inserts a point and returns its index.
-    pub fn insert(&mut self, point: [f64; D]) -> usize {
+    pub(crate) fn insert(&mut self, point: [f64; D]) -> usize {
         let id = self.nodes.len();
         self.nodes.push(Node {
             point,
@@ -100,13 +88,13 @@ impl<const D: usize> KdTree<D> {
 
     /// The index of the point nearest to `q` and its distance; `None` when empty.
     #[must_use]
-    pub fn nearest(&self, q: &[f64; D]) -> Option<(usize, f64)> {
+    pub(crate) fn nearest(&self, q: &[f64; D]) -> Option<(usize, f64)> {
         self.k_nearest(q, 1).first().copied()
     }
 
     /// Up to `k` nearest points to `q`, nearest first, with their distances.
     #[must_use]
-    pub fn k_nearest(&self, q: &[f64; D], k: usize) -> Vec<(usize, f64)> {
+    pub(crate) fn k_nearest(&self, q: &[f64; D], k: usize) -> Vec<(usize, f64)> {
         if k == 0 || self.nodes.is_empty() {
             return Vec::new();
         }
@@ -148,39 +136,6 @@ impl<const D: usize> KdTree<D> {
             self.search_k(far, next, q, k, heap);
         }
     }
-
-    /// Every point within distance `radius` of `q` (inclusive), nearest first.
-    #[must_use]
-    pub fn within(&self, q: &[f64; D], radius: f64) -> Vec<(usize, f64)> {
-        let mut out = Vec::new();
-        if !self.nodes.is_empty() {
-            self.search_radius(0, 0, q, radius * radius, &mut out);
-        }
-        out.sort();
-        out.into_iter().map(|Cand(d2, i)| (i, d2.sqrt())).collect()
-    }
-
-    fn search_radius(&self, node: u32, axis: usize, q: &[f64; D], r2: f64, out: &mut Vec<Cand>) {
-        if node == NONE {
-            return;
-        }
-        let n = &self.nodes[node as usize];
-        let d2 = dist2(&n.point, q);
-        if d2 <= r2 {
-            out.push(Cand(d2, node as usize));
-        }
-        let diff = q[axis] - n.point[axis];
-        let (near, far) = if diff < 0.0 {
-            (n.left, n.right)
-        } else {
-            (n.right, n.left)
-        };
-        let next = (axis + 1) % D;
-        self.search_radius(near, next, q, r2, out);
-        if diff * diff <= r2 {
-            self.search_radius(far, next, q, r2, out);
-        }
-    }
 }
 
 #[cfg(test)]
@@ -209,19 +164,6 @@ mod tests {
             let (i, d) = t.nearest(&q).unwrap();
             prop_assert!((dist2(&pts[i], &q).sqrt() - d).abs() < 1e-12);
         }
-
-        #[test]
-        fn within_matches_brute_force(
-            pts in prop::collection::vec(prop::array::uniform2(0.0f64..10.0), 0..150),
-            q in prop::array::uniform2(0.0f64..10.0),
-            r in 0.0f64..4.0,
-        ) {
-            let mut t = KdTree::<2>::new();
-            for p in &pts { t.insert(*p); }
-            let got = t.within(&q, r).len();
-            let want = pts.iter().filter(|p| dist2(p, &q) <= r * r).count();
-            prop_assert_eq!(got, want);
-        }
     }
 
     #[test]
@@ -232,6 +174,5 @@ mod tests {
             t.insert([1.0, 1.0]);
         }
         assert_eq!(t.k_nearest(&[1.0, 1.0], 3).len(), 3);
-        assert_eq!(t.within(&[1.0, 1.0], 0.0).len(), 5);
     }
 }

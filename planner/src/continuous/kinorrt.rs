@@ -33,15 +33,15 @@ pub enum Model {
 }
 
 /// A state `[x, y, a, b]` (see [`Model`]).
-pub type State = [f64; 4];
+pub(crate) type State = [f64; 4];
 /// A control `[u1, u2]`: the acceleration for the double integrator, `[u, omega]` for the
 /// unicycle.
-pub type Control = [f64; 2];
+pub(crate) type Control = [f64; 2];
 
 impl Model {
     /// One explicit Euler step of length `dt`.
     #[must_use]
-    pub fn step(&self, s: &State, u: &Control, dt: f64) -> State {
+    pub(crate) fn step(&self, s: &State, u: &Control, dt: f64) -> State {
         match self {
             Model::DoubleIntegrator { .. } => [
                 s[0] + s[2] * dt,
@@ -60,21 +60,10 @@ impl Model {
 
     /// True when the state's speed is within bounds.
     #[must_use]
-    pub fn state_ok(&self, s: &State) -> bool {
+    pub(crate) fn state_ok(&self, s: &State) -> bool {
         match *self {
             Model::DoubleIntegrator { v_max, .. } => s[2].hypot(s[3]) <= v_max,
             Model::Unicycle { v_max, .. } => s[3] >= 0.0 && s[3] <= v_max,
-        }
-    }
-
-    /// True when the control is within bounds.
-    #[must_use]
-    pub fn control_ok(&self, u: &Control) -> bool {
-        match *self {
-            Model::DoubleIntegrator { a_max, .. } => u[0].hypot(u[1]) <= a_max,
-            Model::Unicycle {
-                a_max, omega_max, ..
-            } => u[0].abs() <= a_max && u[1].abs() <= omega_max,
         }
     }
 
@@ -176,13 +165,13 @@ pub struct KinoPlan {
     /// The controls, in order.
     pub segments: Vec<Segment>,
     /// Every integrated state, one per step, from the start.
-    pub states: Vec<State>,
+    pub(crate) states: Vec<State>,
     /// The integration step.
     pub dt: f64,
     /// Iterations used.
-    pub iterations: u64,
+    pub(crate) iterations: u64,
     /// Validity checks made.
-    pub checks: CheckCounts,
+    pub(crate) checks: CheckCounts,
 }
 
 impl KinoPlan {

@@ -1,24 +1,24 @@
 //! Continuous planning: workspaces, the world file, nearest neighbours, sampling planners,
 //! the visibility graph, potential fields, kinodynamic RRT and path smoothing.
 
-pub mod algorithm;
+pub(crate) mod algorithm;
 pub mod apf;
-pub mod broadphase;
+pub(crate) mod broadphase;
 pub mod harmonic;
-pub mod kdtree;
+pub(crate) mod kdtree;
 pub mod kinorrt;
-pub mod lazy_prm;
+pub(crate) mod lazy_prm;
 pub mod multi;
 pub mod multirotor;
-pub mod prm;
-pub mod rrt;
-pub mod rrt_connect;
-pub mod rrt_star;
-pub mod sampling;
-pub mod sanity;
+pub(crate) mod prm;
+pub(crate) mod rrt;
+pub(crate) mod rrt_connect;
+pub(crate) mod rrt_star;
+pub(crate) mod sampling;
+pub(crate) mod sanity;
 pub mod smoothing;
-pub mod visgraph;
-pub mod workspace2d;
+pub(crate) mod visgraph;
+pub(crate) mod workspace2d;
 pub mod workspace3d;
 pub mod world;
 pub mod world3d;

@@ -273,7 +273,7 @@ impl Roadmap3d {
 
 /// Joins the farthest visible waypoint from each waypoint in turn.
 #[must_use]
-pub fn shorten(ws: &Workspace3d, path: &[Point3]) -> Vec<Point3> {
+pub(crate) fn shorten(ws: &Workspace3d, path: &[Point3]) -> Vec<Point3> {
     if path.len() < 3 {
         return path.to_vec();
     }

@@ -13,22 +13,22 @@ use rand_chacha::ChaCha8Rng;
 
 /// A roadmap: positions in a petgraph graph (edge weights are lengths) and a k-d tree.
 #[derive(Clone, Debug, Default)]
-pub struct Roadmap {
+pub(crate) struct Roadmap {
     /// The graph; node `i` of the graph is point `i` of the k-d tree.
-    pub graph: UnGraph<Point2, f64>,
+    pub(crate) graph: UnGraph<Point2, f64>,
     kd: KdTree<2>,
 }
 
 impl Roadmap {
     /// Adds a vertex (no edges).
-    pub fn add_vertex(&mut self, p: Point2) -> NodeIndex {
+    pub(crate) fn add_vertex(&mut self, p: Point2) -> NodeIndex {
         self.kd.insert([p.x, p.y]);
         self.graph.add_node(p)
     }
 
     /// Up to `k` vertices nearest to `p`, nearest first, excluding `p`'s own vertex `except`.
     #[must_use]
-    pub fn k_nearest(&self, p: &Point2, k: usize, except: NodeIndex) -> Vec<NodeIndex> {
+    pub(crate) fn k_nearest(&self, p: &Point2, k: usize, except: NodeIndex) -> Vec<NodeIndex> {
         self.kd
             .k_nearest(&[p.x, p.y], k + 1)
             .into_iter()
@@ -40,7 +40,7 @@ impl Roadmap {
 
     /// A* from `s` to `g`: the sequence of vertices, or `None`.
     #[must_use]
-    pub fn astar(&self, s: NodeIndex, g: NodeIndex) -> Option<Vec<NodeIndex>> {
+    pub(crate) fn astar(&self, s: NodeIndex, g: NodeIndex) -> Option<Vec<NodeIndex>> {
         let goal = self.graph[g];
         petgraph::algo::astar(
             &self.graph,

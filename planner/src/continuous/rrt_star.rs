@@ -12,7 +12,7 @@ use rand_chacha::ChaCha8Rng;
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Progress {
     /// The iteration just finished (1-based).
-    pub iteration: u64,
+    pub(crate) iteration: u64,
     /// The cost of the best path so far, if any.
     pub best: Option<f64>,
 }

@@ -11,15 +11,15 @@ use rand_chacha::ChaCha8Rng;
 #[derive(Clone, Debug, PartialEq)]
 pub struct SamplingParams {
     /// Seed of the planner's ChaCha8 random generator. Default 1.
-    pub seed: u64,
+    pub(crate) seed: u64,
     /// The budget in iterations (one random sample each). Default 100 000.
-    pub budget: u64,
+    pub(crate) budget: u64,
     /// Longest tree edge; 0 means a fifth of the bounds' diagonal (OMPL's default). Default 0.
-    pub range: f64,
+    pub(crate) range: f64,
     /// Probability of sampling the goal itself (RRT, RRT*). Default 0.05.
-    pub goal_bias: f64,
+    pub(crate) goal_bias: f64,
     /// Neighbours each new roadmap vertex is joined to (PRM: 10, lazy PRM: 10). Default 10.
-    pub k: usize,
+    pub(crate) k: usize,
 }
 
 impl Default for SamplingParams {
@@ -47,7 +47,7 @@ impl SamplingParams {
 
     /// The range in use for a workspace (resolving 0 to a fifth of the diagonal).
     #[must_use]
-    pub fn range_for(&self, ws: &Workspace2d) -> f64 {
+    pub(crate) fn range_for(&self, ws: &Workspace2d) -> f64 {
         if self.range > 0.0 {
             self.range
         } else {
@@ -62,7 +62,7 @@ pub struct PlanStats {
     /// Iterations used (samples drawn).
     pub iterations: u64,
     /// The iteration at which the first solution was found.
-    pub first_solution: u64,
+    pub(crate) first_solution: u64,
     /// Validity checks made.
     pub checks: CheckCounts,
     /// Vertices in the tree(s) or roadmap at the end.
@@ -88,7 +88,7 @@ impl Solution {
 
 /// A uniform sample of robot positions inside the bounds.
 #[must_use]
-pub fn sample_uniform(ws: &Workspace2d, rng: &mut ChaCha8Rng) -> Point2 {
+pub(crate) fn sample_uniform(ws: &Workspace2d, rng: &mut ChaCha8Rng) -> Point2 {
     let r = ws.robot_radius;
     let (lo, hi) = (ws.min.x + r, ws.max.x - r);
     let (lo_y, hi_y) = (ws.min.y + r, ws.max.y - r);
@@ -100,7 +100,7 @@ pub fn sample_uniform(ws: &Workspace2d, rng: &mut ChaCha8Rng) -> Point2 {
 
 /// The point at most `range` from `from` towards `to` (`to` itself when it is closer).
 #[must_use]
-pub fn steer(from: &Point2, to: &Point2, range: f64) -> Point2 {
+pub(crate) fn steer(from: &Point2, to: &Point2, range: f64) -> Point2 {
     let d = to - from;
     let n = d.norm();
     if n <= range {
@@ -112,7 +112,7 @@ pub fn steer(from: &Point2, to: &Point2, range: f64) -> Point2 {
 
 /// A tree of positions: each vertex knows its parent (the root is its own parent).
 #[derive(Clone, Debug, Default)]
-pub struct Tree {
+pub(crate) struct Tree {
     kd: KdTree<2>,
     parent: Vec<usize>,
 }
@@ -120,7 +120,7 @@ pub struct Tree {
 impl Tree {
     /// A tree with one vertex, the root.
     #[must_use]
-    pub fn new(root: Point2) -> Self {
+    pub(crate) fn new(root: Point2) -> Self {
         let mut t = Tree::default();
         t.kd.insert([root.x, root.y]);
         t.parent.push(0);
@@ -128,50 +128,44 @@ impl Tree {
     }
 
     /// Adds a vertex under `parent` and returns its index.
-    pub fn add(&mut self, p: Point2, parent: usize) -> usize {
+    pub(crate) fn add(&mut self, p: Point2, parent: usize) -> usize {
         self.parent.push(parent);
         self.kd.insert([p.x, p.y])
     }
 
     /// The number of vertices.
     #[must_use]
-    pub fn len(&self) -> usize {
+    pub(crate) fn len(&self) -> usize {
         self.parent.len()
-    }
-
-    /// True when the tree has no vertex (never, once built by [`Tree::new`]).
-    #[must_use]
-    pub fn is_empty(&self) -> bool {
-        self.parent.is_empty()
     }
 
     /// The position of vertex `i`.
     #[must_use]
-    pub fn point(&self, i: usize) -> Point2 {
+    pub(crate) fn point(&self, i: usize) -> Point2 {
         let p = self.kd.point(i);
         Point2::new(p[0], p[1])
     }
 
     /// The parent of vertex `i`.
     #[must_use]
-    pub fn parent(&self, i: usize) -> usize {
+    pub(crate) fn parent(&self, i: usize) -> usize {
         self.parent[i]
     }
 
     /// Re-parents vertex `i`.
-    pub fn set_parent(&mut self, i: usize, parent: usize) {
+    pub(crate) fn set_parent(&mut self, i: usize, parent: usize) {
         self.parent[i] = parent;
     }
 
     /// The vertex nearest to `q`.
     #[must_use]
-    pub fn nearest(&self, q: &Point2) -> usize {
+    pub(crate) fn nearest(&self, q: &Point2) -> usize {
         self.kd.nearest(&[q.x, q.y]).map_or(0, |(i, _)| i)
     }
 
     /// Up to `k` vertices nearest to `q`, nearest first.
     #[must_use]
-    pub fn k_nearest(&self, q: &Point2, k: usize) -> Vec<usize> {
+    pub(crate) fn k_nearest(&self, q: &Point2, k: usize) -> Vec<usize> {
         self.kd
             .k_nearest(&[q.x, q.y], k)
             .into_iter()
@@ -181,7 +175,7 @@ impl Tree {
 
     /// The path from the root to vertex `i`.
     #[must_use]
-    pub fn path_to(&self, mut i: usize) -> Vec<Point2> {
+    pub(crate) fn path_to(&self, mut i: usize) -> Vec<Point2> {
         let mut out = vec![self.point(i)];
         while self.parent[i] != i {
             i = self.parent[i];

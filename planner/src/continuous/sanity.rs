@@ -12,10 +12,10 @@ use crate::error::PlanError;
 
 /// The largest magnitude of a coordinate, radius or size: three squared differences of
 /// two such numbers stay below `f64::MAX`.
-pub const COORD_LIMIT: f64 = 1e150;
+pub(crate) const COORD_LIMIT: f64 = 1e150;
 
 /// The most states a discrete motion check may test across the bounds' diagonal.
-pub const MAX_STATES_ACROSS: f64 = 1e6;
+pub(crate) const MAX_STATES_ACROSS: f64 = 1e6;
 
 fn bad(reason: String) -> PlanError {
     PlanError::BadWorkspace(reason)
@@ -56,7 +56,7 @@ fn radius(what: &str, r: f64) -> Result<(), PlanError> {
 ///
 /// # Errors
 /// [`PlanError::BadWorkspace`] saying what is wrong.
-pub fn check_2d(ws: &Workspace2d) -> Result<(), PlanError> {
+pub(crate) fn check_2d(ws: &Workspace2d) -> Result<(), PlanError> {
     let (min, max) = ([ws.min.x, ws.min.y], [ws.max.x, ws.max.y]);
     numbers("the bounds", &[min, max].concat())?;
     extent(&min, &max)?;
@@ -85,7 +85,7 @@ pub fn check_2d(ws: &Workspace2d) -> Result<(), PlanError> {
 ///
 /// # Errors
 /// [`PlanError::BadWorkspace`] saying what is wrong.
-pub fn check_3d(ws: &Workspace3d) -> Result<(), PlanError> {
+pub(crate) fn check_3d(ws: &Workspace3d) -> Result<(), PlanError> {
     let (min, max) = (
         [ws.min.x, ws.min.y, ws.min.z],
         [ws.max.x, ws.max.y, ws.max.z],

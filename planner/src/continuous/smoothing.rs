@@ -2,7 +2,7 @@
 //! natural cubic spline interpolation checked for collisions and curvature.
 
 use super::workspace2d::{CheckCounts, Checker, MotionCheck, Workspace2d};
-use crate::math::{Point2, length_polyline2};
+use crate::math::Point2;
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use std::fmt;
@@ -294,17 +294,6 @@ pub fn spline_path(
         knots = next;
     }
     Err(SplineError::Collision)
-}
-
-/// The length ratio of a smoothed path to the original (1 when unchanged).
-#[must_use]
-pub fn length_ratio(before: &[Point2], after: &[Point2]) -> f64 {
-    let b = length_polyline2(before);
-    if b > 0.0 {
-        length_polyline2(after) / b
-    } else {
-        1.0
-    }
 }
 
 /// The shortcut pipeline the command line uses: greedy, then 100 random attempts (seeded).

@@ -95,13 +95,13 @@ impl Polygon {
 
     /// The parry shape.
     #[must_use]
-    pub fn shape(&self) -> &ConvexPolygon {
+    pub(crate) fn shape(&self) -> &ConvexPolygon {
         &self.shape
     }
 
     /// The distance from `p` to the polygon (0 inside).
     #[must_use]
-    pub fn distance_to_point(&self, p: &Point2) -> f64 {
+    pub(crate) fn distance_to_point(&self, p: &Point2) -> f64 {
         self.shape
             .distance_to_point(&Isometry2::identity(), p, true)
     }
@@ -173,7 +173,7 @@ impl Workspace2d {
 
     /// True when the robot centred at `p` lies inside the bounds (all of its disc).
     #[must_use]
-    pub fn in_bounds(&self, p: &Point2) -> bool {
+    pub(crate) fn in_bounds(&self, p: &Point2) -> bool {
         let r = self.robot_radius;
         p.x >= self.min.x + r
             && p.x <= self.max.x - r
@@ -217,7 +217,7 @@ impl Workspace2d {
     /// True when the disc swept along the segment from `a` to `b` stays in the bounds and
     /// touches no obstacle (an exact test, independent of any resolution).
     #[must_use]
-    pub fn segment_valid_exact(&self, a: &Point2, b: &Point2) -> bool {
+    pub(crate) fn segment_valid_exact(&self, a: &Point2, b: &Point2) -> bool {
         if !self.in_bounds(a) || !self.in_bounds(b) {
             return false;
         }
@@ -293,7 +293,7 @@ pub struct CheckCounts {
 #[derive(Debug)]
 pub struct Checker<'a> {
     /// The workspace checked against.
-    pub ws: &'a Workspace2d,
+    pub(crate) ws: &'a Workspace2d,
     grid: CircleGrid,
     points: Cell<u64>,
     motions: Cell<u64>,
@@ -313,7 +313,7 @@ impl<'a> Checker<'a> {
 
     /// Checks one state, counting it.
     #[must_use]
-    pub fn point_valid(&self, p: &Point2) -> bool {
+    pub(crate) fn point_valid(&self, p: &Point2) -> bool {
         self.points.set(self.points.get() + 1);
         let ws = self.ws;
         if !ws.in_bounds(p) {
@@ -334,7 +334,7 @@ impl<'a> Checker<'a> {
 
     /// Checks the motion from `a` (assumed valid) to `b` by the workspace's [`MotionCheck`].
     #[must_use]
-    pub fn motion_valid(&self, a: &Point2, b: &Point2) -> bool {
+    pub(crate) fn motion_valid(&self, a: &Point2, b: &Point2) -> bool {
         self.motions.set(self.motions.get() + 1);
         match self.ws.motion {
             MotionCheck::Exact => self.ws.segment_valid_exact(a, b),
@@ -370,7 +370,7 @@ impl<'a> Checker<'a> {
 
     /// The checks counted so far.
     #[must_use]
-    pub fn counts(&self) -> CheckCounts {
+    pub(crate) fn counts(&self) -> CheckCounts {
         CheckCounts {
             points: self.points.get(),
             motions: self.motions.get(),

@@ -99,7 +99,7 @@ impl Workspace3d {
 
     /// True when the robot's sphere at `p` is inside the bounds.
     #[must_use]
-    pub fn in_bounds(&self, p: &Point3) -> bool {
+    pub(crate) fn in_bounds(&self, p: &Point3) -> bool {
         let r = self.robot_radius;
         (0..3).all(|i| p[i] >= self.min[i] + r && p[i] <= self.max[i] - r)
     }
@@ -118,14 +118,14 @@ impl Workspace3d {
 
     /// True when the robot at `p` is inside the bounds and touches no obstacle.
     #[must_use]
-    pub fn point_valid(&self, p: &Point3) -> bool {
+    pub(crate) fn point_valid(&self, p: &Point3) -> bool {
         self.checks.set(self.checks.get() + 1);
         self.in_bounds(p) && self.clearance(p) > self.robot_radius
     }
 
     /// True when the sphere swept from `a` to `b` stays inside the bounds and free (exact).
     #[must_use]
-    pub fn segment_valid(&self, a: &Point3, b: &Point3) -> bool {
+    pub(crate) fn segment_valid(&self, a: &Point3, b: &Point3) -> bool {
         self.checks.set(self.checks.get() + 1);
         if !self.in_bounds(a) || !self.in_bounds(b) {
             return false;

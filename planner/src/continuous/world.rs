@@ -27,7 +27,7 @@ pub struct World2d {
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct WorldError {
     /// The file name as given (or `<input>`).
-    pub file: String,
+    pub(crate) file: String,
     /// The 1-based line (0 when the error has no position, such as an unreadable file).
     pub line: usize,
     /// The 1-based column.
@@ -167,7 +167,7 @@ impl Ctx<'_> {
 /// The largest magnitude of a coordinate, radius or size in a world file: a million units
 /// (1000 km in metres) holds rooms to cities, and keeps every squared distance exact to far
 /// below a unit and far from overflowing (see [`super::sanity`]).
-pub const COORD_RANGE: f64 = 1e6;
+pub(crate) const COORD_RANGE: f64 = 1e6;
 
 pub(super) fn in_range(x: f64) -> bool {
     x.is_finite() && x.abs() <= COORD_RANGE

@@ -23,23 +23,23 @@ pub(crate) struct LineBits {
 /// Where a scan stopped: the position, and whether it stopped because that cell is
 /// blocked (a dead end) rather than because it has a forced neighbour.
 pub(crate) struct Stop {
-    pub pos: u32,
-    pub blocked: bool,
+    pub(crate) pos: u32,
+    pub(crate) blocked: bool,
 }
 
 /// What a straight arrival at a cell sees along its line: whether the next cell is free,
 /// forced neighbours at the cell on lines `line - 1` and `line + 1`, and where a scan on
 /// stops (meaningful only when `ahead`).
 pub(crate) struct Probe {
-    pub ahead: bool,
-    pub forced_lo: bool,
-    pub forced_hi: bool,
-    pub stop: Stop,
+    pub(crate) ahead: bool,
+    pub(crate) forced_lo: bool,
+    pub(crate) forced_hi: bool,
+    pub(crate) stop: Stop,
 }
 
 impl LineBits {
     /// All positions blocked.
-    pub fn new(lines: usize, len: usize) -> Self {
+    pub(crate) fn new(lines: usize, len: usize) -> Self {
         let words_per_line = (len + PAD).div_ceil(64) + 2;
         LineBits {
             words_per_line,
@@ -48,7 +48,7 @@ impl LineBits {
     }
 
     /// Sets position `pos` of line `line` free or blocked.
-    pub fn set(&mut self, line: usize, pos: usize, free: bool) {
+    pub(crate) fn set(&mut self, line: usize, pos: usize, free: bool) {
         let b = PAD + pos;
         let w = line * self.words_per_line + b / 64;
         if free {
@@ -73,7 +73,7 @@ impl LineBits {
     /// the cell before it is blocked there). The line's end must be blocked (the grid's
     /// border), which ends every scan.
     #[inline(always)]
-    pub fn scan_up(&self, line: usize, pos: u32) -> Stop {
+    pub(crate) fn scan_up(&self, line: usize, pos: u32) -> Stop {
         let mut p = i64::from(pos);
         loop {
             // Bit i is position p + i; the result's bit i is position p + 1 + i.
@@ -98,7 +98,7 @@ impl LineBits {
     /// The [`Probe`] of an arrival at `pos` moving towards higher positions: one window per
     /// line serves the forced-neighbour tests at `pos` and the scan's first 62 cells.
     #[inline(always)]
-    pub fn probe_up(&self, line: usize, pos: u32) -> Probe {
+    pub(crate) fn probe_up(&self, line: usize, pos: u32) -> Probe {
         // Bit j is position pos - 1 + j.
         let p = i64::from(pos) - 1;
         let (cur, a, b) = (
@@ -135,7 +135,7 @@ impl LineBits {
 
     /// As [`Self::probe_up`], towards lower positions.
     #[inline(always)]
-    pub fn probe_down(&self, line: usize, pos: u32) -> Probe {
+    pub(crate) fn probe_down(&self, line: usize, pos: u32) -> Probe {
         // Bit j is position pos - 62 + j: bit 62 is `pos`, bit 63 the cell before it.
         let base = i64::from(pos) - 62;
         let (cur, a, b) = (
@@ -174,7 +174,7 @@ impl LineBits {
     /// As [`Self::scan_up`], towards lower positions. Position 0 must be blocked (the
     /// grid's border), which ends every scan.
     #[inline(always)]
-    pub fn scan_down(&self, line: usize, pos: u32) -> Stop {
+    pub(crate) fn scan_down(&self, line: usize, pos: u32) -> Stop {
         let mut p = i64::from(pos);
         loop {
             // Bit j is position p - 63 + j, for the cells (j < 63) and their previous cells

@@ -17,7 +17,7 @@ const FIRST_RING: usize = 256;
 
 /// A monotone min-queue of `(key, item)` pairs.
 #[derive(Debug)]
-pub struct BucketQueue<T> {
+pub(crate) struct BucketQueue<T> {
     buckets: Vec<Vec<(Cost, T)>>,
     /// The bucket (key / [`SCALE`]) being popped; it is sorted, largest key first.
     current: u64,
@@ -39,7 +39,7 @@ impl<T> Default for BucketQueue<T> {
 
 impl<T: Copy> BucketQueue<T> {
     /// Empties the queue and resets its floor to `floor` (a search's first key).
-    pub fn clear(&mut self, floor: Cost) {
+    pub(crate) fn clear(&mut self, floor: Cost) {
         for b in &mut self.buckets {
             b.clear();
         }
@@ -48,15 +48,17 @@ impl<T: Copy> BucketQueue<T> {
         self.len = 0;
     }
 
-    /// Number of entries.
+    /// Number of entries (the tests compare it with a reference queue).
+    #[cfg(test)]
     #[must_use]
-    pub fn len(&self) -> usize {
+    pub(crate) fn len(&self) -> usize {
         self.len
     }
 
     /// True when empty.
+    #[cfg(test)]
     #[must_use]
-    pub fn is_empty(&self) -> bool {
+    pub(crate) fn is_empty(&self) -> bool {
         self.len == 0
     }
 
@@ -68,7 +70,7 @@ impl<T: Copy> BucketQueue<T> {
     /// Adds an entry; `key` must be at least the floor (debug-checked; in release a smaller
     /// key is treated as equal to it).
     #[inline(always)]
-    pub fn push(&mut self, key: Cost, item: T) {
+    pub(crate) fn push(&mut self, key: Cost, item: T) {
         debug_assert!(key >= self.last, "bucket queue keys must not decrease");
         let key = key.max(self.last);
         let bucket = key / SCALE;
@@ -104,7 +106,7 @@ impl<T: Copy> BucketQueue<T> {
 
     /// Removes an entry with the smallest key.
     #[inline]
-    pub fn pop(&mut self) -> Option<(Cost, T)> {
+    pub(crate) fn pop(&mut self) -> Option<(Cost, T)> {
         if self.len == 0 {
             return None;
         }

@@ -16,16 +16,16 @@ use std::cmp::Ordering;
 pub type Cost = u64;
 
 /// Units per cell (2^20).
-pub const SCALE: Cost = 1 << 20;
+pub(crate) const SCALE: Cost = 1 << 20;
 
 /// The cost of a straight (orthogonal) move: one cell.
-pub const STRAIGHT: Cost = SCALE;
+pub(crate) const STRAIGHT: Cost = SCALE;
 
 /// The cost of a diagonal move: sqrt(2) cells, rounded to the nearest unit.
-pub const DIAGONAL: Cost = 1_482_910;
+pub(crate) const DIAGONAL: Cost = 1_482_910;
 
 /// The cost of an unreached node; larger than any real path cost.
-pub const INFINITE: Cost = Cost::MAX / 4;
+pub(crate) const INFINITE: Cost = Cost::MAX / 4;
 
 /// Converts a length in cells to a [`Cost`], rounding to the nearest unit.
 #[must_use]
@@ -42,27 +42,20 @@ pub fn len_of_cost(cost: Cost) -> f64 {
 /// The octile distance (8-connected, no obstacles) between cells `dx` and `dy` apart.
 #[inline]
 #[must_use]
-pub fn octile(dx: u32, dy: u32) -> Cost {
+pub(crate) fn octile(dx: u32, dy: u32) -> Cost {
     let (lo, hi) = if dx < dy { (dx, dy) } else { (dy, dx) };
     Cost::from(lo) * DIAGONAL + Cost::from(hi - lo) * STRAIGHT
 }
 
-/// The Euclidean distance between cells `dx` and `dy` apart, as a [`Cost`].
-#[inline]
-#[must_use]
-pub fn euclid(dx: u32, dy: u32) -> Cost {
-    cost_of_len(f64::from(dx).hypot(f64::from(dy)))
-}
-
 /// An open-list entry: smallest `f` first, then largest `g`, then smallest node index.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub struct Open {
+pub(crate) struct Open {
     /// `g + h`.
-    pub f: Cost,
+    pub(crate) f: Cost,
     /// The cost from the search's source.
-    pub g: Cost,
+    pub(crate) g: Cost,
     /// The node (a padded cell index).
-    pub node: u32,
+    pub(crate) node: u32,
 }
 
 impl Ord for Open {

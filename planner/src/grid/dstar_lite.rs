@@ -59,7 +59,7 @@ impl DStarLite {
 
     /// The cells whose distance to the goal the planner has computed (for pictures).
     #[must_use]
-    pub fn expanded_cells(&self) -> Vec<Cell> {
+    pub(crate) fn expanded_cells(&self) -> Vec<Cell> {
         (0..self.g.len() as u32)
             .filter(|&i| self.g[i as usize] < INFINITE && self.grid.free_at(i))
             .map(|i| self.grid.cell(i))

@@ -35,9 +35,9 @@ const fn ascending(axis: u8) -> bool {
 /// A cell by padded index and padded column and row (`(x + 1, y + 1)`).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub(crate) struct At {
-    pub index: u32,
-    pub col: u32,
-    pub row: u32,
+    pub(crate) index: u32,
+    pub(crate) col: u32,
+    pub(crate) row: u32,
 }
 
 impl At {
@@ -80,7 +80,7 @@ pub(crate) struct Jumper<'a> {
 
 impl<'a> Jumper<'a> {
     /// Jumps on `grid` towards `goal` (padded index).
-    pub fn new(grid: &'a Grid, goal: u32) -> Self {
+    pub(crate) fn new(grid: &'a Grid, goal: u32) -> Self {
         let (rows, cols) = grid.line_bits();
         let (x, y) = grid.cell(goal);
         Jumper {
@@ -98,13 +98,13 @@ impl<'a> Jumper<'a> {
 
     /// True when the padded index is free.
     #[inline(always)]
-    pub fn ok(&self, i: u32) -> bool {
+    pub(crate) fn ok(&self, i: u32) -> bool {
         self.free[i as usize] != 0
     }
 
     /// The padded-index offset of a step along `axis`.
     #[inline(always)]
-    pub fn offset<const A: u8>(&self) -> i64 {
+    pub(crate) fn offset<const A: u8>(&self) -> i64 {
         match A {
             EAST => 1,
             WEST => -1,
@@ -115,14 +115,14 @@ impl<'a> Jumper<'a> {
 
     /// The cell one step along `A` from `i`.
     #[inline(always)]
-    pub fn next<const A: u8>(&self, i: u32) -> u32 {
+    pub(crate) fn next<const A: u8>(&self, i: u32) -> u32 {
         (i64::from(i) + self.offset::<A>()) as u32
     }
 
     /// Jumps straight along `A` from `from`: the first cell that is the goal or has a
     /// forced neighbour, `None` at a dead end.
     #[inline(always)]
-    pub fn straight<const A: u8>(&self, from: At) -> Option<At> {
+    pub(crate) fn straight<const A: u8>(&self, from: At) -> Option<At> {
         if self.ok(self.next::<A>(from.index)) {
             self.scan::<A>(from)
         } else {
@@ -132,7 +132,7 @@ impl<'a> Jumper<'a> {
 
     /// [`Self::straight`] once the first step is known to be free.
     #[inline(always)]
-    pub fn scan<const A: u8>(&self, from: At) -> Option<At> {
+    pub(crate) fn scan<const A: u8>(&self, from: At) -> Option<At> {
         let (bits, line, pos) = if horizontal(A) {
             (self.rows, from.row, from.col)
         } else {
@@ -150,7 +150,7 @@ impl<'a> Jumper<'a> {
     /// forced neighbours at `from` on the higher and the lower side (east or south, west
     /// or north), and the jump on along `A`.
     #[inline(always)]
-    pub fn probe<const A: u8>(&self, from: At) -> (bool, bool, bool, Option<At>) {
+    pub(crate) fn probe<const A: u8>(&self, from: At) -> (bool, bool, bool, Option<At>) {
         let (bits, line, pos) = if horizontal(A) {
             (self.rows, from.row, from.col)
         } else {
@@ -195,14 +195,14 @@ impl<'a> Jumper<'a> {
 
     /// True when the diagonal step along `H + V` from `i` is a move (no corner cut).
     #[inline(always)]
-    pub fn diagonal_step_free<const H: u8, const V: u8>(&self, i: u32) -> bool {
+    pub(crate) fn diagonal_step_free<const H: u8, const V: u8>(&self, i: u32) -> bool {
         let h = self.next::<H>(i);
         self.ok(h) && self.ok(self.next::<V>(i)) && self.ok(self.next::<V>(h))
     }
 
     /// Jumps diagonally along `H + V` (a horizontal and a vertical direction) from `from`.
     #[inline(never)]
-    pub fn diagonal<const H: u8, const V: u8>(&self, from: At) -> Option<At> {
+    pub(crate) fn diagonal<const H: u8, const V: u8>(&self, from: At) -> Option<At> {
         let mut x = from;
         loop {
             if !self.diagonal_step_free::<H, V>(x.index) {

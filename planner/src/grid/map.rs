@@ -98,20 +98,20 @@ impl Grid {
 
     /// Distance between vertically adjacent padded indices (`width + 2`).
     #[must_use]
-    pub fn stride(&self) -> u32 {
+    pub(crate) fn stride(&self) -> u32 {
         self.stride
     }
 
     /// Number of padded indices (the length of per-node arrays a planner needs).
     #[must_use]
-    pub fn padded_len(&self) -> usize {
+    pub(crate) fn padded_len(&self) -> usize {
         self.free.len()
     }
 
     /// The padded index of cell `(x, y)`; the cell must be inside the map.
     #[inline]
     #[must_use]
-    pub fn index(&self, (x, y): Cell) -> u32 {
+    pub(crate) fn index(&self, (x, y): Cell) -> u32 {
         debug_assert!(x < self.width && y < self.height);
         (y + 1) * self.stride + x + 1
     }
@@ -119,14 +119,14 @@ impl Grid {
     /// The cell of a padded index inside the map.
     #[inline]
     #[must_use]
-    pub fn cell(&self, index: u32) -> Cell {
+    pub(crate) fn cell(&self, index: u32) -> Cell {
         let row = ((u128::from(index) * self.recip) >> self.shift) as u32;
         (index - row * self.stride - 1, row - 1)
     }
 
     /// True when `(x, y)` lies inside the map.
     #[must_use]
-    pub fn contains(&self, x: i64, y: i64) -> bool {
+    pub(crate) fn contains(&self, x: i64, y: i64) -> bool {
         x >= 0 && y >= 0 && x < i64::from(self.width) && y < i64::from(self.height)
     }
 
@@ -147,7 +147,7 @@ impl Grid {
     /// True when the padded index is a free map cell (border indices are blocked).
     #[inline]
     #[must_use]
-    pub fn free_at(&self, index: u32) -> bool {
+    pub(crate) fn free_at(&self, index: u32) -> bool {
         self.free[index as usize] != 0
     }
 
@@ -158,7 +158,7 @@ impl Grid {
 
     /// The padded cells, 1 for free and 0 for blocked, row-major with stride [`Self::stride`].
     #[must_use]
-    pub fn raw(&self) -> &[u8] {
+    pub(crate) fn raw(&self) -> &[u8] {
         &self.free
     }
 
@@ -180,7 +180,7 @@ impl Grid {
 
     /// The padded-index offsets of the eight moves, in the order of [`DIRS`].
     #[must_use]
-    pub fn offsets(&self) -> [i64; 8] {
+    pub(crate) fn offsets(&self) -> [i64; 8] {
         let s = i64::from(self.stride);
         DIRS.map(|(dx, dy)| i64::from(dx) + i64::from(dy) * s)
     }
@@ -189,7 +189,7 @@ impl Grid {
     /// straight moves into free cells, diagonal moves into free cells whose two orthogonal
     /// neighbours are both free (no corner cutting). `index` must be a map cell.
     #[inline]
-    pub fn for_each_move(&self, index: u32, mut visit: impl FnMut(u32, bool)) {
+    pub(crate) fn for_each_move(&self, index: u32, mut visit: impl FnMut(u32, bool)) {
         let s = self.stride;
         let f = &self.free;
         let (e, w, so, n) = (index + 1, index - 1, index + s, index - s);

@@ -20,26 +20,26 @@
 //! assert!(grid::check_grid_path(&g, &jps.cells, (0, 1), (3, 1)).is_ok());
 //! ```
 
-pub mod aco;
-pub mod astar;
+pub(crate) mod aco;
+pub(crate) mod astar;
 pub mod baseline;
 mod bits;
-pub mod bucket;
-pub mod cost;
-pub mod dijkstra;
-pub mod dstar_lite;
-pub mod fmm;
+pub(crate) mod bucket;
+pub(crate) mod cost;
+pub(crate) mod dijkstra;
+pub(crate) mod dstar_lite;
+pub(crate) mod fmm;
 pub mod jps;
 mod jump;
-pub mod map;
-pub mod movingai;
-pub mod occupancy;
+pub(crate) mod map;
+pub(crate) mod movingai;
+pub(crate) mod occupancy;
 mod octile;
-pub mod path;
-pub mod plan;
-pub mod search;
-pub mod smooth;
-pub mod theta;
+pub(crate) mod path;
+pub(crate) mod plan;
+pub(crate) mod search;
+pub(crate) mod smooth;
+pub(crate) mod theta;
 
 pub use aco::{AcoParams, aco};
 pub use astar::{astar, astar_with_costs};

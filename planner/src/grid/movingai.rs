@@ -35,9 +35,9 @@ impl std::error::Error for MapError {}
 #[derive(Clone, Debug, PartialEq)]
 pub struct Query {
     /// The difficulty bucket (the file's first column).
-    pub bucket: u32,
+    pub(crate) bucket: u32,
     /// The map file the query is for, as written in the file.
-    pub map: String,
+    pub(crate) map: String,
     /// The map width the file declares.
     pub width: u32,
     /// The map height the file declares.

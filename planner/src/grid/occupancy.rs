@@ -18,19 +18,19 @@ pub struct Circle {
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Raster {
     /// Number of columns.
-    pub width: u32,
+    pub(crate) width: u32,
     /// Number of rows.
-    pub height: u32,
+    pub(crate) height: u32,
     /// The side of a cell in world units (> 0).
-    pub resolution: f64,
+    pub(crate) resolution: f64,
     /// The world coordinates of the corner of cell (0, 0).
-    pub origin: (f64, f64),
+    pub(crate) origin: (f64, f64),
 }
 
 impl Raster {
     /// The world coordinates of a cell's centre.
     #[must_use]
-    pub fn center(&self, (x, y): Cell) -> (f64, f64) {
+    pub(crate) fn center(&self, (x, y): Cell) -> (f64, f64) {
         (
             self.origin.0 + (f64::from(x) + 0.5) * self.resolution,
             self.origin.1 + (f64::from(y) + 0.5) * self.resolution,
@@ -191,7 +191,7 @@ impl DistanceMap {
 
     /// The distance at a cell (0 outside the map).
     #[must_use]
-    pub fn at(&self, (x, y): Cell) -> f64 {
+    pub(crate) fn at(&self, (x, y): Cell) -> f64 {
         if x < self.width && y < self.height {
             self.dist[(y * self.width + x) as usize]
         } else {
@@ -282,7 +282,7 @@ impl CostMap {
     /// The cost at a padded index of [`Self::passable`].
     #[inline]
     #[must_use]
-    pub fn cost_at_index(&self, index: u32) -> u8 {
+    pub(crate) fn cost_at_index(&self, index: u32) -> u8 {
         self.cost[index as usize]
     }
 }

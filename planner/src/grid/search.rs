@@ -19,10 +19,10 @@ pub struct GridPath {
 
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct Node {
-    pub g: Cost,
-    pub parent: u32,
+    pub(crate) g: Cost,
+    pub(crate) parent: u32,
     /// `== gen`: seen (g and parent valid); `== gen + 1`: closed.
-    pub mark: u32,
+    pub(crate) mark: u32,
 }
 
 /// Per-node storage reused across queries on grids of one size: g-values, parents and a
@@ -82,7 +82,7 @@ impl SearchSpace {
 
     /// True when `node` was expanded in the last search.
     #[must_use]
-    pub fn is_expanded(&self, node: u32) -> bool {
+    pub(crate) fn is_expanded(&self, node: u32) -> bool {
         if self.jumped {
             let word = self.shut.get(node as usize / 64).copied().unwrap_or(0);
             return word & (1 << (node % 64)) != 0;
@@ -94,7 +94,7 @@ impl SearchSpace {
 
     /// The cells the last search expanded (closed), in index order.
     #[must_use]
-    pub fn expanded_cells(&self, grid: &Grid) -> Vec<Cell> {
+    pub(crate) fn expanded_cells(&self, grid: &Grid) -> Vec<Cell> {
         (0..grid.padded_len() as u32)
             .filter(|&i| self.is_expanded(i) && grid.free_at(i))
             .map(|i| grid.cell(i))

@@ -39,7 +39,7 @@ pub fn centres(path: &[Cell]) -> Vec<(f64, f64)> {
 /// The distance from the point `p` (cell units) to the nearest blocked cell (or the
 /// outside of the map), looking `reach` cells around it; `reach` when none is nearer.
 #[must_use]
-pub fn clearance_at(grid: &Grid, p: (f64, f64), reach: f64) -> f64 {
+pub(crate) fn clearance_at(grid: &Grid, p: (f64, f64), reach: f64) -> f64 {
     let r = reach.ceil() as i64 + 1;
     let (cx, cy) = (p.0.floor() as i64, p.1.floor() as i64);
     let mut best = reach;

@@ -13,11 +13,11 @@ use std::collections::VecDeque;
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Move {
     /// The robot.
-    pub robot: usize,
+    pub(crate) robot: usize,
     /// Where it was.
-    pub from: usize,
+    pub(crate) from: usize,
     /// Where it goes (adjacent and empty).
-    pub to: usize,
+    pub(crate) to: usize,
 }
 
 struct World<'g> {
