@@ -3,6 +3,19 @@
 //! file's metadata before it is opened, so a FIFO, a directory or a device such as
 //! `/dev/urandom` is an error at once, never a read that blocks or never ends. The limits are
 //! documented in `docs/scenarios.md` ("Files").
+//!
+//! An embedder uses [`read_text`] with [`TEXT_LIMIT`] or [`MAP_LIMIT`], and [`check_file`]
+//! to check a path named now and read later; both fail with a [`ReadError`].
+//!
+//! ```
+//! let dir = std::env::temp_dir().join(format!("readylog-input-doc-{}", std::process::id()));
+//! std::fs::create_dir_all(&dir).unwrap();
+//! let path = dir.join("a.txt");
+//! std::fs::write(&path, "hello").unwrap();
+//! assert_eq!(readylog_input::read_text(&path, readylog_input::TEXT_LIMIT).unwrap(), "hello");
+//! assert!(readylog_input::read_text(&dir, readylog_input::TEXT_LIMIT).is_err());
+//! std::fs::remove_dir_all(&dir).unwrap();
+//! ```
 
 use std::fmt;
 use std::fs::{FileType, Metadata};
@@ -118,7 +131,7 @@ pub fn check_file(path: &Path, limit: u64) -> Result<u64, ReadError> {
 ///
 /// # Errors
 /// See [`check_file`]; also a read error.
-pub fn read_bytes(path: &Path, limit: u64) -> Result<Vec<u8>, ReadError> {
+fn read_bytes(path: &Path, limit: u64) -> Result<Vec<u8>, ReadError> {
     check_file(path, limit)?;
     let file = std::fs::File::open(path).map_err(ReadError::Io)?;
     regular(&file.metadata().map_err(ReadError::Io)?, limit)?;
