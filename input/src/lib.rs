@@ -151,7 +151,7 @@ fn read_bytes(path: &Path, limit: u64) -> Result<Vec<u8>, ReadError> {
 /// Reads `path` as UTF-8 text, a regular file of at most `limit` bytes.
 ///
 /// # Errors
-/// See [`read_bytes`]; also text that is not UTF-8.
+/// See [`check_file`]; also a read error, or text that is not UTF-8.
 pub fn read_text(path: &Path, limit: u64) -> Result<String, ReadError> {
     String::from_utf8(read_bytes(path, limit)?)
         .map_err(|e| ReadError::NotUtf8(e.utf8_error().valid_up_to()))

@@ -12,17 +12,17 @@ use crate::math::{Isometry2, Point2, Vector2};
 pub struct ApfParams {
     /// Attractive gain. The attraction is quadratic within 1 unit of the goal and conic
     /// (constant magnitude) beyond. Default 1.
-    pub(crate) k_att: f64,
+    pub k_att: f64,
     /// Repulsive gain. Default 1.
-    pub(crate) eta: f64,
+    pub eta: f64,
     /// Distance within which an obstacle repels (from the robot's edge). Default 2.
-    pub(crate) influence: f64,
+    pub influence: f64,
     /// Length of one descent step. Default 0.05.
-    pub(crate) step: f64,
+    pub step: f64,
     /// Steps allowed. Default 20 000.
-    pub(crate) budget: u64,
+    pub budget: u64,
     /// Steps over which too little progress means a local minimum. Default 100.
-    pub(crate) window: usize,
+    pub window: usize,
 }
 
 impl Default for ApfParams {

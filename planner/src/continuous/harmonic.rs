@@ -18,12 +18,12 @@ use crate::math::Point2;
 pub struct HarmonicParams {
     /// Cell side in world units. A cell is free only if its whole square is free for the
     /// robot, so paths between free cell centres are valid. Default 0.25.
-    pub(crate) cell: f64,
+    pub cell: f64,
     /// Gauss-Seidel sweeps allowed. Default 50 000.
-    pub(crate) budget: u64,
+    pub budget: u64,
     /// Stop relaxing once the start is reached and no value changes by more than this
     /// fraction of itself in a sweep. Default 1e-4.
-    pub(crate) tolerance: f64,
+    pub tolerance: f64,
 }
 
 impl Default for HarmonicParams {

@@ -11,15 +11,15 @@ use rand_chacha::ChaCha8Rng;
 #[derive(Clone, Debug, PartialEq)]
 pub struct SamplingParams {
     /// Seed of the planner's ChaCha8 random generator. Default 1.
-    pub(crate) seed: u64,
+    pub seed: u64,
     /// The budget in iterations (one random sample each). Default 100 000.
-    pub(crate) budget: u64,
+    pub budget: u64,
     /// Longest tree edge; 0 means a fifth of the bounds' diagonal (OMPL's default). Default 0.
-    pub(crate) range: f64,
+    pub range: f64,
     /// Probability of sampling the goal itself (RRT, RRT*). Default 0.05.
-    pub(crate) goal_bias: f64,
+    pub goal_bias: f64,
     /// Neighbours each new roadmap vertex is joined to (PRM: 10, lazy PRM: 10). Default 10.
-    pub(crate) k: usize,
+    pub k: usize,
 }
 
 impl Default for SamplingParams {

@@ -242,7 +242,7 @@ impl Workspace2d {
         })
     }
 
-    /// Checks the workspace's numbers ([`super::sanity::check_2d`]), then the start and
+    /// Checks the workspace's numbers (the planner's sanity checks), then the start and
     /// goal of a query: inside the bounds, then free of obstacles.
     pub fn check_endpoints(&self, start: &Point2, goal: &Point2) -> Result<(), PlanError> {
         super::sanity::check_2d(self)?;

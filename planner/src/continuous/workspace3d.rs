@@ -184,7 +184,7 @@ impl Workspace3d {
         true
     }
 
-    /// Checks the workspace's numbers ([`super::sanity::check_3d`]), then the start and
+    /// Checks the workspace's numbers (the planner's sanity checks), then the start and
     /// goal of a query.
     pub fn check_endpoints(&self, start: &Point3, goal: &Point3) -> Result<(), PlanError> {
         super::sanity::check_3d(self)?;

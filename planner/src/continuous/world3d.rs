@@ -92,7 +92,7 @@ pub fn world_dimension(text: &str) -> usize {
 }
 
 /// Parses a 3D world file's text; `file` names it in error messages.
-pub(crate) fn parse_world3d(text: &str, file: &str) -> Result<World3d, WorldError> {
+pub fn parse_world3d(text: &str, file: &str) -> Result<World3d, WorldError> {
     let cx = Ctx { file, text };
     let raw: RawFile = toml::from_str(text)
         .map_err(|e| cx.err(e.span().unwrap_or(0..0), e.message().to_string()))?;

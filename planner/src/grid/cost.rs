@@ -16,7 +16,7 @@ use std::cmp::Ordering;
 pub type Cost = u64;
 
 /// Units per cell (2^20).
-pub(crate) const SCALE: Cost = 1 << 20;
+pub const SCALE: Cost = 1 << 20;
 
 /// The cost of a straight (orthogonal) move: one cell.
 pub(crate) const STRAIGHT: Cost = SCALE;

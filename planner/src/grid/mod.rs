@@ -3,7 +3,7 @@
 //!
 //! Moves are 8-connected with costs 1 and sqrt 2 and no corner cutting (a diagonal move
 //! needs both orthogonal neighbours free) unless a planner says otherwise. Costs follow
-//! one ordering policy, fixed point ([`cost`]). Every planner checks its endpoints first
+//! one ordering policy, fixed point ([`Cost`]). Every planner checks its endpoints first
 //! and reports "no path" as a [`crate::PlanError`], never a panic.
 //!
 //! ```
@@ -29,7 +29,7 @@ pub(crate) mod cost;
 pub(crate) mod dijkstra;
 pub(crate) mod dstar_lite;
 pub(crate) mod fmm;
-pub mod jps;
+pub(crate) mod jps;
 mod jump;
 pub(crate) mod map;
 pub(crate) mod movingai;
@@ -43,14 +43,16 @@ pub(crate) mod theta;
 
 pub use aco::{AcoParams, aco};
 pub use astar::{astar, astar_with_costs};
-pub use cost::{Cost, cost_of_len, len_of_cost};
+pub use cost::{Cost, SCALE, cost_of_len, len_of_cost};
 pub use dijkstra::{DistanceField, dijkstra, distance_field};
 pub use dstar_lite::DStarLite;
 pub use fmm::{eikonal_field, fmm};
 pub use jps::jps;
 pub use map::{Cell, DIRS, Grid};
 pub use movingai::{MapError, Query, load_map, load_scen, parse_ascii, parse_map, parse_scen};
-pub use occupancy::{Circle, CostMap, DistanceMap, Raster, inflate, inflation_radius, rasterise};
+pub use occupancy::{
+    Circle, CostMap, DistanceMap, LETHAL, Raster, inflate, inflation_radius, rasterise,
+};
 pub use path::{
     PathFault, check_any_angle_path, check_grid_path, line_of_sight, path_length, segment_is_clear,
 };

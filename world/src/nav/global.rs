@@ -71,7 +71,7 @@ fn snap_ends(
     from: [f64; 2],
     to: [f64; 2],
 ) -> Result<(Cell, Cell), PlanError> {
-    use readylog_planner::error::Endpoint;
+    use readylog_planner::Endpoint;
     let cells = |m: f64| (m / map.res).ceil() as u32;
     let s = nearest_free(map, grid, from[0], from[1], cells(1.0))
         .ok_or(PlanError::InCollision(Endpoint::Start))?;

@@ -12,9 +12,9 @@ use std::collections::{BinaryHeap, HashMap, HashSet};
 pub struct PrioritizedParams {
     /// Latest time step a robot may still be moving at; 0 means four times the number of
     /// vertices. Default 0.
-    pub(crate) max_time: usize,
+    pub max_time: usize,
     /// Space-time A* expansions allowed per robot. Default 1 000 000.
-    pub(crate) budget: u64,
+    pub budget: u64,
 }
 
 impl Default for PrioritizedParams {
