@@ -252,3 +252,44 @@ fn a_builtin_called_with_its_own_arity_beside_a_declaration_of_its_name() {
         s(&out.stdout)
     );
 }
+
+/// The `readylog` block of `docs/language.md` that contains `marker`.
+fn doc_example(marker: &str) -> String {
+    let doc = std::fs::read_to_string(
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("docs/language.md"),
+    )
+    .expect("docs/language.md");
+    let block = doc
+        .split("```")
+        .find(|b| b.starts_with("readylog\n") && b.contains(marker))
+        .expect("the example");
+    block["readylog\n".len()..].to_string()
+}
+
+#[test]
+fn the_shortest_search_example_of_the_reference_is_shorter_than_depth_first() {
+    // docs_examples.rs checks what the example prints; this checks what the text says of
+    // the same program without the option.
+    let program = doc_example("search (shortest: true)");
+    let p = temp("depth_first.rlg", &program.replace(" (shortest: true)", ""));
+    let out = readylog(&["run", p.to_str().unwrap()]);
+    assert_eq!(out.status.code(), Some(0), "{}", s(&out.stderr));
+    let text = s(&out.stdout);
+    assert!(text.contains("  left\n"), "{text}");
+    assert_eq!(text.matches("  right\n").count(), 3, "{text}");
+    assert!(text.contains("end: 4 actions"), "{text}");
+}
+
+#[test]
+fn a_reward_that_is_nan_is_a_run_time_error_naming_the_state() {
+    let text = "fluent x: real = 0.0\nfluent k: int = 0\naction grow { effect { k := k + 1; } }\nreward = x / x;\nproc main() { solve (horizon: 2) { star { grow; } } }\n";
+    let p = temp("nan_reward.rlg", text);
+    for args in [vec!["run"], vec!["solve", "--proc", "main", "--horizon", "2"]] {
+        let mut all = args.clone();
+        all.push(p.to_str().unwrap());
+        let out = readylog(&all);
+        let err = s(&out.stderr);
+        assert_eq!(out.status.code(), Some(1), "{args:?}: {err}");
+        assert!(err.contains("the reward is NaN (not a number) in the state at time 0, x = 0.0, k = 2"), "{args:?}: {err}");
+    }
+}

@@ -3,6 +3,7 @@
 mod bench;
 mod bench_continuous;
 mod bench_grid;
+mod bench_search;
 mod check;
 mod env_process;
 mod eval;
