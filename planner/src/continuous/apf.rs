@@ -63,7 +63,7 @@ pub struct Descent {
 
 /// The negative gradient of the total potential at `q`.
 #[must_use]
-pub fn force(ws: &Workspace2d, goal: &Point2, q: &Point2, p: &ApfParams) -> Vector2 {
+pub(crate) fn force(ws: &Workspace2d, goal: &Point2, q: &Point2, p: &ApfParams) -> Vector2 {
     let to_goal = goal - q;
     let d = to_goal.norm();
     let mut f = if d > 1.0 {

@@ -3,7 +3,7 @@
 //!
 //! Moves are 8-connected with costs 1 and sqrt 2 and no corner cutting (a diagonal move
 //! needs both orthogonal neighbours free) unless a planner says otherwise. Costs follow
-//! one ordering policy, fixed point ([`cost`]). Every planner checks its endpoints first
+//! one ordering policy, fixed point ([`Cost`]). Every planner checks its endpoints first
 //! and reports "no path" as a [`crate::PlanError`], never a panic.
 //!
 //! ```
@@ -20,39 +20,39 @@
 //! assert!(grid::check_grid_path(&g, &jps.cells, (0, 1), (3, 1)).is_ok());
 //! ```
 
-pub mod aco;
-pub mod astar;
+pub(crate) mod aco;
+pub(crate) mod astar;
 pub mod baseline;
 mod bits;
-pub mod bucket;
-pub mod cost;
-pub mod dijkstra;
-pub mod dstar_lite;
-pub mod fmm;
-pub mod generic;
-pub mod jps;
+pub(crate) mod bucket;
+pub(crate) mod cost;
+pub(crate) mod dijkstra;
+pub(crate) mod dstar_lite;
+pub(crate) mod fmm;
+pub(crate) mod jps;
 mod jump;
-pub mod map;
-pub mod movingai;
-pub mod occupancy;
+pub(crate) mod map;
+pub(crate) mod movingai;
+pub(crate) mod occupancy;
 mod octile;
-pub mod path;
-pub mod plan;
-pub mod search;
-pub mod smooth;
-pub mod theta;
+pub(crate) mod path;
+pub(crate) mod plan;
+pub(crate) mod search;
+pub(crate) mod smooth;
+pub(crate) mod theta;
 
 pub use aco::{AcoParams, aco};
 pub use astar::{astar, astar_with_costs};
-pub use cost::{Cost, cost_of_len, len_of_cost};
+pub use cost::{Cost, SCALE, cost_of_len, len_of_cost};
 pub use dijkstra::{DistanceField, dijkstra, distance_field};
 pub use dstar_lite::DStarLite;
 pub use fmm::{eikonal_field, fmm};
-pub use generic::{Found, astar_by};
 pub use jps::jps;
 pub use map::{Cell, DIRS, Grid};
 pub use movingai::{MapError, Query, load_map, load_scen, parse_ascii, parse_map, parse_scen};
-pub use occupancy::{Circle, CostMap, DistanceMap, Raster, inflate, inflation_radius, rasterise};
+pub use occupancy::{
+    Circle, CostMap, DistanceMap, LETHAL, Raster, inflate, inflation_radius, rasterise,
+};
 pub use path::{
     PathFault, check_any_angle_path, check_grid_path, line_of_sight, path_length, segment_is_clear,
 };
