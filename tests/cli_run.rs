@@ -316,3 +316,39 @@ fn an_expression_at_the_checkers_limit_runs_deep_inside_solve_and_search() {
     assert_eq!(out.status.code(), Some(0), "{}", s(&out.stderr));
     assert!(s(&out.stdout).contains("handle(0)"), "{}", s(&out.stdout));
 }
+
+/// The hints of the limit errors name options that exist: `--max-enumerate` lowers or raises
+/// how many values one `pick` may enumerate (for `run` and `solve` alike).
+#[test]
+fn max_enumerate_sets_the_limit_its_error_names() {
+    let text = "domain D = 1..100\nfluent n: int = 0\naction set(x: D) { effect { n := x; } }\nproc main() { pick x in D { test x > 99; set(x); } report \"n is\", n; }\n";
+    let p = temp("enumerate.rlg", text);
+    let file = p.to_str().unwrap();
+    let out = readylog(&["run", file]);
+    assert_eq!(out.status.code(), Some(0), "{}", s(&out.stderr));
+    assert!(
+        s(&out.stdout).contains("report: n is 100"),
+        "{}",
+        s(&out.stdout)
+    );
+    for cmd in [
+        vec!["run", file, "--max-enumerate", "10"],
+        vec![
+            "solve",
+            file,
+            "--proc",
+            "main",
+            "--horizon",
+            "2",
+            "--max-enumerate",
+            "10",
+        ],
+    ] {
+        let out = readylog(&cmd);
+        let err = s(&out.stderr);
+        assert_eq!(out.status.code(), Some(1), "{cmd:?}: {err}");
+        assert!(err.contains("--max-enumerate N"), "{cmd:?}: {err}");
+    }
+    let out = readylog(&["run", file, "--max-enumerate", "0"]);
+    assert_eq!(out.status.code(), Some(2), "{}", s(&out.stderr));
+}

@@ -8,6 +8,7 @@ mod check;
 mod env_process;
 mod eval;
 mod fmt;
+mod limits;
 mod output;
 mod plan;
 mod plan_continuous;

@@ -42,6 +42,9 @@ pub struct RunArgs {
     /// scenario's `max_steps`.
     #[arg(long, value_name = "N")]
     pub max_steps: Option<u64>,
+    /// The limits that protect the machine (of every robot's program, for a scenario).
+    #[command(flatten)]
+    pub limits: super::limits::LimitArgs,
     /// An exogenous event: "TIME action(args)", for example "5.0 request(3, lab, hall)". Repeatable.
     #[arg(long, value_name = "EVENT")]
     pub exog: Vec<String>,
@@ -148,6 +151,7 @@ pub fn run(args: &RunArgs) -> ExitCode {
         Ok(loaded) => loaded,
         Err(code) => return code,
     };
+    args.limits.apply(&mut prog);
     let mut schedule = Vec::new();
     for spec in &args.exog {
         match parse_event(spec, &prog, &env) {

@@ -25,10 +25,13 @@ pub fn run(args: &RunArgs) -> ExitCode {
         return super::bad_input("--max-steps must be at least 1");
     }
     let seed = args.seed.unwrap_or(sc.seed);
-    let (world, programs) = match sc.prepare(seed) {
+    let (world, mut programs) = match sc.prepare(seed) {
         Ok(x) => x,
         Err(e) => return prepare_failed(e),
     };
+    for p in &mut programs {
+        args.limits.apply(&mut p.prog);
+    }
     let scene = world.scene();
     let sources: Vec<_> = programs
         .iter()

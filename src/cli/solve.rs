@@ -31,6 +31,9 @@ pub struct SolveArgs {
     /// Show the wall-clock planning time in the statistics (`--json` always has `time_ms`).
     #[arg(long)]
     pub timings: bool,
+    /// The limits that protect the machine.
+    #[command(flatten)]
+    pub limits: super::limits::LimitArgs,
 }
 
 /// Milliseconds of wall-clock time since the first call: the clock `--timings` gives the
@@ -46,10 +49,12 @@ pub(crate) fn wall_ms() -> f64 {
 
 /// Runs `readylog solve`.
 pub fn run(args: &SolveArgs) -> ExitCode {
-    let (sources, _env, prog, proc) = match super::run::load_proc(&args.file, &args.proc, "solve") {
-        Ok(loaded) => loaded,
-        Err(code) => return code,
-    };
+    let (sources, _env, mut prog, proc) =
+        match super::run::load_proc(&args.file, &args.proc, "solve") {
+            Ok(loaded) => loaded,
+            Err(code) => return code,
+        };
+    args.limits.apply(&mut prog);
     if args.horizon == 0 {
         return super::bad_input("--horizon must be a positive integer");
     }
