@@ -94,7 +94,15 @@ impl Semantics<'_> {
         let Some(&sid) = self.prog.lists[list as usize].get(pos as usize) else {
             return Ok(true);
         };
-        // Final when the head is (a `let` always is) and what follows is too.
+        // A `let` is final; what follows is read with its name bound, as `trans` reads it.
+        if let Stmt::Let(slot, e) = &self.prog.stmts[sid as usize].0 {
+            self.visit(sid);
+            let env2 = self
+                .bind_let(*slot, e, env, s)
+                .map_err(|e| e.at(self.loc(sid)))?;
+            return self.final_list(list, pos + 1, env2, s);
+        }
+        // Final when the head is and what follows is too.
         if !self.final_stmt(sid, env, s)? {
             return Ok(false);
         }

@@ -215,7 +215,7 @@ impl<'p> Semantics<'p> {
         self.never_final.never(self.prog, &self.nodes, n)
     }
 
-    fn loc(&self, stmt: StmtId) -> Loc {
+    pub(crate) fn loc(&self, stmt: StmtId) -> Loc {
         self.prog.stmts[stmt as usize].1
     }
 
@@ -373,7 +373,13 @@ impl<'p> Semantics<'p> {
         Ok(())
     }
 
-    fn bind_let(&mut self, slot: u16, e: &Ex, env: EnvId, s: &State) -> Result<EnvId, RunError> {
+    pub(crate) fn bind_let(
+        &mut self,
+        slot: u16,
+        e: &Ex,
+        env: EnvId,
+        s: &State,
+    ) -> Result<EnvId, RunError> {
         let mut frame = self.frame(env);
         let v = Ctx::new(self.prog, s).eval(e, &mut frame)?;
         let mut frame = self.frame(env);

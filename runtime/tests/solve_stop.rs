@@ -249,3 +249,18 @@ proc body() { while n < 20000 { inc; } }
     let p = both(text, "body", 20_000);
     assert_eq!((p.value, p.success), (20_000.0, 1.0));
 }
+
+#[test]
+fn a_let_at_the_head_of_a_loop_body_is_bound_when_finality_is_asked() {
+    // Final(let k = e; if k > 0 { inc; }) reads `k`: it must be bound there as in Trans
+    // (it was read unbound: "`>` cannot combine None and Int(0)").
+    let text = "
+fluent n: int = 0
+action inc { effect { n := n + 1; } }
+reward = n;
+proc body() { while n < 5 { let k = n + 1; if k > 0 { inc; } } }
+";
+    let p = both(text, "body", 3);
+    assert_eq!((p.value, p.success), (6.0, 1.0));
+    assert_eq!(actions(&p, text), ["inc", "inc", "inc", "horizon"]);
+}
