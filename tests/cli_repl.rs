@@ -285,3 +285,42 @@ fn reload_reads_the_changed_file_and_keeps_the_values_that_fit() {
     );
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+#[test]
+fn a_scenario_max_steps_holds_in_the_repl_unless_the_command_line_overrides_it() {
+    let dir = temp_dir("steps");
+    let floor = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("programs/delivery");
+    std::fs::write(
+        dir.join("p.rlg"),
+        "fluent n: int = 0\naction inc() { requires n < 300; effect { n := n + 1; } }\n\
+         proc main() { while n < 300 { inc(); } report \"done\"; }\n",
+    )
+    .unwrap();
+    let scenario = format!(
+        "world = \"office\"\nduration = 10.0\nmax_steps = 100\n\n[[robots]]\nname = \"r1\"\n\
+         start = [5.0, 9.0, 0.0]\nprogram = \"p.rlg\"\n\n[office]\nmap = {:?}\nlayout = {:?}\n",
+        floor.join("office.map").display().to_string(),
+        floor.join("office_rooms.toml").display().to_string(),
+    );
+    let path = dir.join("s.toml");
+    std::fs::write(&path, scenario).unwrap();
+    let p = path.to_str().unwrap();
+    let script = ":trace off\nmain();\n";
+    let (lines, code) = scenario_results(&[p], script);
+    assert_eq!(code, 1, "{lines:?}");
+    assert!(
+        lines.iter().any(|l| l.contains("budget of 100 steps")),
+        "{lines:?}"
+    );
+    let (lines, code) = scenario_results(&[p, "--max-steps", "100000"], script);
+    assert_eq!(code, 0, "{lines:?}");
+    assert!(
+        lines
+            .iter()
+            .any(|l| l.starts_with("ok: final after 300 actions")),
+        "{lines:?}"
+    );
+    let (lines, code) = scenario_results(&[p, "--max-steps", "0"], "");
+    assert_eq!(code, 2, "{lines:?}");
+    let _ = std::fs::remove_dir_all(&dir);
+}

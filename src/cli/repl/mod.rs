@@ -41,9 +41,10 @@ pub struct ReplArgs {
     /// How many simulated seconds one statement may run.
     #[arg(long, default_value_t = 3600.0, value_name = "T")]
     pub until: f64,
-    /// Stop a statement with an error after this many transitions.
-    #[arg(long, default_value_t = 1_000_000, value_name = "N")]
-    pub max_steps: u64,
+    /// Stop a statement with an error after this many transitions (default: a scenario's
+    /// `max_steps`, else 1,000,000).
+    #[arg(long, value_name = "N")]
+    pub max_steps: Option<u64>,
     /// Print each input (after `> `) before its results: a transcript of a script.
     #[arg(long)]
     pub echo: bool,
@@ -53,6 +54,9 @@ pub struct ReplArgs {
 pub fn run(args: &ReplArgs) -> ExitCode {
     if args.until.is_nan() || args.until <= 0.0 {
         return super::bad_input("--until must be a positive number of seconds");
+    }
+    if args.max_steps == Some(0) {
+        return super::bad_input("--max-steps must be at least 1");
     }
     let terminal = std::io::stdin().is_terminal() && std::io::stdout().is_terminal();
     let color = terminal && std::env::var_os("NO_COLOR").is_none();

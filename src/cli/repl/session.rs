@@ -80,6 +80,9 @@ pub struct Session {
     inputs: usize,
 }
 
+/// The transition budget of a statement without a scenario or `--max-steps`.
+const DEFAULT_MAX_STEPS: u64 = 1_000_000;
+
 impl Session {
     /// A session from the arguments: the file loaded and checked, or empty.
     pub fn open(args: &ReplArgs, color: bool) -> Result<Session, ExitCode> {
@@ -100,7 +103,7 @@ impl Session {
             watches: Vec::new(),
             live: None,
             cancel: Arc::new(AtomicBool::new(false)),
-            limits: (args.until, args.max_steps),
+            limits: (args.until, args.max_steps.unwrap_or(DEFAULT_MAX_STEPS)),
             color,
             failed: false,
             starting: true,
@@ -116,6 +119,7 @@ impl Session {
         {
             let (attached, program, binding) =
                 super::world::open(path, args.robot.as_deref()).map_err(super::super::bad_input)?;
+            s.limits.1 = args.max_steps.unwrap_or(attached.scenario.max_steps);
             s.world = Some(attached);
             s.binding = binding;
             base = Some(program);
