@@ -148,6 +148,27 @@ pub struct SolveConfig {
     pub memo: bool,
 }
 
+impl SolveConfig {
+    /// Planning `prog` to `horizon` over the program's own reward (`reward leaves` collected
+    /// at the leaves), undiscounted, memoised, with `solve`'s default node budget; set the
+    /// other fields with struct update syntax.
+    #[must_use]
+    pub fn for_program(prog: &Program, horizon: u32) -> SolveConfig {
+        let (leaves, reward) = match &prog.reward {
+            Some((leaves, r)) => (*leaves, Some(r.clone())),
+            None => (false, None),
+        };
+        SolveConfig {
+            horizon,
+            reward,
+            leaves,
+            discount: 1.0,
+            budget: crate::solve_exec::DEFAULT_SOLVE_BUDGET,
+            memo: true,
+        }
+    }
+}
+
 /// The result of planning.
 #[derive(Clone, Debug)]
 pub struct Solution {

@@ -42,19 +42,17 @@ impl Semantics<'_> {
                 "the horizon of `solve` is {horizon}, not a positive integer"
             )));
         }
-        let (reward, leaves) = match (&opts.reward, &self.prog.reward) {
-            (Some(r), _) => (Some(r.clone()), false),
-            (None, Some((leaves, r))) => (Some(r.clone()), *leaves),
-            (None, None) => (None, false),
-        };
-        Ok(SolveConfig {
-            horizon: horizon as u32,
-            reward,
-            leaves,
+        let mut cfg = SolveConfig {
             discount: num(&opts.discount)?.unwrap_or(1.0),
             budget: num(&opts.budget)?.map_or(DEFAULT_SOLVE_BUDGET, |b| b as u64),
             memo: self.memo,
-        })
+            ..SolveConfig::for_program(self.prog, horizon as u32)
+        };
+        // A `reward:` option replaces the program's, collected along the way.
+        if let Some(r) = &opts.reward {
+            (cfg.reward, cfg.leaves) = (Some(r.clone()), false);
+        }
+        Ok(cfg)
     }
 
     /// Counts planning again at `pos` in `s` against the replanning budget of its `solve`

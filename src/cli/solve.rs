@@ -64,17 +64,10 @@ pub fn run(args: &SolveArgs) -> ExitCode {
     };
     let mut sem = Semantics::new(&prog);
     let node = sem.call_node(proc, Vec::new());
-    let (reward, leaves) = match &prog.reward {
-        Some((leaves, r)) => (Some(r.clone()), *leaves),
-        None => (None, false),
-    };
     let cfg = SolveConfig {
-        horizon: args.horizon,
-        reward,
-        leaves,
-        discount: 1.0,
         budget: args.budget,
         memo: !args.no_memo,
+        ..SolveConfig::for_program(&prog, args.horizon)
     };
     let mut policies = Policies::default();
     let started = std::time::Instant::now();

@@ -40,17 +40,10 @@ fn plan(c: &Clean, p: ProcId, horizon: u32, memo: bool) -> Result<f64, RunError>
     let state = act::initial_state(&c.prog)?;
     let mut sem = Semantics::new(&c.prog);
     let node = sem.call_node(p, Vec::new());
-    let (leaves, reward) = match &c.prog.reward {
-        Some((leaves, r)) => (*leaves, Some(r.clone())),
-        None => (false, None),
-    };
     let cfg = SolveConfig {
-        horizon,
-        reward,
-        leaves,
-        discount: 1.0,
         budget: BUDGET,
         memo,
+        ..SolveConfig::for_program(&c.prog, horizon)
     };
     let mut policies = Policies::default();
     let sol = Solver::new(&mut sem, &mut policies, cfg).solve(node, &state)?;

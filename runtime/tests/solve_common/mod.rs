@@ -51,17 +51,10 @@ impl Plan {
 
 /// The options of a plan over the program's reward.
 pub fn config(prog: &Program, h: u32, memo: bool, discount: f64) -> SolveConfig {
-    let (leaves, reward) = match &prog.reward {
-        Some((leaves, r)) => (*leaves, Some(r.clone())),
-        None => (false, None),
-    };
     SolveConfig {
-        horizon: h,
-        reward,
-        leaves,
         discount,
-        budget: 50_000_000,
         memo,
+        ..SolveConfig::for_program(prog, h)
     }
 }
 

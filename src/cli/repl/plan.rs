@@ -19,17 +19,9 @@ pub fn print(s: &mut Session, p: ProcId, horizon: u32) {
     let prog = &s.compiled.prog;
     let mut sem = Semantics::new(prog);
     let node = sem.call_node(p, Vec::new());
-    let (reward, leaves) = match &prog.reward {
-        Some((leaves, r)) => (Some(r.clone()), *leaves),
-        None => (None, false),
-    };
     let cfg = SolveConfig {
-        horizon,
-        reward,
-        leaves,
-        discount: 1.0,
         budget: BUDGET,
-        memo: true,
+        ..SolveConfig::for_program(prog, horizon)
     };
     let mut policies = Policies::default();
     let sol = match Solver::new(&mut sem, &mut policies, cfg).solve(node, &s.state) {
