@@ -303,8 +303,9 @@ impl Event {
                 steps,
                 nodes,
             } => {
+                let s = if *steps == 1 { "" } else { "s" };
                 format!(
-                    "{}  search (line {line}): plan of {steps} steps, {nodes} nodes",
+                    "{}  search (line {line}): plan of {steps} step{s}, {nodes} nodes",
                     t(time)
                 )
             }
@@ -363,5 +364,61 @@ mod tests {
             crash.to_json().to_string(),
             r#"{"ended":"internal error","error":"boom","kind":"exit","v":1}"#
         );
+    }
+}
+
+/// The text of a `report`: its parts with one space between two that would otherwise touch,
+/// none after whitespace, and none before whitespace or closing punctuation (`,` `.` `;`
+/// `:` `!` `?` `)` `]`), so `report "served", n, ", late"` reads `served 3, late`.
+#[must_use]
+pub fn join_report(parts: Vec<String>) -> String {
+    let mut joined = String::new();
+    for part in parts {
+        let tight = part.starts_with(|c: char| c.is_whitespace() || ",.;:!?)]".contains(c));
+        if !joined.is_empty() && !joined.ends_with(char::is_whitespace) && !tight {
+            joined.push(' ');
+        }
+        joined.push_str(&part);
+    }
+    joined
+}
+
+#[cfg(test)]
+mod text_tests {
+    use super::join_report;
+
+    fn join(parts: &[&str]) -> String {
+        join_report(parts.iter().map(|s| (*s).to_string()).collect())
+    }
+
+    #[test]
+    fn parts_that_would_touch_get_one_space() {
+        assert_eq!(
+            join(&["at", "lab", "near", "vec2(2.0, 0.5)"]),
+            "at lab near vec2(2.0, 0.5)"
+        );
+        assert_eq!(join(&["n was ", "4"]), "n was 4");
+        assert_eq!(join(&["x", " y"]), "x y");
+    }
+
+    #[test]
+    fn a_plan_of_one_step_is_singular() {
+        let plan = |steps| super::Event::Plan {
+            time: 0.0,
+            line: 3,
+            steps,
+            nodes: 7,
+        };
+        assert!(plan(1).text().ends_with("plan of 1 step, 7 nodes"));
+        assert!(plan(2).text().ends_with("plan of 2 steps, 7 nodes"));
+    }
+
+    #[test]
+    fn no_space_before_closing_punctuation() {
+        assert_eq!(
+            join(&["served", "3", ", late", "2", "."]),
+            "served 3, late 2."
+        );
+        assert_eq!(join(&[]), "");
     }
 }

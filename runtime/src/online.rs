@@ -219,19 +219,9 @@ impl<'p> Runner<'p> {
                         .to_string(),
                     })
                     .collect();
-                let mut joined = String::new();
-                for part in text {
-                    if !joined.is_empty()
-                        && !joined.ends_with(char::is_whitespace)
-                        && !part.starts_with(char::is_whitespace)
-                    {
-                        joined.push(' ');
-                    }
-                    joined.push_str(&part);
-                }
                 sink(&Event::Report {
                     time: self.state.time,
-                    text: joined,
+                    text: crate::event::join_report(text),
                 });
             }
             Step::Chance { p, heads } => sink(&Event::Chance {
