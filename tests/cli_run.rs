@@ -352,3 +352,25 @@ fn max_enumerate_sets_the_limit_its_error_names() {
     let out = readylog(&["run", file, "--max-enumerate", "0"]);
     assert_eq!(out.status.code(), Some(2), "{}", s(&out.stderr));
 }
+
+#[test]
+fn sensing_a_fluent_that_has_no_value_names_it_and_the_action() {
+    // It sensed `none` and failed later with "a condition evaluated to None, not a bool".
+    let text = "sensed fluent door_open: bool\naction look senses door_open;\n\
+                proc main() { look; if door_open { report \"open\"; } }\n";
+    let p = temp("sense_none.rlg", text);
+    let out = readylog(&["run", p.to_str().unwrap()]);
+    let err = s(&out.stderr);
+    assert_eq!(out.status.code(), Some(1), "{err}");
+    assert!(
+        err.contains("`look` senses `door_open`, which has no value") && err.contains("--env"),
+        "{err}"
+    );
+    // An optional's `none` is a value: sensed and read as such.
+    let text = "sensed fluent door: int? = none\naction look senses door;\n\
+                proc main() { look; report door ?? 7; }\n";
+    let p = temp("sense_optional.rlg", text);
+    let out = readylog(&["run", p.to_str().unwrap()]);
+    assert_eq!(out.status.code(), Some(0), "{}", s(&out.stderr));
+    assert!(s(&out.stdout).contains("report: 7"), "{}", s(&out.stdout));
+}

@@ -159,6 +159,8 @@ pub struct Fluent {
     /// The integer-range domain its values must lie in (its type is such a domain, or an
     /// optional of one): assignments are checked.
     pub range: Option<DomainId>,
+    /// Its type is an optional (`T?`): `none` is one of its values.
+    pub optional: bool,
 }
 
 /// One outcome of a stochastic action.

@@ -6,8 +6,9 @@
 use crate::act;
 use crate::env::{ActionCall, Environment, Report, Signature};
 use crate::error::RunError;
-use crate::ir::Program;
+use crate::ir::{FluentId, Program};
 use crate::state::State;
+use crate::value::Value;
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 
@@ -140,7 +141,7 @@ impl Environment for Symbolic {
                     let mut frame = f.call.args.to_vec();
                     frame.resize(action.locals as usize, crate::value::Value::None);
                     let args = ctx.args(args, &mut frame)?;
-                    Some(ctx.fluent(*fl, &args)?)
+                    Some(no_value(prog, *fl, &action.name, ctx.fluent(*fl, &args)?)?)
                 }
                 None => None,
             };
@@ -160,4 +161,24 @@ impl Environment for Symbolic {
     fn next_event(&self) -> Option<f64> {
         self.schedule.get(self.next).map(|e| e.time)
     }
+}
+
+/// The symbolic environment senses the model's value: `none` for a fluent whose type has no
+/// `none` (declared without a value, and nothing set it) is an error naming the fluent and
+/// the action, not a value that fails later as "a condition evaluated to None".
+fn no_value(prog: &Program, fl: FluentId, action: &str, v: Value) -> Result<Value, RunError> {
+    let f = &prog.fluents[fl as usize];
+    if !matches!(v, Value::None) || f.optional {
+        return Ok(v);
+    }
+    Err(RunError::new(format!(
+        "`{action}` senses `{}`, which has no value: the symbolic environment senses the \
+         model's value, and `{}` was declared without one and nothing has set it",
+        f.name, f.name
+    ))
+    .with_hint(format!(
+        "give it an initial value (`... {}: T = value`), or sense it from a real environment \
+         with `--env`",
+        f.name
+    )))
 }

@@ -213,6 +213,7 @@ impl<'a> Compiler<'a> {
             init: None,
             locals: f.params.len() as u16,
             range: self.range_of(&f.ty),
+            optional: matches!(self.env.resolve_type(&f.ty), Some(Ty::Opt(_))),
         });
     }
 
