@@ -376,3 +376,35 @@ fn a_run_longer_than_the_step_limit_is_bad_input() {
         "{err}"
     );
 }
+
+#[test]
+fn eval_seeds_a_range_gives_the_rows_of_those_seeds() {
+    let dir = temp_dir().join("seeds");
+    std::fs::create_dir_all(&dir).unwrap();
+    let csv = |name: &str, extra: &[&str]| {
+        let path = dir.join(name);
+        let mut args = vec!["eval", DELIVERY, "--until", "30", "--csv"];
+        args.push(path.to_str().unwrap());
+        args.extend_from_slice(extra);
+        let out = readylog(&args);
+        assert_eq!(out.status.code(), Some(0), "{args:?}: {}", s(&out.stderr));
+        (std::fs::read_to_string(&path).unwrap(), s(&out.stdout))
+    };
+    let (all, _) = csv("all.csv", &["--runs", "4"]);
+    let (some, table) = csv("some.csv", &["--seeds", "3..4"]);
+    let all: Vec<&str> = all.lines().collect();
+    let some: Vec<&str> = some.lines().collect();
+    assert_eq!(some, [all[0], all[3], all[4]], "the header, then seeds 3 and 4");
+    assert!(some[1].starts_with("3,"), "{some:?}");
+    assert!(table.contains("2 runs (seeds 3..4)"), "{table}");
+    for bad in [
+        vec!["--seeds", "4..3"],
+        vec!["--seeds", "x"],
+        vec!["--seeds", "1..2", "--runs", "2"],
+    ] {
+        let mut args = vec!["eval", DELIVERY];
+        args.extend_from_slice(&bad);
+        let out = readylog(&args);
+        assert_eq!(out.status.code(), Some(2), "{bad:?}: {}", s(&out.stderr));
+    }
+}

@@ -1,6 +1,6 @@
-//! `readylog eval SCENARIO.toml --runs N`: the scenario over seeds 1..N in parallel, then each
-//! metric's mean, standard deviation and 95% interval. Each run depends only on its seed, so
-//! the table does not depend on the number of jobs.
+//! `readylog eval SCENARIO.toml --runs N` (or `--seeds A..B`): the scenario over seeds 1..N
+//! (A..B) in parallel, then each metric's mean, standard deviation and 95% interval (Student's
+//! t). Each run depends only on its seed, so the table does not depend on the number of jobs.
 
 use super::run_world::prepare_failed;
 use clap::Args;
@@ -17,9 +17,12 @@ use std::process::ExitCode;
 pub struct EvalArgs {
     /// The scenario to evaluate.
     pub scenario: PathBuf,
-    /// How many runs (seeds 1..N).
-    #[arg(long, default_value_t = 10)]
-    pub runs: u64,
+    /// How many runs (seeds 1..N; default 10).
+    #[arg(long, conflicts_with = "seeds")]
+    pub runs: Option<u64>,
+    /// The seeds to run, both ends included (`51..100`), instead of `--runs`.
+    #[arg(long, value_name = "A..B")]
+    pub seeds: Option<String>,
     /// How many runs at once (default: the number of cores).
     #[arg(long)]
     pub jobs: Option<usize>,
@@ -46,9 +49,10 @@ pub fn run(args: &EvalArgs) -> ExitCode {
         Ok(s) => s,
         Err(e) => return super::run_world::scenario_failed(&e),
     };
-    if args.runs == 0 {
-        return super::bad_input("--runs must be at least 1");
-    }
+    let seeds = match seed_range(args) {
+        Ok(s) => s,
+        Err(m) => return super::bad_input(m),
+    };
     if args.jobs == Some(0) {
         return super::bad_input("--jobs must be at least 1");
     }
@@ -81,9 +85,11 @@ pub fn run(args: &EvalArgs) -> ExitCode {
         Ok(p) => p,
         Err(e) => return super::failed(format!("cannot start the worker threads: {e}")),
     };
-    let bar = progress(args.runs);
+    let runs = seeds.end() - seeds.start() + 1;
+    let bar = progress(runs);
     let results: Vec<RunMetrics> = pool.install(|| {
-        (1..=args.runs)
+        seeds
+            .clone()
             .into_par_iter()
             .map(|seed| {
                 let r = one(&sc, sc.limits(Some(seed), args.until, args.max_steps));
@@ -94,14 +100,14 @@ pub fn run(args: &EvalArgs) -> ExitCode {
     });
     bar.finish_and_clear();
     let mut rows = Vec::new();
-    for (i, r) in results.into_iter().enumerate() {
+    for (seed, r) in seeds.clone().zip(results) {
         match r {
             Ok(m) => rows.push(m),
-            Err(e) => return super::failed(format!("run with seed {}: {e}", i + 1)),
+            Err(e) => return super::failed(format!("run with seed {seed}: {e}")),
         }
     }
     if let (Some(path), Some(file)) = (&args.csv, csv) {
-        if let Err(e) = write_csv(file, &rows) {
+        if let Err(e) = write_csv(file, *seeds.start(), &rows) {
             return super::bad_input(format!("cannot write `{}`: {e}", path.display()));
         }
     }
@@ -116,12 +122,50 @@ pub fn run(args: &EvalArgs) -> ExitCode {
                 )
             })
             .collect();
-        let j = serde_json::json!({"scenario": sc.name, "runs": args.runs, "metrics": metrics});
+        let j = serde_json::json!({
+            "scenario": sc.name,
+            "runs": runs,
+            "seeds": [seeds.start(), seeds.end()],
+            "metrics": metrics,
+        });
         let _ = writeln!(std::io::stdout(), "{j}");
     } else {
-        print_table(&sc, args.runs, &stats);
+        print_table(&sc, &seeds, &stats);
     }
     ExitCode::from(super::EXIT_OK)
+}
+
+/// The most runs one `eval` makes.
+const MAX_RUNS: u64 = 1_000_000;
+
+/// The seeds `--runs N` (1..N) or `--seeds A..B` name; an error for an empty, reversed or
+/// malformed range.
+fn seed_range(args: &EvalArgs) -> Result<std::ops::RangeInclusive<u64>, String> {
+    let r = match (&args.seeds, args.runs) {
+        (Some(text), _) => parse_seeds(text)?,
+        (None, Some(0)) => return Err("--runs must be at least 1".into()),
+        (None, n) => 1..=n.unwrap_or(10),
+    };
+    if r.end() - r.start() >= MAX_RUNS {
+        return Err(format!("at most {MAX_RUNS} runs at once (split the seeds)"));
+    }
+    Ok(r)
+}
+
+/// `A..B`, both ends included, A <= B.
+fn parse_seeds(text: &str) -> Result<std::ops::RangeInclusive<u64>, String> {
+    let bad = || {
+        format!("--seeds `{text}` is not a range of seeds: write A..B with 0 <= A <= B (`51..100`)")
+    };
+    let (a, b) = text.split_once("..").ok_or_else(bad)?;
+    let (a, b): (u64, u64) = (
+        a.trim().parse().map_err(|_| bad())?,
+        b.trim().parse().map_err(|_| bad())?,
+    );
+    if a > b {
+        return Err(bad());
+    }
+    Ok(a..=b)
 }
 
 fn progress(n: u64) -> ProgressBar {
@@ -170,18 +214,46 @@ fn summarise(rows: &[Vec<(String, f64)>]) -> Vec<(String, (f64, f64, f64))> {
                 0.0
             };
             let std = var.sqrt();
-            (name.clone(), (mean, std, 1.96 * std / n.sqrt()))
+            (name.clone(), (mean, std, t95(xs.len()) * std / n.sqrt()))
         })
         .collect()
 }
 
-fn print_table(sc: &Scenario, runs: u64, stats: &[(String, (f64, f64, f64))]) {
+/// The two-sided 95% quantile of Student's t with n - 1 degrees of freedom (0 for one run,
+/// whose interval is not defined and whose deviation is 0): the table below to 30 degrees,
+/// then the Cornish-Fisher expansion around the normal quantile (error below 1e-4).
+fn t95(n: usize) -> f64 {
+    const T: [f64; 30] = [
+        12.706, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365, 2.306, 2.262, 2.228, 2.201, 2.179, 2.160,
+        2.145, 2.131, 2.120, 2.110, 2.101, 2.093, 2.086, 2.080, 2.074, 2.069, 2.064, 2.060, 2.056,
+        2.052, 2.048, 2.045, 2.042,
+    ];
+    let df = n.saturating_sub(1);
+    if df == 0 {
+        return 0.0;
+    }
+    if let Some(t) = T.get(df - 1) {
+        return *t;
+    }
+    let (z, d) = (1.959_963_984_540_054_f64, df as f64);
+    z + (z.powi(3) + z) / (4.0 * d)
+        + (5.0 * z.powi(5) + 16.0 * z.powi(3) + 3.0 * z) / (96.0 * d * d)
+}
+
+fn print_table(
+    sc: &Scenario,
+    seeds: &std::ops::RangeInclusive<u64>,
+    stats: &[(String, (f64, f64, f64))],
+) {
     let mut o = std::io::stdout().lock();
+    let runs = seeds.end() - seeds.start() + 1;
     let _ = writeln!(
         o,
-        "{} scenario `{}`, {runs} runs (seeds 1..{runs})",
+        "{} scenario `{}`, {runs} runs (seeds {}..{})",
         sc.kind(),
-        sc.name
+        sc.name,
+        seeds.start(),
+        seeds.end()
     );
     let _ = writeln!(
         o,
@@ -193,15 +265,19 @@ fn print_table(sc: &Scenario, runs: u64, stats: &[(String, (f64, f64, f64))]) {
     }
 }
 
-fn write_csv(mut file: std::fs::File, rows: &[Vec<(String, f64)>]) -> std::io::Result<()> {
+fn write_csv(
+    mut file: std::fs::File,
+    first: u64,
+    rows: &[Vec<(String, f64)>],
+) -> std::io::Result<()> {
     let mut text = String::from("seed");
     for (k, _) in rows.first().map_or(&[][..], |r| r.as_slice()) {
         text.push(',');
         text.push_str(k);
     }
     text.push('\n');
-    for (i, r) in rows.iter().enumerate() {
-        text.push_str(&(i + 1).to_string());
+    for (seed, r) in (first..).zip(rows) {
+        text.push_str(&seed.to_string());
         for (_, v) in r {
             text.push_str(&format!(",{v}"));
         }
@@ -225,6 +301,36 @@ mod tests {
         let (mean, std, ci) = s[0].1;
         assert!((mean - 2.5).abs() < 1e-12);
         assert!((std - (5.0f64 / 3.0).sqrt()).abs() < 1e-12);
-        assert!((ci - 1.96 * std / 2.0).abs() < 1e-12);
+        // Student's t with 3 degrees of freedom, not the normal 1.96.
+        assert!((ci - 3.182 * std / 2.0).abs() < 1e-12);
+    }
+
+    #[test]
+    fn t_quantiles_match_the_table_and_tend_to_the_normal() {
+        assert_eq!(t95(1), 0.0);
+        assert_eq!(t95(2), 12.706);
+        assert_eq!(t95(31), 2.042);
+        // Published values: df 40 2.0211, 60 2.0003, 120 1.9799.
+        for (n, t) in [(41, 2.0211), (61, 2.0003), (121, 1.9799)] {
+            assert!((t95(n) - t).abs() < 2e-4, "df {}: {}", n - 1, t95(n));
+        }
+        assert!((t95(1_000_001) - 1.959_964).abs() < 1e-5);
+    }
+
+    #[test]
+    fn seed_ranges_include_both_ends_and_refuse_nonsense() {
+        assert_eq!(parse_seeds("51..100"), Ok(51..=100));
+        assert_eq!(parse_seeds("7..7"), Ok(7..=7));
+        for bad in [
+            "",
+            "5",
+            "9..3",
+            "a..b",
+            "-1..4",
+            "1...4",
+            "1..18446744073709551616",
+        ] {
+            assert!(parse_seeds(bad).is_err(), "{bad}");
+        }
     }
 }
