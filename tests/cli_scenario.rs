@@ -394,7 +394,11 @@ fn eval_seeds_a_range_gives_the_rows_of_those_seeds() {
     let (some, table) = csv("some.csv", &["--seeds", "3..4"]);
     let all: Vec<&str> = all.lines().collect();
     let some: Vec<&str> = some.lines().collect();
-    assert_eq!(some, [all[0], all[3], all[4]], "the header, then seeds 3 and 4");
+    assert_eq!(
+        some,
+        [all[0], all[3], all[4]],
+        "the header, then seeds 3 and 4"
+    );
     assert!(some[1].starts_with("3,"), "{some:?}");
     assert!(table.contains("2 runs (seeds 3..4)"), "{table}");
     for bad in [
