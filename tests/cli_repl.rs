@@ -60,7 +60,7 @@ fn golden(case: &str, file: &str) {
     );
 }
 
-const COUNTER: &str = "tests/golden/repl/counter.rlg";
+const COUNTER: &str = "programs/classic/counter.rlg";
 
 #[test]
 fn queries_statements_and_declarations() {
@@ -203,10 +203,10 @@ fn a_scenario_robot_is_chosen_by_name() {
 #[test]
 fn loading_a_program_leaves_the_scenarios_world() {
     let script =
-        ":load tests/golden/repl/counter.rlg\nat\n:world\n:load programs/delivery/first.toml\n";
+        ":load programs/classic/counter.rlg\nat\n:world\n:load programs/delivery/first.toml\n";
     let (lines, code) = scenario_results(&[SCENARIO], script);
     assert_eq!(code, 1, "{lines:?}");
-    assert_eq!(lines[0], "loaded `tests/golden/repl/counter.rlg`");
+    assert_eq!(lines[0], "loaded `programs/classic/counter.rlg`");
     assert_eq!(lines[1], "hall : Room");
     assert!(lines[2].contains("no scenario is loaded"), "{lines:?}");
     assert!(lines[3].contains("`:load` takes a program"), "{lines:?}");

@@ -34,7 +34,7 @@ fn repl(data: &Path, args: &[&str]) -> OsSession {
 #[test]
 fn tab_completes_commands_and_names_and_open_braces_continue_the_input() {
     let data = temp_dir("complete");
-    let mut s = repl(&data, &["tests/golden/repl/counter.rlg"]);
+    let mut s = repl(&data, &["programs/classic/counter.rlg"]);
     s.send(":sta\t").unwrap();
     s.send("\r").unwrap();
     s.expect("time = 0.0").unwrap();
@@ -55,7 +55,7 @@ fn tab_completes_commands_and_names_and_open_braces_continue_the_input() {
 #[test]
 fn history_is_kept_between_sessions() {
     let data = temp_dir("history");
-    let mut s = repl(&data, &["tests/golden/repl/counter.rlg"]);
+    let mut s = repl(&data, &["programs/classic/counter.rlg"]);
     s.send("battery * 3\r").unwrap();
     s.expect("30 : int").unwrap();
     s.expect(PROMPT).unwrap();
@@ -63,7 +63,7 @@ fn history_is_kept_between_sessions() {
     s.expect(Eof).unwrap();
     let saved = std::fs::read_to_string(data.join("readylog/history")).unwrap();
     assert!(saved.contains("battery * 3"), "{saved}");
-    let mut s = repl(&data, &["tests/golden/repl/counter.rlg"]);
+    let mut s = repl(&data, &["programs/classic/counter.rlg"]);
     s.send("\x1b[A\r").unwrap();
     s.expect("30 : int").unwrap();
     s.send_line(":quit").unwrap();
