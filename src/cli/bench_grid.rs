@@ -24,9 +24,12 @@ use std::time::Instant;
 /// Arguments of `readylog bench grid`.
 #[derive(Args, Debug)]
 pub struct BenchGridArgs {
-    /// The Moving AI map (`.map`).
-    #[arg(long)]
-    map: PathBuf,
+    /// The Moving AI map (`.map`), as `readylog plan` takes it (`--map MAP` works too).
+    #[arg(required_unless_present = "map_flag", conflicts_with = "map_flag")]
+    map: Option<PathBuf>,
+    /// The map, the older way.
+    #[arg(long = "map", value_name = "MAP", hide = true)]
+    map_flag: Option<PathBuf>,
     /// The scenario (`.map.scen`) whose queries to run.
     #[arg(long)]
     scen: PathBuf,
@@ -140,6 +143,11 @@ fn name_of(planner: Planner) -> &'static str {
 
 /// Runs `readylog bench grid`.
 pub fn run(args: &BenchGridArgs) -> ExitCode {
+    let Some(map) = args.map.as_ref().or(args.map_flag.as_ref()) else {
+        return super::bad_input(
+            "bench grid needs a map: `readylog bench grid MAP.map --scen ...`",
+        );
+    };
     if args.last == Some(0) {
         return super::bad_input("--last must be at least 1 (it counts the queries to run)");
     }
@@ -156,7 +164,7 @@ pub fn run(args: &BenchGridArgs) -> ExitCode {
             }
         }
     }
-    let g = match grid::load_map(&args.map) {
+    let g = match grid::load_map(map) {
         Ok(g) => g,
         Err(e) => return super::bad_input(e),
     };
@@ -173,7 +181,7 @@ pub fn run(args: &BenchGridArgs) -> ExitCode {
             args.scen.display(),
             q.width,
             q.height,
-            args.map.display(),
+            map.display(),
             g.width(),
             g.height()
         ));

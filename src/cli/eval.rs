@@ -45,6 +45,14 @@ type RunMetrics = Result<Vec<(String, f64)>, String>;
 
 /// Runs `readylog eval`.
 pub fn run(args: &EvalArgs) -> ExitCode {
+    if super::kind::of(&args.scenario) == super::kind::Kind::Program {
+        return super::bad_input(format!(
+            "`{}` is a program; eval runs a scenario (.toml) over many seeds (run a program \
+             with `readylog run {}`)",
+            args.scenario.display(),
+            args.scenario.display()
+        ));
+    }
     let sc = match Scenario::load(&args.scenario) {
         Ok(s) => s,
         Err(e) => return super::run_world::scenario_failed(&e),

@@ -8,6 +8,7 @@ mod check;
 mod env_process;
 mod eval;
 mod fmt;
+mod kind;
 mod limits;
 mod output;
 mod plan;
@@ -20,6 +21,7 @@ mod run;
 mod run_world;
 mod solve;
 mod status;
+mod suggest;
 
 use clap::{Parser, Subcommand};
 use std::process::ExitCode;
@@ -87,7 +89,11 @@ enum Command {
 
 /// Parses the arguments and runs the chosen subcommand.
 pub fn main() -> ExitCode {
-    let cli = match Cli::try_parse() {
+    use clap::{CommandFactory, FromArgMatches};
+    let parsed = negatives(Cli::command())
+        .try_get_matches()
+        .and_then(|m| Cli::from_arg_matches(&m));
+    let cli = match parsed {
         Ok(cli) => cli,
         Err(e) => {
             let code = if e.use_stderr() {
@@ -109,6 +115,18 @@ pub fn main() -> ExitCode {
         Command::Plan(a) => plan::run(a),
         Command::Bench(a) => bench::run(a),
     }
+}
+
+/// `cmd` and every subcommand take values that look like negative numbers (`--seed -1` is
+/// then refused as a value, with the reason, instead of with clap's advice to write `-- -1`).
+fn negatives(cmd: clap::Command) -> clap::Command {
+    let names: Vec<String> = cmd
+        .get_subcommands()
+        .map(|c| c.get_name().to_string())
+        .collect();
+    names.iter().fold(cmd.allow_negative_numbers(true), |c, n| {
+        c.mut_subcommand(n, negatives)
+    })
 }
 
 /// Prints `readylog: error: MSG` to standard error and returns exit code 2 (bad input).

@@ -10,15 +10,16 @@ pub struct PlanArgs {
     /// A Moving AI grid map (`.map`) or a continuous planning world (`.toml`).
     pub map: PathBuf,
     /// Start cell as X,Y (column, row) for grid maps; continuous worlds take theirs from the file.
-    #[arg(long, value_name = "X,Y")]
+    #[arg(long, value_name = "X,Y", allow_hyphen_values = true)]
     pub from: Option<String>,
     /// Goal cell as X,Y (column, row) for grid maps; continuous worlds take theirs from the file.
-    #[arg(long, value_name = "X,Y")]
+    #[arg(long, value_name = "X,Y", allow_hyphen_values = true)]
     pub to: Option<String>,
-    /// The algorithm. Grid: astar, dijkstra, jps, theta, dstar, fmm, aco.
-    /// Continuous: prm, lazyprm, rrt, rrtconnect, rrtstar, visgraph, apf, harmonic, kinorrt.
-    #[arg(long, default_value = "astar")]
-    pub algo: String,
+    /// The algorithm. Grid: astar (the default), dijkstra, jps, theta, dstar, fmm, aco.
+    /// Continuous: prm, lazyprm, rrt, rrtconnect (the default), rrtstar, visgraph, apf,
+    /// harmonic, kinorrt. 3D worlds: multirotor (the default and only one).
+    #[arg(long)]
+    pub algo: Option<String>,
     /// Seed for randomised planners (aco and the sampling planners).
     #[arg(long, default_value_t = 1)]
     pub seed: u64,
@@ -38,7 +39,7 @@ pub struct PlanArgs {
 
 /// Runs `readylog plan`, choosing the grid or continuous planner by the file's extension.
 pub fn run(args: &PlanArgs) -> ExitCode {
-    let is_world = args.map.extension().is_some_and(|e| e == "toml");
+    let is_world = super::kind::is_toml(&args.map);
     if is_world {
         super::plan_continuous::run(args)
     } else {

@@ -33,11 +33,11 @@ pub fn run(args: &PlanArgs) -> ExitCode {
         Ok(w) => w,
         Err(e) => return super::bad_input(e),
     };
-    let Some(algo) = Algorithm::from_name(&args.algo) else {
+    let name = args.algo.as_deref().unwrap_or("rrtconnect");
+    let Some(algo) = Algorithm::from_name(name) else {
         let names: Vec<&str> = Algorithm::ALL.iter().map(|a| a.name()).collect();
         return super::bad_input(format!(
-            "unknown continuous algorithm `{}`; choose one of {}",
-            args.algo,
+            "unknown continuous algorithm `{name}`; choose one of {}",
             names.join(", ")
         ));
     };
@@ -75,10 +75,9 @@ fn run_3d(args: &PlanArgs) -> ExitCode {
         Ok(w) => w,
         Err(e) => return super::bad_input(e),
     };
-    if args.algo != "multirotor" {
+    if let Some(other) = args.algo.as_deref().filter(|a| *a != "multirotor") {
         return super::bad_input(format!(
-            "3D worlds are planned with --algo multirotor, not `{}`",
-            args.algo
+            "3D worlds are planned with --algo multirotor, not `{other}`"
         ));
     }
     if args.svg.is_some() {

@@ -20,11 +20,11 @@ pub(super) fn parse_cell(flag: &str, text: Option<&str>) -> Result<Cell, String>
 
 /// Runs `readylog plan` on a grid map.
 pub fn run(args: &super::plan::PlanArgs) -> ExitCode {
-    let Some(algo) = Algo::from_name(&args.algo) else {
+    let name = args.algo.as_deref().unwrap_or("astar");
+    let Some(algo) = Algo::from_name(name) else {
         let names: Vec<&str> = Algo::ALL.iter().map(|a| a.name()).collect();
         return super::bad_input(format!(
-            "unknown grid planner `{}`; choose one of {}",
-            args.algo,
+            "unknown grid planner `{name}`; choose one of {}",
             names.join(", ")
         ));
     };

@@ -28,9 +28,9 @@ pub const DEFAULT_SEED: u64 = 1;
 pub struct RunArgs {
     /// The `.rlg` program to run.
     pub file: PathBuf,
-    /// The procedure to run (without parameters).
-    #[arg(long, default_value = "main")]
-    pub proc: String,
+    /// The procedure to run (without parameters; default `main`). Programs only.
+    #[arg(long)]
+    pub proc: Option<String>,
     /// Seed of the run's random choices (outcomes, `prob`); printed at the start. Default 1,
     /// or the scenario's `seed`.
     #[arg(long)]
@@ -46,7 +46,8 @@ pub struct RunArgs {
     #[command(flatten)]
     pub limits: super::limits::LimitArgs,
     /// An exogenous event: "TIME action(args)", for example "5.0 request(3, lab, hall)". Repeatable.
-    #[arg(long, value_name = "EVENT")]
+    /// Programs only (a scenario's world raises its events).
+    #[arg(long, value_name = "EVENT", allow_hyphen_values = true)]
     pub exog: Vec<String>,
     /// A file of exogenous events, one "TIME action(args)" per line (`#` starts a comment).
     #[arg(long, value_name = "FILE")]
@@ -117,10 +118,7 @@ pub fn load_proc(
         return Err(ExitCode::from(super::EXIT_BAD_INPUT));
     };
     let Some(proc) = prog.proc_named(name) else {
-        return Err(super::bad_input(format!(
-            "`{}` has no procedure `{name}`",
-            path.display()
-        )));
+        return Err(super::bad_input(no_such_proc(path, &prog, name)));
     };
     if prog.procs[proc as usize].arity > 0 {
         return Err(super::bad_input(format!(
@@ -130,13 +128,44 @@ pub fn load_proc(
     Ok((sources, env, prog, proc))
 }
 
+/// "FILE has no procedure NAME", with the nearest name and the procedures there are.
+fn no_such_proc(path: &Path, prog: &Program, name: &str) -> String {
+    let names: Vec<&str> = prog.procs.iter().map(|p| p.name.as_str()).collect();
+    let mut msg = format!("`{}` has no procedure `{name}`", path.display());
+    if let Some(near) = super::suggest::nearest(name, names.iter().copied()) {
+        msg.push_str(&format!(" (did you mean `{near}`?)"));
+    }
+    if names.is_empty() {
+        msg.push_str("; it declares no procedures");
+    } else {
+        msg.push_str(&format!(
+            "; its procedures: {}",
+            super::suggest::list(&names, 20)
+        ));
+    }
+    msg
+}
+
+/// The first flag given that only programs take, for a scenario.
+fn program_only_flag(args: &RunArgs) -> Option<&'static str> {
+    [
+        (args.proc.is_some(), "--proc"),
+        (!args.exog.is_empty(), "--exog"),
+        (args.exog_file.is_some(), "--exog-file"),
+        (args.env.is_some(), "--env"),
+    ]
+    .into_iter()
+    .find_map(|(given, flag)| given.then_some(flag))
+}
+
 /// Runs `readylog run`.
 pub fn run(args: &RunArgs) -> ExitCode {
-    if args.file.extension().is_some_and(|e| e == "toml") {
-        if args.env.is_some() {
-            return super::bad_input(
-                "--env runs a program (.rlg) against a process; a scenario brings its own world",
-            );
+    if super::kind::of(&args.file) == super::kind::Kind::Scenario {
+        if let Some(flag) = program_only_flag(args) {
+            return super::bad_input(format!(
+                "{flag} is for programs (.rlg); a scenario's robots run the programs it names \
+                 (`program = ...`) in its world, which raises the events"
+            ));
         }
         return super::run_world::run(args);
     }
@@ -147,7 +176,8 @@ pub fn run(args: &RunArgs) -> ExitCode {
     }
     let seed = args.seed.unwrap_or(DEFAULT_SEED);
     let until = args.until.unwrap_or(3600.0);
-    let (sources, env, mut prog, proc) = match load_proc(&args.file, &args.proc, "run") {
+    let name = args.proc.as_deref().unwrap_or("main");
+    let (sources, env, mut prog, proc) = match load_proc(&args.file, name, "run") {
         Ok(loaded) => loaded,
         Err(code) => return code,
     };
@@ -210,7 +240,7 @@ pub fn run(args: &RunArgs) -> ExitCode {
             }
         };
         sink(&Event::Start {
-            proc: args.proc.clone(),
+            proc: name.to_string(),
             seed,
         });
         runner.run(world.as_mut(), &mut sink)

@@ -118,8 +118,8 @@ impl Session {
         let close = COMMANDS
             .iter()
             .map(|(n, _, _)| *n)
-            .min_by_key(|n| strsim_distance(n, name))
-            .filter(|n| strsim_distance(n, name) <= 2);
+            .min_by_key(|n| strsim::levenshtein(n, name))
+            .filter(|n| strsim::levenshtein(n, name) <= 2);
         match close {
             Some(n) => self.complain(format!(
                 "unknown command `{name}`; did you mean `{n}`? (`:help` lists them)"
@@ -301,18 +301,4 @@ fn help() {
         println!("  {:<28} {what}", format!("{n} {a}"));
     }
     println!("  anything else is a declaration, statements (run now) or an expression (evaluated)");
-}
-
-fn strsim_distance(a: &str, b: &str) -> usize {
-    let (a, b): (Vec<char>, Vec<char>) = (a.chars().collect(), b.chars().collect());
-    let mut prev: Vec<usize> = (0..=b.len()).collect();
-    for (i, ca) in a.iter().enumerate() {
-        let mut cur = vec![i + 1];
-        for (j, cb) in b.iter().enumerate() {
-            let sub = prev[j] + usize::from(ca != cb);
-            cur.push(sub.min(prev[j + 1] + 1).min(cur[j] + 1));
-        }
-        prev = cur;
-    }
-    prev[b.len()]
 }

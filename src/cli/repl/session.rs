@@ -115,7 +115,7 @@ impl Session {
         if let Some(path) = args
             .file
             .as_ref()
-            .filter(|f| f.extension().is_some_and(|e| e == "toml"))
+            .filter(|f| super::super::kind::of(f) == super::super::kind::Kind::Scenario)
         {
             let (attached, program, binding) =
                 super::world::open(path, args.robot.as_deref()).map_err(super::super::bad_input)?;
