@@ -220,3 +220,106 @@ fn a_flat_chain_of_ten_thousand_operators_is_formatted() {
         format!("fn f(): int = {chain}\n")
     );
 }
+
+fn fmt_stdin(extra: &[&str], input: &str) -> Output {
+    use std::io::Write;
+    let mut child = Command::new(env!("CARGO_BIN_EXE_readylog"))
+        .arg("fmt")
+        .args(extra)
+        .arg("-")
+        .env("NO_COLOR", "1")
+        .stdin(std::process::Stdio::piped())
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    child
+        .stdin
+        .take()
+        .unwrap()
+        .write_all(input.as_bytes())
+        .unwrap();
+    child.wait_with_output().unwrap()
+}
+
+#[test]
+fn a_dash_formats_standard_input_to_standard_output() {
+    let out = fmt_stdin(&[], UNFORMATTED);
+    assert_eq!(
+        (out.status.code(), stdout(&out)),
+        (Some(0), FORMATTED.into())
+    );
+    let out = fmt_stdin(&["--check"], UNFORMATTED);
+    assert_eq!((out.status.code(), stdout(&out)), (Some(1), String::new()));
+    let out = fmt_stdin(&["--check"], FORMATTED);
+    assert_eq!(out.status.code(), Some(0));
+    let out = fmt_stdin(&[], "proc main() {");
+    assert_eq!(out.status.code(), Some(2));
+    assert!(stderr(&out).contains("<stdin>:1:"), "{}", stderr(&out));
+}
+
+#[test]
+fn diff_prints_the_change_and_writes_nothing() {
+    let dir = scratch("diff");
+    let file = dir.join("a.rlg");
+    fs::write(&file, UNFORMATTED).unwrap();
+    let out = fmt(&[&file], &["--diff"]);
+    assert_eq!(out.status.code(), Some(1));
+    let d = stdout(&out);
+    assert!(
+        d.contains("-proc main() { n_up; // count") && d.contains("+  n_up; // count"),
+        "{d}"
+    );
+    assert_eq!(fs::read_to_string(&file).unwrap(), UNFORMATTED);
+    fs::write(&file, FORMATTED).unwrap();
+    let out = fmt(&[&file], &["--diff"]);
+    assert_eq!((out.status.code(), stdout(&out)), (Some(0), String::new()));
+}
+
+#[test]
+fn a_folder_formats_every_program_below_it() {
+    let dir = scratch("folder");
+    fs::create_dir_all(dir.join("sub/deeper")).unwrap();
+    for f in ["b.rlg", "sub/a.rlg", "sub/deeper/c.RLG"] {
+        fs::write(dir.join(f), UNFORMATTED).unwrap();
+    }
+    fs::write(dir.join("notes.txt"), "not a program {").unwrap();
+    let out = fmt(&[&dir], &["--check"]);
+    assert_eq!(out.status.code(), Some(1), "{}", stderr(&out));
+    assert_eq!(stdout(&out).lines().count(), 3, "{}", stdout(&out));
+    let out = fmt(&[&dir], &[]);
+    assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
+    for f in ["b.rlg", "sub/a.rlg", "sub/deeper/c.RLG"] {
+        assert_eq!(fs::read_to_string(dir.join(f)).unwrap(), FORMATTED, "{f}");
+    }
+    assert_eq!(
+        fs::read_to_string(dir.join("notes.txt")).unwrap(),
+        "not a program {"
+    );
+}
+
+#[test]
+fn color_is_chosen_by_the_flag() {
+    let dir = scratch("color");
+    let file = dir.join("bad.rlg");
+    fs::write(&file, "proc main() {").unwrap();
+    let always = readylog(&[&file], &["check", "--color", "always"]);
+    assert!(stderr(&always).contains("\u{1b}["), "{}", stderr(&always));
+    let never = readylog(&[&file], &["check", "--color", "never"]);
+    assert!(!stderr(&never).contains("\u{1b}["), "{}", stderr(&never));
+    let bad = readylog(&[&file], &["check", "--color", "sometimes"]);
+    assert_eq!(bad.status.code(), Some(2));
+}
+
+#[test]
+fn completions_are_printed_for_each_shell() {
+    for shell in ["bash", "zsh", "fish"] {
+        let out = readylog(&[], &["completions", shell]);
+        assert_eq!(out.status.code(), Some(0), "{shell}");
+        assert!(stdout(&out).contains("readylog"), "{shell}");
+        assert!(
+            stdout(&out).contains("max-steps"),
+            "{shell}: options are completed"
+        );
+    }
+}

@@ -27,7 +27,7 @@ pub struct CheckArgs {
 
 /// Whether diagnostics on standard error may use colour.
 pub fn use_color() -> bool {
-    std::env::var_os("NO_COLOR").is_none() && std::io::stderr().is_terminal()
+    super::color_for(std::io::stderr().is_terminal())
 }
 
 /// Checks one file from disk: the source map for rendering and the sorted diagnostics.

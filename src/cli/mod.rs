@@ -45,8 +45,36 @@ pub const EXIT_INTERNAL: u8 = 3;
     after_help = "Exit codes: 0 success, 1 the program failed, 2 bad input, 3 internal error."
 )]
 pub struct Cli {
+    /// Colour in diagnostics: `auto` (on a terminal, unless NO_COLOR is set), `always` or
+    /// `never`.
+    #[arg(long, global = true, value_enum, default_value_t = ColorWhen::Auto)]
+    color: ColorWhen,
     #[command(subcommand)]
     command: Command,
+}
+
+/// When diagnostics are coloured.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum ColorWhen {
+    /// On a terminal, unless `NO_COLOR` is set.
+    Auto,
+    /// Always.
+    Always,
+    /// Never.
+    Never,
+}
+
+/// The `--color` choice, set once when the arguments are parsed.
+static COLOR: std::sync::OnceLock<ColorWhen> = std::sync::OnceLock::new();
+
+/// Whether diagnostics written to a stream that is (`terminal`) or is not a terminal are
+/// coloured, by `--color`.
+pub fn color_for(terminal: bool) -> bool {
+    match COLOR.get().copied().unwrap_or(ColorWhen::Auto) {
+        ColorWhen::Always => true,
+        ColorWhen::Never => false,
+        ColorWhen::Auto => terminal && std::env::var_os("NO_COLOR").is_none(),
+    }
 }
 
 #[derive(Subcommand, Debug)]
@@ -85,6 +113,11 @@ enum Command {
     Plan(plan::PlanArgs),
     /// Benchmarks that check every answer while they time it.
     Bench(bench::BenchArgs),
+    /// Print a shell completion script: `readylog completions bash > ~/.local/share/bash-completion/completions/readylog`.
+    Completions {
+        /// The shell: bash, elvish, fish, powershell or zsh.
+        shell: clap_complete::Shell,
+    },
 }
 
 /// Parses the arguments and runs the chosen subcommand.
@@ -105,6 +138,7 @@ pub fn main() -> ExitCode {
             return ExitCode::from(code);
         }
     };
+    let _ = COLOR.set(cli.color);
     match &cli.command {
         Command::Check(a) => check::run(a),
         Command::Run(a) => run::run(a),
@@ -114,6 +148,11 @@ pub fn main() -> ExitCode {
         Command::Fmt(a) => fmt::run(a),
         Command::Plan(a) => plan::run(a),
         Command::Bench(a) => bench::run(a),
+        Command::Completions { shell } => {
+            let mut cmd = negatives(<Cli as clap::CommandFactory>::command());
+            clap_complete::generate(*shell, &mut cmd, "readylog", &mut std::io::stdout());
+            ExitCode::from(EXIT_OK)
+        }
     }
 }
 

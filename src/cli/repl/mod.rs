@@ -59,7 +59,7 @@ pub fn run(args: &ReplArgs) -> ExitCode {
         return super::bad_input("--max-steps must be at least 1");
     }
     let terminal = std::io::stdin().is_terminal() && std::io::stdout().is_terminal();
-    let color = terminal && std::env::var_os("NO_COLOR").is_none();
+    let color = super::color_for(terminal);
     let mut s = match Session::open(args, color) {
         Ok(s) => s,
         Err(code) => return code,
