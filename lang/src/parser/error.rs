@@ -48,16 +48,19 @@ pub fn syntax_error(
     if positives.contains(&Rule::semi) {
         let at = previous_token_end(text, comments, pos);
         let after = last_token(text, at);
-        return Diagnostic::error(
+        let d = Diagnostic::error(
             Code::Syntax,
             file,
             Span::new(at, at),
             format!("expected `;` after `{after}`"),
         )
-        .with_label("`;` expected here")
-        .with_hint(format!(
-            "statements and items end with `;`; the next thing here is {found}"
-        ));
+        .with_label("`;` expected here");
+        return match assignment_hint(&text[pos..], after) {
+            Some(h) => d.with_hint(h),
+            None => d.with_hint(format!(
+                "statements and items end with `;`; the next thing here is {found}"
+            )),
+        };
     }
     let mut wanted: Vec<&str> = Vec::new();
     for r in &positives {
@@ -81,6 +84,20 @@ pub fn syntax_error(
         Some(h) => d.with_hint(h),
         None => d,
     }
+}
+
+/// For `name := e;` (or `name = e;`) where a statement goes: assignments are effects of
+/// actions, with the action to declare.
+fn assignment_hint(rest: &str, name: &str) -> Option<String> {
+    let assigns = rest.starts_with(":=") || (rest.starts_with('=') && !rest.starts_with("=="));
+    let ident = name.chars().all(|c| c.is_alphanumeric() || c == '_');
+    (assigns && ident && !name.is_empty()).then(|| {
+        format!(
+            "a procedure cannot assign `{name}`: assignments happen in the effects of actions; \
+             declare one, `action set_{name}(v: T) {{ effect {{ {name} := v; }} }}`, and call \
+             `set_{name}(e);` here"
+        )
+    })
 }
 
 fn hint(positives: &[Rule], text: &str, pos: usize) -> Option<String> {
