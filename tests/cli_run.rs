@@ -374,3 +374,17 @@ fn sensing_a_fluent_that_has_no_value_names_it_and_the_action() {
     assert_eq!(out.status.code(), Some(0), "{}", s(&out.stderr));
     assert!(s(&out.stdout).contains("report: 7"), "{}", s(&out.stdout));
 }
+
+#[test]
+fn a_world_program_run_alone_says_which_extern_domain_is_empty() {
+    // It failed with "`announce` assigns `role_of` for arguments outside its domains", no
+    // word of a world.
+    let out = readylog(&["run", "programs/soccer/attacker.rlg"]);
+    let err = s(&out.stderr);
+    assert_eq!(out.status.code(), Some(1), "{err}");
+    assert!(err.contains("`announce` assigns `role_of(agent)`"), "{err}");
+    assert!(
+        err.contains("`Player` has no members") && err.contains("scenario"),
+        "{err}"
+    );
+}
