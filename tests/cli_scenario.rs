@@ -412,3 +412,51 @@ fn eval_seeds_a_range_gives_the_rows_of_those_seeds() {
         assert_eq!(out.status.code(), Some(2), "{bad:?}: {}", s(&out.stderr));
     }
 }
+
+#[test]
+fn eval_compares_two_scenarios_on_the_same_seeds() {
+    let other = "programs/delivery/team.toml";
+    let out = readylog(&[
+        "eval", DELIVERY, other, "--runs", "2", "--until", "40", "--json",
+    ]);
+    assert_eq!(out.status.code(), Some(0), "{}", s(&out.stderr));
+    let j: serde_json::Value = serde_json::from_str(s(&out.stdout).trim()).unwrap();
+    assert_eq!(j["runs"], 2);
+    assert_eq!(j["scenarios"].as_array().unwrap().len(), 2);
+    for (k, m) in j["metrics"].as_object().unwrap() {
+        let (a, b, d) = (&m["a"]["mean"], &m["b"]["mean"], &m["diff"]["mean"]);
+        let want = b.as_f64().unwrap() - a.as_f64().unwrap();
+        assert!((d.as_f64().unwrap() - want).abs() < 1e-9, "{k}: {m}");
+    }
+    // Against itself every paired difference is exactly 0, with no spread.
+    let dir = temp_dir().join("compare");
+    std::fs::create_dir_all(&dir).unwrap();
+    let csv = dir.join("both.csv");
+    let out = readylog(&[
+        "eval",
+        DELIVERY,
+        DELIVERY,
+        "--seeds",
+        "3..4",
+        "--until",
+        "30",
+        "--csv",
+        csv.to_str().unwrap(),
+    ]);
+    assert_eq!(out.status.code(), Some(0), "{}", s(&out.stderr));
+    let table = s(&out.stdout);
+    assert!(
+        table.contains("b - a") && table.contains("2 runs (seeds 3..4)"),
+        "{table}"
+    );
+    let served = table.lines().find(|l| l.starts_with("served ")).unwrap();
+    let cols: Vec<&str> = served.split_whitespace().collect();
+    assert_eq!(&cols[3..], ["0.0000", "0.0000"], "{served}");
+    let rows = std::fs::read_to_string(&csv).unwrap();
+    assert!(rows.starts_with("seed,scenario,"), "{rows}");
+    assert_eq!(
+        rows.lines().count(),
+        5,
+        "a header and two runs of each: {rows}"
+    );
+}

@@ -473,6 +473,32 @@ fn for_each_tuple(
     Ok(())
 }
 
+/// The error of an effect writing fluent `fl` at `args` outside its parameters' domains,
+/// with a hint when a domain is empty (an `extern domain` outside a world).
+fn outside_domains(prog: &Program, action: &str, fl: FluentId, args: &[Value]) -> RunError {
+    let f = &prog.fluents[fl as usize];
+    let at = crate::event::call_text(&f.name, args, prog);
+    let e = RunError::new(format!(
+        "`{action}` assigns `{at}`, outside the domains of `{}`'s parameters",
+        f.name
+    ));
+    let empty = f
+        .dense
+        .iter()
+        .flatten()
+        .map(|d| &prog.domains[*d as usize])
+        .find(|d| d.is_empty());
+    match empty {
+        Some(d) => e.with_hint(format!(
+            "`{}` has no members: an `extern domain` gets them from a world; run the program \
+             in a scenario (`readylog run SCENARIO.toml`), or give it members to run alone \
+             (`extern domain {} = {{ ... }}`)",
+            d.name, d.name
+        )),
+        None => e,
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -532,31 +558,5 @@ mod tests {
         // The first failing effect is reported: the division, not the range.
         let [w, _] = both(&prog, &s, "both_bad", &[]);
         assert_eq!(w.unwrap_err().message, "integer division by zero");
-    }
-}
-
-/// The error of an effect writing fluent `fl` at `args` outside its parameters' domains,
-/// with a hint when a domain is empty (an `extern domain` outside a world).
-fn outside_domains(prog: &Program, action: &str, fl: FluentId, args: &[Value]) -> RunError {
-    let f = &prog.fluents[fl as usize];
-    let at = crate::event::call_text(&f.name, args, prog);
-    let e = RunError::new(format!(
-        "`{action}` assigns `{at}`, outside the domains of `{}`'s parameters",
-        f.name
-    ));
-    let empty = f
-        .dense
-        .iter()
-        .flatten()
-        .map(|d| &prog.domains[*d as usize])
-        .find(|d| d.is_empty());
-    match empty {
-        Some(d) => e.with_hint(format!(
-            "`{}` has no members: an `extern domain` gets them from a world; run the program \
-             in a scenario (`readylog run SCENARIO.toml`), or give it members to run alone \
-             (`extern domain {} = {{ ... }}`)",
-            d.name, d.name
-        )),
-        None => e,
     }
 }

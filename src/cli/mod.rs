@@ -97,8 +97,9 @@ enum Command {
     /// Prints the trace (time, action, outcome, exogenous events, reports, search and
     /// replanning) and a summary. Exits 1 when the program has no legal execution.
     Run(run::RunArgs),
-    /// Run a scenario over seeds 1..N in parallel and print each metric's mean, standard
-    /// deviation and 95% interval (the table does not depend on --jobs).
+    /// Run a scenario over seeds 1..N (or --seeds A..B) in parallel and print each metric's
+    /// mean, standard deviation and 95% interval (the table does not depend on --jobs); with
+    /// two scenarios, compare them seed by seed.
     Eval(eval::EvalArgs),
     /// Plan a procedure offline as the body of a `solve`: print the value, the success
     /// probability, the policy as a tree, and the planner's statistics.
