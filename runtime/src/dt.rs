@@ -118,6 +118,23 @@ impl Policies {
         (self.nodes.len() - 1) as PolicyId
     }
 
+    /// Keeps the nodes marked live, in their order, rewritten by `map` (which renumbers the
+    /// ids in them), with their markers' remainders renumbered by `mark`; used by
+    /// [`crate::trans::Semantics::collect`].
+    pub(crate) fn retain(
+        &mut self,
+        live: &[bool],
+        map: impl Fn(&PolicyNode) -> PolicyNode,
+        mark: impl Fn((NodeId, NodeId)) -> (NodeId, NodeId),
+    ) {
+        let marks = std::mem::take(&mut self.marks);
+        let nodes = std::mem::take(&mut self.nodes);
+        for (i, node) in nodes.iter().enumerate().filter(|(i, _)| live[*i]) {
+            self.nodes.push(map(node));
+            self.marks.push(marks.get(i).copied().flatten().map(&mark));
+        }
+    }
+
     fn truncate(&mut self, len: usize) {
         self.nodes.truncate(len);
         self.marks.truncate(len);

@@ -9,6 +9,7 @@
 pub mod act;
 pub mod bounds;
 pub mod code;
+mod collect;
 pub mod compile;
 mod deep;
 pub mod domain;

@@ -146,6 +146,31 @@ impl Nodes {
         }
     }
 
+    /// How many frames exist.
+    #[must_use]
+    pub fn env_count(&self) -> usize {
+        self.envs.len()
+    }
+
+    /// Keeps the nodes and frames marked live, in their order, each node rewritten by `map`
+    /// (which renumbers the ids in it); used by [`crate::trans::Semantics::collect`].
+    pub(crate) fn retain(&mut self, nodes: &[bool], envs: &[bool], map: impl Fn(Node) -> Node) {
+        let old = std::mem::take(&mut self.nodes);
+        self.ids.clear();
+        for (node, _) in old.into_iter().zip(nodes).filter(|(_, l)| **l) {
+            let node = map(node);
+            self.ids.insert(node, self.nodes.len() as NodeId);
+            self.nodes.push(node);
+        }
+        let old = std::mem::take(&mut self.envs);
+        self.env_ids.clear();
+        for (values, _) in old.into_iter().zip(envs).filter(|(_, l)| **l) {
+            self.env_ids
+                .insert(values.clone(), self.envs.len() as EnvId);
+            self.envs.push(values);
+        }
+    }
+
     /// How many nodes exist (for statistics).
     #[must_use]
     pub fn len(&self) -> usize {

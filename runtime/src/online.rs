@@ -79,7 +79,12 @@ pub struct Runner<'p> {
     cancel: Option<Arc<AtomicBool>>,
     /// The instant the run is at, to find time standing still.
     instant: instant::Instant,
+    /// The size of the semantics' tables past which unreachable entries are collected.
+    collect_at: usize,
 }
+
+/// The smallest table size at which a run collects what it can no longer reach.
+const COLLECT_AT_LEAST: usize = 1 << 16;
 
 /// Transitions computed at a configuration: remainder, state, transitions, notes.
 type Looked = (NodeId, State, Vec<Tr>, Vec<Note>);
@@ -110,6 +115,7 @@ impl<'p> Runner<'p> {
             looked: None,
             cancel: None,
             instant: instant::Instant::default(),
+            collect_at: COLLECT_AT_LEAST,
         }
     }
 
@@ -144,12 +150,31 @@ impl<'p> Runner<'p> {
         })
     }
 
+    /// Collects the semantics' tables once they hold more than `n` entries (and again at
+    /// twice what stays): by default 65,536, so only long runs ever collect.
+    pub fn collect_above(&mut self, n: usize) {
+        self.collect_at = n;
+    }
+
+    /// Between two steps: drops what the current remainder no longer reaches once the tables
+    /// have grown past the threshold ([`Semantics::collect`]).
+    fn maybe_collect(&mut self) {
+        if self.looked.is_some() || self.sem.table_size() <= self.collect_at {
+            return;
+        }
+        let mut roots = [self.node];
+        self.sem.collect(&mut roots);
+        self.node = roots[0];
+        self.collect_at = self.collect_at.max(2 * self.sem.table_size());
+    }
+
     fn run_loop(
         &mut self,
         env: &mut dyn Environment,
         sink: &mut dyn FnMut(&Event),
     ) -> Result<Summary, RunError> {
         loop {
+            self.maybe_collect();
             if self.cancelled() {
                 return Ok(self.summary("interrupted"));
             }

@@ -132,6 +132,16 @@ pub struct Semantics<'p> {
 const MAX_DEPTH: u32 = 2_000;
 
 impl<'p> Semantics<'p> {
+    /// After [`Semantics::collect`]: the frames in the replanning budgets renumbered (those
+    /// of dropped frames go) and the never-final answers, kept by remainder, forgotten.
+    pub(crate) fn renumbered(&mut self, r: &crate::collect::Renumber) {
+        self.replans = std::mem::take(&mut self.replans)
+            .into_iter()
+            .filter_map(|((s, e), v)| r.env(e).map(|e| ((s, e), v)))
+            .collect();
+        self.never_final = Default::default();
+    }
+
     /// Semantics for a program.
     #[must_use]
     pub fn new(prog: &'p Program) -> Self {
