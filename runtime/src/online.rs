@@ -84,7 +84,7 @@ pub struct Runner<'p> {
 }
 
 /// The smallest table size at which a run collects what it can no longer reach.
-const COLLECT_AT_LEAST: usize = 1 << 16;
+const COLLECT_AT_LEAST: usize = 1 << 13;
 
 /// Transitions computed at a configuration: remainder, state, transitions, notes.
 type Looked = (NodeId, State, Vec<Tr>, Vec<Note>);
@@ -151,7 +151,7 @@ impl<'p> Runner<'p> {
     }
 
     /// Collects the semantics' tables once they hold more than `n` entries (and again at
-    /// twice what stays): by default 65,536, so only long runs ever collect.
+    /// twice what stays): by default 8,192, so only long runs ever collect.
     pub fn collect_above(&mut self, n: usize) {
         self.collect_at = n;
     }
