@@ -3,22 +3,23 @@
 
 /// A handle to an entity of an [`Arena`].
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
-pub struct Handle {
+pub(crate) struct Handle {
     index: u32,
     generation: u32,
 }
 
 impl Handle {
     /// The slot index (stable while the entity lives).
+    #[cfg(test)]
     #[must_use]
-    pub fn index(self) -> usize {
+    pub(crate) fn index(self) -> usize {
         self.index as usize
     }
 }
 
 /// A set of entities addressed by [`Handle`]s, iterated in slot order (deterministic).
 #[derive(Clone, Debug)]
-pub struct Arena<T> {
+pub(crate) struct Arena<T> {
     slots: Vec<(u32, Option<T>)>,
     free: Vec<u32>,
 }
@@ -35,12 +36,12 @@ impl<T> Default for Arena<T> {
 impl<T> Arena<T> {
     /// An empty arena.
     #[must_use]
-    pub fn new() -> Self {
+    pub(crate) fn new() -> Self {
         Self::default()
     }
 
     /// Adds an entity and returns its handle.
-    pub fn insert(&mut self, value: T) -> Handle {
+    pub(crate) fn insert(&mut self, value: T) -> Handle {
         if let Some(i) = self.free.pop() {
             let slot = &mut self.slots[i as usize];
             slot.0 += 1;
@@ -58,7 +59,7 @@ impl<T> Arena<T> {
     }
 
     /// Removes an entity; `None` when the handle is stale.
-    pub fn remove(&mut self, h: Handle) -> Option<T> {
+    pub(crate) fn remove(&mut self, h: Handle) -> Option<T> {
         let slot = self.slots.get_mut(h.index as usize)?;
         if slot.0 != h.generation {
             return None;
@@ -70,7 +71,7 @@ impl<T> Arena<T> {
 
     /// The entity, when the handle is live.
     #[must_use]
-    pub fn get(&self, h: Handle) -> Option<&T> {
+    pub(crate) fn get(&self, h: Handle) -> Option<&T> {
         match self.slots.get(h.index as usize) {
             Some((g, Some(v))) if *g == h.generation => Some(v),
             _ => None,
@@ -78,7 +79,7 @@ impl<T> Arena<T> {
     }
 
     /// The entity, mutably, when the handle is live.
-    pub fn get_mut(&mut self, h: Handle) -> Option<&mut T> {
+    pub(crate) fn get_mut(&mut self, h: Handle) -> Option<&mut T> {
         match self.slots.get_mut(h.index as usize) {
             Some((g, Some(v))) if *g == h.generation => Some(v),
             _ => None,
@@ -86,7 +87,7 @@ impl<T> Arena<T> {
     }
 
     /// Live entities with their handles, in slot order.
-    pub fn iter(&self) -> impl Iterator<Item = (Handle, &T)> {
+    pub(crate) fn iter(&self) -> impl Iterator<Item = (Handle, &T)> {
         self.slots.iter().enumerate().filter_map(|(i, (g, v))| {
             v.as_ref().map(|v| {
                 (
@@ -101,7 +102,7 @@ impl<T> Arena<T> {
     }
 
     /// Live entities, mutably, in slot order.
-    pub fn iter_mut(&mut self) -> impl Iterator<Item = (Handle, &mut T)> {
+    pub(crate) fn iter_mut(&mut self) -> impl Iterator<Item = (Handle, &mut T)> {
         self.slots.iter_mut().enumerate().filter_map(|(i, (g, v))| {
             let g = *g;
             v.as_mut().map(|v| {
@@ -118,15 +119,10 @@ impl<T> Arena<T> {
 
     /// The number of live entities.
     #[must_use]
-    pub fn len(&self) -> usize {
+    pub(crate) fn len(&self) -> usize {
         self.slots.len() - self.free.len()
     }
 
-    /// Whether no entity lives.
-    #[must_use]
-    pub fn is_empty(&self) -> bool {
-        self.len() == 0
-    }
 }
 
 #[cfg(test)]

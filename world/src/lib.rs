@@ -26,7 +26,7 @@
 //! assert!(world.time() > 0.0);
 //! ```
 
-pub mod arena;
+pub(crate) mod arena;
 pub mod bind;
 pub mod body;
 pub mod math;
@@ -34,10 +34,10 @@ pub mod model;
 pub mod nav;
 pub mod office;
 pub mod params;
-pub mod problem;
+pub(crate) mod problem;
 pub mod ranges;
 pub mod render;
 pub mod scenario;
 pub mod sensor;
 pub mod soccer;
-pub mod spans;
+pub(crate) mod spans;

@@ -39,7 +39,7 @@ impl WVal {
 
     /// The name, for `Sym`.
     #[must_use]
-    pub fn as_sym(&self) -> Option<&str> {
+    pub(crate) fn as_sym(&self) -> Option<&str> {
         match self {
             WVal::Sym(s) => Some(s),
             _ => None,
@@ -54,9 +54,9 @@ pub struct Sig {
     /// Its name.
     pub name: String,
     /// Its parameters' types.
-    pub params: Vec<String>,
+    pub(crate) params: Vec<String>,
     /// The value type (fluents, functions) or `None` (actions, events).
-    pub ty: Option<String>,
+    pub(crate) ty: Option<String>,
     /// For actions: the outcome names the world reports (besides `halted`).
     pub outcomes: Vec<String>,
 }

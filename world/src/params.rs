@@ -8,18 +8,18 @@ use serde::Deserialize;
 #[serde(deny_unknown_fields, default)]
 pub struct SimParams {
     /// The physics step in seconds. Default 0.01 (10 ms).
-    pub dt: f64,
+    pub(crate) dt: f64,
     /// How often each robot's program sees the world (its sensed fluents are refreshed and
     /// a waiting program re-evaluates its conditions), in Hz. Default 10.
-    pub cycle_hz: f64,
+    pub(crate) cycle_hz: f64,
     /// How often the laser scanner fires, in Hz. Default 10.
-    pub laser_hz: f64,
+    pub(crate) laser_hz: f64,
     /// How often the pose estimate is refreshed, in Hz. Default 50.
-    pub pose_hz: f64,
+    pub(crate) pose_hz: f64,
     /// How often the ball is looked for by the camera, in Hz. Default 30.
-    pub camera_hz: f64,
+    pub(crate) camera_hz: f64,
     /// How often a world frame is written to the trace, in Hz. Default 10.
-    pub frame_hz: f64,
+    pub(crate) frame_hz: f64,
 }
 
 impl Default for SimParams {
@@ -40,7 +40,7 @@ impl Default for SimParams {
 /// number, so 24,420 steps of 10 ms read `244.2`, not the `244.20000000000002` of
 /// `24420.0 * 0.01`; otherwise it is the product.
 #[must_use]
-pub fn step_time(steps: u64, dt: f64) -> f64 {
+pub(crate) fn step_time(steps: u64, dt: f64) -> f64 {
     let per_second = (1.0 / dt).round();
     if per_second >= 1.0 && (per_second * dt - 1.0).abs() < 1e-12 {
         steps as f64 / per_second
@@ -52,12 +52,12 @@ pub fn step_time(steps: u64, dt: f64) -> f64 {
 impl SimParams {
     /// Every physics steps, how many physics steps make one period of a rate in Hz (at least 1).
     #[must_use]
-    pub fn steps_per(&self, hz: f64) -> u64 {
+    pub(crate) fn steps_per(&self, hz: f64) -> u64 {
         ((1.0 / (hz * self.dt)).round() as u64).max(1)
     }
 
     /// Checks every value against its documented range (keys `params.dt`, ...).
-    pub fn check(&self, p: &mut Problems) {
+    pub(crate) fn check(&self, p: &mut Problems) {
         let fields = [
             ("dt", self.dt),
             ("cycle_hz", self.cycle_hz),

@@ -9,13 +9,13 @@ use std::fmt;
 
 /// A place in a file other than the scenario (a layout file, a map).
 #[derive(Clone, Debug, PartialEq, Eq)]
-pub struct Place {
+pub(crate) struct Place {
     /// The file, as shown to the user.
-    pub file: String,
+    pub(crate) file: String,
     /// The 1-based line, 0 when unknown.
-    pub line: usize,
+    pub(crate) line: usize,
     /// The 1-based column, 0 when unknown.
-    pub column: usize,
+    pub(crate) column: usize,
 }
 
 /// One thing wrong.
@@ -27,9 +27,9 @@ pub struct Problem {
     /// What is wrong, naming the key and the value.
     pub message: String,
     /// How to fix it (for a number: its meaning, and why its range is what it is).
-    pub hint: Option<String>,
+    pub(crate) hint: Option<String>,
     /// Where it is, when not in the scenario itself.
-    pub place: Option<Place>,
+    pub(crate) place: Option<Place>,
 }
 
 impl fmt::Display for Problem {
@@ -55,7 +55,7 @@ pub struct Problems(pub Vec<Problem>);
 
 impl Problems {
     /// Adds a problem about `key`.
-    pub fn push(&mut self, key: &str, message: impl Into<String>, hint: Option<String>) {
+    pub(crate) fn push(&mut self, key: &str, message: impl Into<String>, hint: Option<String>) {
         self.0.push(Problem {
             key: key.to_string(),
             message: message.into(),
@@ -66,7 +66,7 @@ impl Problems {
 
     /// Checks number `v` of `key` (indices written out: `office.doors[3].close_rate`)
     /// against the key's documented range.
-    pub fn range(&mut self, key: &str, v: f64) {
+    pub(crate) fn range(&mut self, key: &str, v: f64) {
         match ranges::find(key) {
             Some(r) => self.within(key, v, r),
             None => {
@@ -84,7 +84,7 @@ impl Problems {
 
     /// Checks number `v` of `key` against a range not in the table (one that depends on
     /// other values, or an element of a point); `hint` says why.
-    pub fn between(&mut self, key: &str, v: f64, (lo, hi): (f64, f64), hint: &str) {
+    pub(crate) fn between(&mut self, key: &str, v: f64, (lo, hi): (f64, f64), hint: &str) {
         if !(v.is_finite() && v >= lo && v <= hi) {
             let range = format!("[{}, {}]", ranges::number(lo), ranges::number(hi));
             let message = format!("`{key}` must be in {range}, not {}", value(v));
@@ -93,13 +93,13 @@ impl Problems {
     }
 
     /// Adds every problem of `other`.
-    pub fn extend(&mut self, other: Problems) {
+    pub(crate) fn extend(&mut self, other: Problems) {
         self.0.extend(other.0);
     }
 
     /// True when nothing is wrong.
     #[must_use]
-    pub fn is_empty(&self) -> bool {
+    pub(crate) fn is_empty(&self) -> bool {
         self.0.is_empty()
     }
 
@@ -107,7 +107,7 @@ impl Problems {
     ///
     /// # Errors
     /// The problems, when there are any.
-    pub fn into_result(self) -> Result<(), Problems> {
+    pub(crate) fn into_result(self) -> Result<(), Problems> {
         if self.0.is_empty() { Ok(()) } else { Err(self) }
     }
 }
@@ -157,7 +157,7 @@ const HEADING: f64 = ranges::FULL_TURN;
 /// Checks what every world asks of its robots: how many (see [`crate::ranges`]), names
 /// unique, a start heading in [-6.2833, 6.2833] rad. Where a start may stand is the world's
 /// to check.
-pub fn check_robots(robots: &[RobotSpec], p: &mut Problems) {
+pub(crate) fn check_robots(robots: &[RobotSpec], p: &mut Problems) {
     p.range("robots", robots.len() as f64);
     for (i, r) in robots.iter().enumerate() {
         if robots[..i].iter().any(|o| o.name == r.name) {

@@ -5,7 +5,7 @@ use toml::de::{DeTable, DeValue};
 
 /// Line and column (1-based) of byte offset `at` in `text`.
 #[must_use]
-pub fn line_col(text: &str, at: usize) -> (usize, usize) {
+pub(crate) fn line_col(text: &str, at: usize) -> (usize, usize) {
     let mut at = at.min(text.len());
     while !text.is_char_boundary(at) {
         at -= 1;
@@ -44,7 +44,7 @@ fn steps(key: &str) -> Vec<Step<'_>> {
 /// default left out), where that prefix is; `None` when nothing of it is, or the text
 /// does not parse.
 #[must_use]
-pub fn locate_key(text: &str, key: &str) -> Option<(usize, usize)> {
+pub(crate) fn locate_key(text: &str, key: &str) -> Option<(usize, usize)> {
     let doc = DeTable::parse(text).ok()?;
     let mut table: Option<&DeTable<'_>> = Some(doc.get_ref());
     let mut value: Option<&DeValue<'_>> = None;

@@ -54,7 +54,7 @@ impl Symbols {
 
     /// A program value as a world value.
     #[must_use]
-    pub fn wval(&self, v: &Value) -> WVal {
+    pub(crate) fn wval(&self, v: &Value) -> WVal {
         match v {
             Value::Bool(b) => WVal::Bool(*b),
             Value::Int(i) => WVal::Int(*i),
@@ -77,13 +77,13 @@ impl Symbols {
     }
 
     /// Several world values as program values.
-    pub fn values(&self, vs: &[WVal]) -> Result<Vec<Value>, String> {
+    pub(crate) fn values(&self, vs: &[WVal]) -> Result<Vec<Value>, String> {
         vs.iter().map(|v| self.value(v)).collect()
     }
 
     /// A sensed value from the world as a report for `prog`; `None` when the program does
     /// not declare the fluent.
-    pub fn sensed(
+    pub(crate) fn sensed(
         &self,
         prog: &Program,
         name: &str,
@@ -98,7 +98,7 @@ impl Symbols {
 
     /// An exogenous event from the world as a report for `prog`; `None` when the program does
     /// not declare that exogenous action.
-    pub fn exog(
+    pub(crate) fn exog(
         &self,
         prog: &Program,
         name: &str,
@@ -118,7 +118,7 @@ impl Symbols {
 
 /// The fluent named `name` in `prog`, if it declares one.
 #[must_use]
-pub fn fluent_named(prog: &Program, name: &str) -> Option<FluentId> {
+pub(crate) fn fluent_named(prog: &Program, name: &str) -> Option<FluentId> {
     match prog.names.get(name) {
         Some(Named::Fluent(f)) => Some(*f),
         _ => None,
@@ -127,7 +127,7 @@ pub fn fluent_named(prog: &Program, name: &str) -> Option<FluentId> {
 
 /// A key for one fluent instance, for tables of values by instance.
 #[must_use]
-pub fn instance_key(name: &str, args: &[WVal]) -> String {
+pub(crate) fn instance_key(name: &str, args: &[WVal]) -> String {
     if args.is_empty() {
         return name.to_string();
     }

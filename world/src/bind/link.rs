@@ -11,7 +11,7 @@ use std::collections::HashMap;
 use std::sync::mpsc::{Receiver, Sender};
 
 /// The message a robot's environment gets when the scenario is over.
-pub const STOPPED: &str = "the scenario ended";
+pub(crate) const STOPPED: &str = "the scenario ended";
 
 /// From a robot to the scheduler.
 #[derive(Debug)]
@@ -63,11 +63,11 @@ pub(crate) enum WReport {
 /// One assignment to a shared fluent instance, with the value the writer last knew.
 #[derive(Clone, Debug, PartialEq)]
 pub(crate) struct SharedWrite {
-    pub key: String,
-    pub name: String,
-    pub args: Vec<WVal>,
-    pub value: WVal,
-    pub base: WVal,
+    pub(crate) key: String,
+    pub(crate) name: String,
+    pub(crate) args: Vec<WVal>,
+    pub(crate) value: WVal,
+    pub(crate) base: WVal,
 }
 
 /// One shared fluent instance as this robot last knew it.

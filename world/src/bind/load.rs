@@ -17,7 +17,7 @@ pub struct RobotProgram {
     /// The robot's name.
     pub name: String,
     /// Its team (shared fluents are per team).
-    pub team: String,
+    pub(crate) team: String,
     /// The program's text, for messages.
     pub sources: SourceMap,
     /// The compiled program.
@@ -25,7 +25,7 @@ pub struct RobotProgram {
     /// The procedure it runs.
     pub proc: ProcId,
     /// The `extern fn`s the world computes.
-    pub extern_fns: HashSet<String>,
+    pub(crate) extern_fns: HashSet<String>,
 }
 
 /// Why a program cannot run in a world.

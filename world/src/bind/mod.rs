@@ -16,11 +16,11 @@ pub mod check;
 pub mod convert;
 mod link;
 mod load;
-pub mod sched;
-pub mod shared;
-pub mod solo;
+pub(crate) mod sched;
+pub(crate) mod shared;
+pub(crate) mod solo;
 
-pub use link::STOPPED;
+pub(crate) use link::STOPPED;
 pub use load::{LoadError, RobotProgram, load_program};
 pub use sched::{Observer, Outcome};
 pub use solo::SoloEnv;

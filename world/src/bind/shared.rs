@@ -12,7 +12,7 @@ use std::collections::HashMap;
 /// Every instance of every shared fluent of `prog` (their parameters range over finite
 /// domains), with its value in `state`.
 #[must_use]
-pub fn instances(prog: &Program, state: &State) -> Vec<(FluentId, Vec<Value>, Value)> {
+pub(crate) fn instances(prog: &Program, state: &State) -> Vec<(FluentId, Vec<Value>, Value)> {
     let mut out = Vec::new();
     for (f, fl) in prog.fluents.iter().enumerate() {
         if fl.kind != FluentKind::Shared {
@@ -46,7 +46,7 @@ pub fn instances(prog: &Program, state: &State) -> Vec<(FluentId, Vec<Value>, Va
 
 /// The value of one fluent instance in `state` (its default when never assigned).
 #[must_use]
-pub fn read(prog: &Program, state: &State, f: FluentId, args: &[Value]) -> Value {
+pub(crate) fn read(prog: &Program, state: &State, f: FluentId, args: &[Value]) -> Value {
     match state.get(prog, f, args) {
         Some(v) => v.clone(),
         None => Ctx::new(prog, state)

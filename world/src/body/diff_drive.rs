@@ -19,7 +19,7 @@ use serde::Deserialize;
 #[serde(deny_unknown_fields, default)]
 pub struct DiffDriveLimits {
     /// The distance between the wheels (m). Default 0.4.
-    pub wheel_base: f64,
+    pub(crate) wheel_base: f64,
     /// The top speed of each wheel's rim (m/s). Default 1.0.
     pub max_wheel_speed: f64,
     /// The top acceleration of each wheel's rim (m/s^2). Default 2.0.
@@ -43,7 +43,7 @@ impl Default for DiffDriveLimits {
 impl DiffDriveLimits {
     /// Checks every value against its documented range; `key` is the table's
     /// (`office.robot.wheels`).
-    pub fn check(&self, key: &str, p: &mut Problems) {
+    pub(crate) fn check(&self, key: &str, p: &mut Problems) {
         let fields = [
             ("wheel_base", self.wheel_base),
             ("max_wheel_speed", self.max_wheel_speed),
@@ -57,20 +57,20 @@ impl DiffDriveLimits {
 
     /// The top forward speed (m/s).
     #[must_use]
-    pub fn max_speed(&self) -> f64 {
+    pub(crate) fn max_speed(&self) -> f64 {
         self.max_wheel_speed
     }
 
     /// The top turning rate on the spot (rad/s).
     #[must_use]
-    pub fn max_omega(&self) -> f64 {
+    pub(crate) fn max_omega(&self) -> f64 {
         2.0 * self.max_wheel_speed / self.wheel_base
     }
 
     /// The wheel speeds `[left, right]` for a command, saturated to the speed limit with the
     /// curvature kept.
     #[must_use]
-    pub fn wheel_targets(&self, v: f64, omega: f64) -> [f64; 2] {
+    pub(crate) fn wheel_targets(&self, v: f64, omega: f64) -> [f64; 2] {
         let half = omega * self.wheel_base / 2.0;
         let (l, r) = (v - half, v + half);
         let top = l.abs().max(r.abs());
@@ -85,28 +85,28 @@ impl DiffDriveLimits {
 
 /// A differential-drive body: its pose and the speeds its wheels turn at.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct DiffDrive {
+pub(crate) struct DiffDrive {
     /// The pose `[x, y, theta]` (m, m, rad).
-    pub pose: [f64; 3],
+    pub(crate) pose: [f64; 3],
     /// The wheel rim speeds `[left, right]` (m/s), always within the limits.
-    pub wheels: [f64; 2],
+    pub(crate) wheels: [f64; 2],
     /// Its limits.
-    pub limits: DiffDriveLimits,
+    pub(crate) limits: DiffDriveLimits,
 }
 
 /// One proposed step: the wheel speeds and pose it would lead to.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Motion {
+pub(crate) struct Motion {
     /// The wheel speeds at the end of the step.
-    pub wheels: [f64; 2],
+    pub(crate) wheels: [f64; 2],
     /// The pose at the end of the step.
-    pub pose: [f64; 3],
+    pub(crate) pose: [f64; 3],
 }
 
 impl DiffDrive {
     /// A body at rest at `pose`.
     #[must_use]
-    pub fn new(pose: [f64; 3], limits: DiffDriveLimits) -> Self {
+    pub(crate) fn new(pose: [f64; 3], limits: DiffDriveLimits) -> Self {
         DiffDrive {
             pose,
             wheels: [0.0, 0.0],
@@ -116,7 +116,7 @@ impl DiffDrive {
 
     /// The body's forward speed (m/s) and turning rate (rad/s) from its wheels.
     #[must_use]
-    pub fn velocity(&self) -> (f64, f64) {
+    pub(crate) fn velocity(&self) -> (f64, f64) {
         let [l, r] = self.wheels;
         ((l + r) / 2.0, (r - l) / self.limits.wheel_base)
     }
@@ -124,7 +124,7 @@ impl DiffDrive {
     /// Where a command `(v, omega)` held for `dt` takes the body, with the wheels limited
     /// and slip drawn from `rng` (no slip when the limits' noise is 0). Nothing changes until
     /// [`DiffDrive::commit`].
-    pub fn propose(&self, v: f64, omega: f64, dt: f64, rng: &mut impl Rng) -> Motion {
+    pub(crate) fn propose(&self, v: f64, omega: f64, dt: f64, rng: &mut impl Rng) -> Motion {
         let target = self.limits.wheel_targets(v, omega);
         let dv = self.limits.max_wheel_accel * dt;
         let wheels = [0, 1].map(|i| {
@@ -147,20 +147,20 @@ impl DiffDrive {
     }
 
     /// Takes a proposed step.
-    pub fn commit(&mut self, m: Motion) {
+    pub(crate) fn commit(&mut self, m: Motion) {
         self.pose = m.pose;
         self.wheels = m.wheels;
     }
 
     /// Stops the wheels at once (a contact) without moving.
-    pub fn stop(&mut self) {
+    pub(crate) fn stop(&mut self) {
         self.wheels = [0.0, 0.0];
     }
 }
 
 /// The pose after the wheels travel `[left, right]` metres: an exact arc (or a straight line).
 #[must_use]
-pub fn integrate_arc(pose: [f64; 3], travel: [f64; 2], wheel_base: f64) -> [f64; 3] {
+pub(crate) fn integrate_arc(pose: [f64; 3], travel: [f64; 2], wheel_base: f64) -> [f64; 3] {
     let [x, y, th] = pose;
     let ds = (travel[0] + travel[1]) / 2.0;
     let dth = (travel[1] - travel[0]) / wheel_base;

@@ -10,7 +10,7 @@ use rand_distr::{Distribution, StandardNormal};
 use serde::Deserialize;
 
 /// Gravity (m/s²).
-pub const GRAVITY: f64 = 9.81;
+pub(crate) const GRAVITY: f64 = 9.81;
 
 /// The limits of a multirotor. Every default is a small quadrotor. A scenario's
 /// `[office.drone.limits]` table may set any field.
@@ -27,10 +27,10 @@ pub struct MultirotorLimits {
     /// The lowest altitude (m). Default 0.
     pub floor: f64,
     /// The position gain of the setpoint controller (1/s). Default 1.5.
-    pub gain: f64,
+    pub(crate) gain: f64,
     /// Motion noise: the standard deviation of the error on each axis of the commanded
     /// acceleration (m/s²), drawn every step before the limits apply. Default 0.2.
-    pub noise: f64,
+    pub(crate) noise: f64,
 }
 
 impl Default for MultirotorLimits {
@@ -58,7 +58,7 @@ pub struct Multirotor {
 impl MultirotorLimits {
     /// Checks every value against its documented range; `key` is the table's
     /// (`office.drone.limits`).
-    pub fn check(&self, key: &str, p: &mut Problems) {
+    pub(crate) fn check(&self, key: &str, p: &mut Problems) {
         let fields = [
             ("max_speed", self.max_speed),
             ("max_accel", self.max_accel),

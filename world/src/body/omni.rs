@@ -34,31 +34,6 @@ impl Default for OmniLimits {
     }
 }
 
-impl OmniLimits {
-    /// Checks that every limit is positive and finite and the noise non-negative; the error
-    /// names the field.
-    pub fn validate(&self) -> Result<(), String> {
-        let fields = [
-            ("max_speed", self.max_speed),
-            ("max_accel", self.max_accel),
-            ("max_turn_rate", self.max_turn_rate),
-            ("max_turn_accel", self.max_turn_accel),
-        ];
-        for (name, v) in fields {
-            if !(v.is_finite() && v > 0.0) {
-                return Err(format!("`{name}` must be a positive number, not {v}"));
-            }
-        }
-        if !(self.noise.is_finite() && self.noise >= 0.0) {
-            return Err(format!(
-                "`motion_noise` must be at least 0, not {}",
-                self.noise
-            ));
-        }
-        Ok(())
-    }
-}
-
 /// A velocity command: world-frame velocity (m/s) and turn rate (rad/s).
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct OmniCmd {
@@ -118,14 +93,14 @@ impl OmniBody {
 
     /// The unit vector of the heading.
     #[must_use]
-    pub fn heading(&self) -> Vector2 {
+    pub(crate) fn heading(&self) -> Vector2 {
         Vector2::new(self.theta.cos(), self.theta.sin())
     }
 }
 
 /// `v` shortened to length `max` when longer.
 #[must_use]
-pub fn clamp_norm(v: Vector2, max: f64) -> Vector2 {
+pub(crate) fn clamp_norm(v: Vector2, max: f64) -> Vector2 {
     let n = v.norm();
     if n > max && n > 0.0 { v * (max / n) } else { v }
 }
@@ -160,7 +135,7 @@ pub fn cmd_to(
 
 /// The turn rate that turns from `from` to `to` and stops there.
 #[must_use]
-pub fn turn_rate_to(from: f64, to: f64, lim: &OmniLimits) -> f64 {
+pub(crate) fn turn_rate_to(from: f64, to: f64, lim: &OmniLimits) -> f64 {
     let e = wrap_angle(to - from);
     let w = (2.0 * lim.max_turn_accel * 0.8 * e.abs())
         .sqrt()

@@ -23,7 +23,7 @@ pub struct Rect {
 impl Rect {
     /// The distance from a point to the rectangle (0 inside).
     #[must_use]
-    pub fn distance(&self, x: f64, y: f64) -> f64 {
+    pub(crate) fn distance(&self, x: f64, y: f64) -> f64 {
         let dx = (self.x0 - x).max(x - self.x1).max(0.0);
         let dy = (self.y0 - y).max(y - self.y1).max(0.0);
         dx.hypot(dy)
@@ -31,13 +31,13 @@ impl Rect {
 
     /// Whether the point lies inside (borders included).
     #[must_use]
-    pub fn contains(&self, x: f64, y: f64) -> bool {
+    pub(crate) fn contains(&self, x: f64, y: f64) -> bool {
         x >= self.x0 && x <= self.x1 && y >= self.y0 && y <= self.y1
     }
 
     /// The centre.
     #[must_use]
-    pub fn centre(&self) -> [f64; 2] {
+    pub(crate) fn centre(&self) -> [f64; 2] {
         [(self.x0 + self.x1) / 2.0, (self.y0 + self.y1) / 2.0]
     }
 }
@@ -89,12 +89,6 @@ impl FloorMap {
         }
     }
 
-    /// The walls as parry shapes.
-    #[must_use]
-    pub fn walls(&self) -> &WallShapes {
-        &self.walls
-    }
-
     /// Extent in x (m).
     #[must_use]
     pub fn width_m(&self) -> f64 {
@@ -107,20 +101,9 @@ impl FloorMap {
         f64::from(self.grid.height()) * self.res
     }
 
-    /// The cell containing a point, `None` outside the map.
-    #[must_use]
-    pub fn cell_at(&self, x: f64, y: f64) -> Option<Cell> {
-        let (cx, cy) = ((x / self.res).floor(), (y / self.res).floor());
-        let inside = cx >= 0.0
-            && cy >= 0.0
-            && cx < f64::from(self.grid.width())
-            && cy < f64::from(self.grid.height());
-        inside.then_some((cx as u32, cy as u32))
-    }
-
     /// The centre of a cell (m).
     #[must_use]
-    pub fn centre(&self, (x, y): Cell) -> [f64; 2] {
+    pub(crate) fn centre(&self, (x, y): Cell) -> [f64; 2] {
         [
             (f64::from(x) + 0.5) * self.res,
             (f64::from(y) + 0.5) * self.res,
@@ -129,7 +112,7 @@ impl FloorMap {
 
     /// The square a cell covers.
     #[must_use]
-    pub fn cell_rect(&self, (x, y): Cell) -> Rect {
+    pub(crate) fn cell_rect(&self, (x, y): Cell) -> Rect {
         let (x0, y0) = (f64::from(x) * self.res, f64::from(y) * self.res);
         Rect {
             x0,
@@ -142,7 +125,7 @@ impl FloorMap {
     /// A lower bound on the distance from a point to the static walls (within 0.36 cells of
     /// the truth): the sub-cell distance field less the two half-diagonals it may be off by.
     #[must_use]
-    pub fn wall_clearance(&self, x: f64, y: f64) -> f64 {
+    pub(crate) fn wall_clearance(&self, x: f64, y: f64) -> f64 {
         let s = self.res / f64::from(SUB);
         let d = self.field.at_point(x / s, y / s);
         ((d - std::f64::consts::SQRT_2) * s).max(0.0)
@@ -150,7 +133,7 @@ impl FloorMap {
 
     /// A lower bound on the distance from a point to the walls and the `blockers`.
     #[must_use]
-    pub fn clearance(&self, x: f64, y: f64, blockers: &[Rect]) -> f64 {
+    pub(crate) fn clearance(&self, x: f64, y: f64, blockers: &[Rect]) -> f64 {
         blockers
             .iter()
             .map(|b| b.distance(x, y))
@@ -161,7 +144,7 @@ impl FloorMap {
     /// of the map or a blocker (parry queries; touching is no contact). The clearance field
     /// answers first when it proves the disc clear of every wall.
     #[must_use]
-    pub fn disc_contact(&self, x: f64, y: f64, r: f64, blockers: &[Rect]) -> Option<Contact> {
+    pub(crate) fn disc_contact(&self, x: f64, y: f64, r: f64, blockers: &[Rect]) -> Option<Contact> {
         let mut deepest = blockers
             .iter()
             .filter_map(|b| contact_disc_rect([x, y], r, b))
@@ -184,7 +167,7 @@ impl FloorMap {
 
     /// The free cells whose centres lie in `rect`.
     #[must_use]
-    pub fn cells_in(&self, rect: &Rect) -> Vec<Cell> {
+    pub(crate) fn cells_in(&self, rect: &Rect) -> Vec<Cell> {
         let mut out = Vec::new();
         for y in 0..self.grid.height() {
             for x in 0..self.grid.width() {
@@ -199,7 +182,7 @@ impl FloorMap {
 
     /// The grid with the cells of `closed` blocked.
     #[must_use]
-    pub fn grid_with(&self, closed: &[&[Cell]]) -> Grid {
+    pub(crate) fn grid_with(&self, closed: &[&[Cell]]) -> Grid {
         let mut g = self.grid.clone();
         for cells in closed {
             for &c in *cells {

@@ -8,7 +8,7 @@ use readylog_planner::grid::{Cell, Grid, SearchSpace, jps, string_pull, theta_st
 /// The free cell of `grid` nearest (by cell centres) to `(x, y)` within `reach` cells,
 /// searched ring by ring; the nearest of a ring by Euclidean distance, ties to the first.
 #[must_use]
-pub fn nearest_free(map: &FloorMap, grid: &Grid, x: f64, y: f64, reach: u32) -> Option<Cell> {
+pub(crate) fn nearest_free(map: &FloorMap, grid: &Grid, x: f64, y: f64, reach: u32) -> Option<Cell> {
     let (cx, cy) = ((x / map.res).floor() as i64, (y / map.res).floor() as i64);
     if grid.is_free_i(cx, cy) {
         return Some((cx as u32, cy as u32));
@@ -47,7 +47,7 @@ pub fn nearest_free(map: &FloorMap, grid: &Grid, x: f64, y: f64, reach: u32) -> 
 /// # Errors
 /// [`PlanError::InCollision`] when no free cell is near an end, [`PlanError::NoPath`] when
 /// the ends are not connected.
-pub fn plan_path(
+pub(crate) fn plan_path(
     map: &FloorMap,
     grid: &Grid,
     space: &mut SearchSpace,
@@ -85,7 +85,7 @@ fn snap_ends(
 ///
 /// # Errors
 /// As [`plan_path`].
-pub fn plan_walk(
+pub(crate) fn plan_walk(
     map: &FloorMap,
     grid: &Grid,
     space: &mut SearchSpace,
@@ -107,7 +107,7 @@ pub fn plan_walk(
 
 /// The length of a path in metres.
 #[must_use]
-pub fn path_length(path: &[[f64; 2]]) -> f64 {
+pub(crate) fn path_length(path: &[[f64; 2]]) -> f64 {
     path.windows(2)
         .map(|w| (w[1][0] - w[0][0]).hypot(w[1][1] - w[0][1]))
         .sum()

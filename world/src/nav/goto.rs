@@ -9,11 +9,9 @@ use crate::math::wrap_angle;
 
 /// How a goto ended.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum NavEnd {
+pub(crate) enum NavEnd {
     /// At the goal (and heading).
     Arrived,
-    /// No route: the goal is walled off or every route is closed.
-    Blocked,
     /// No progress after replanning.
     Stuck,
     /// Out of time.
@@ -23,10 +21,9 @@ pub enum NavEnd {
 impl NavEnd {
     /// The outcome's name.
     #[must_use]
-    pub fn name(self) -> &'static str {
+    pub(crate) fn name(self) -> &'static str {
         match self {
             NavEnd::Arrived => "arrived",
-            NavEnd::Blocked => "blocked",
             NavEnd::Stuck => "stuck",
             NavEnd::Timeout => "timeout",
         }
@@ -35,7 +32,7 @@ impl NavEnd {
 
 /// What the controller wants this period.
 #[derive(Clone, Debug, PartialEq)]
-pub enum NavStep {
+pub(crate) enum NavStep {
     /// A plan from the robot's position to the goal (call [`Goto::set_path`]).
     Plan,
     /// The tracker's wish `(v, omega)`, to be passed through local avoidance.
@@ -46,17 +43,17 @@ pub enum NavStep {
 
 /// A goto in flight.
 #[derive(Clone, Debug, PartialEq)]
-pub struct Goto {
+pub(crate) struct Goto {
     /// Where to (m).
-    pub goal: [f64; 2],
+    pub(crate) goal: [f64; 2],
     /// The final heading, for `goto_pose`.
-    pub heading: Option<f64>,
+    pub(crate) heading: Option<f64>,
     /// The path being tracked.
-    pub tracker: Tracker,
+    pub(crate) tracker: Tracker,
     /// Why a new plan is needed, if one is.
-    pub replan: Option<String>,
+    pub(crate) replan: Option<String>,
     /// Replans caused by a closed route, with their reasons.
-    pub reroutes: Vec<String>,
+    pub(crate) reroutes: Vec<String>,
     deadline: f64,
     started: f64,
     best: f64,
@@ -68,7 +65,7 @@ pub struct Goto {
 impl Goto {
     /// A goto to `goal` (and `heading`); its first step asks for a plan.
     #[must_use]
-    pub fn new(goal: [f64; 2], heading: Option<f64>) -> Self {
+    pub(crate) fn new(goal: [f64; 2], heading: Option<f64>) -> Self {
         Goto {
             goal,
             heading,
@@ -85,7 +82,7 @@ impl Goto {
     }
 
     /// Takes a new plan at time `now`; the first one sets the deadline.
-    pub fn set_path(&mut self, path: Vec<[f64; 2]>, now: f64, cfg: &NavConfig) {
+    pub(crate) fn set_path(&mut self, path: Vec<[f64; 2]>, now: f64, cfg: &NavConfig) {
         if self.deadline.is_infinite() {
             self.started = now;
             self.deadline =
@@ -99,7 +96,7 @@ impl Goto {
 
     /// One control period at time `now` for a wheeled robot at `pose`: [`Self::progress`],
     /// then the heading alignment at the goal or the tracker's wish.
-    pub fn control(&mut self, now: f64, pose: [f64; 3], cfg: &NavConfig, decel: f64) -> NavStep {
+    pub(crate) fn control(&mut self, now: f64, pose: [f64; 3], cfg: &NavConfig, decel: f64) -> NavStep {
         let max = (cfg.max_speed, cfg.max_omega);
         match self.progress(now, [pose[0], pose[1]], cfg) {
             Progress::Step(s) => s,
@@ -123,7 +120,7 @@ impl Goto {
     /// The part of a control period every body shares, for a robot at `p`: a plan when one
     /// is needed, the deadline, the goal (once reached, the goto stays there: the body aligns
     /// or lands), else the look-ahead point and the length left, watching progress.
-    pub fn progress(&mut self, now: f64, p: [f64; 2], cfg: &NavConfig) -> Progress {
+    pub(crate) fn progress(&mut self, now: f64, p: [f64; 2], cfg: &NavConfig) -> Progress {
         if self.replan.is_some() {
             return Progress::Step(NavStep::Plan);
         }
@@ -160,7 +157,7 @@ impl Goto {
 
 /// What [`Goto::progress`] found.
 #[derive(Clone, Debug, PartialEq)]
-pub enum Progress {
+pub(crate) enum Progress {
     /// A plan is needed, or the goto ended.
     Step(NavStep),
     /// At the goal (within the tolerance, or was): align, land, or end.

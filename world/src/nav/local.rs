@@ -7,40 +7,40 @@ use super::floor::{FloorMap, Rect};
 
 /// A moving disc the robot must keep clear of (a person, another robot).
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Mover {
+pub(crate) struct Mover {
     /// Centre (m).
-    pub p: [f64; 2],
+    pub(crate) p: [f64; 2],
     /// Velocity (m/s).
-    pub v: [f64; 2],
+    pub(crate) v: [f64; 2],
     /// Radius (m).
-    pub r: f64,
+    pub(crate) r: f64,
 }
 
 /// What the window needs to know.
 #[derive(Clone, Copy, Debug)]
-pub struct Window<'a> {
+pub(crate) struct Window<'a> {
     /// The floor.
-    pub map: &'a FloorMap,
+    pub(crate) map: &'a FloorMap,
     /// Closed doors near the robot.
-    pub blockers: &'a [Rect],
+    pub(crate) blockers: &'a [Rect],
     /// People and other robots near the robot.
-    pub movers: &'a [Mover],
+    pub(crate) movers: &'a [Mover],
     /// The robot's pose.
-    pub pose: [f64; 3],
+    pub(crate) pose: [f64; 3],
     /// Its current speed and turning rate.
-    pub vel: (f64, f64),
+    pub(crate) vel: (f64, f64),
     /// Its radius (m).
-    pub radius: f64,
+    pub(crate) radius: f64,
     /// Top speed and turning rate.
-    pub max: (f64, f64),
+    pub(crate) max: (f64, f64),
     /// Top linear and angular acceleration.
-    pub accel: (f64, f64),
+    pub(crate) accel: (f64, f64),
     /// The control period (s).
-    pub period: f64,
+    pub(crate) period: f64,
     /// The gap to keep from walls beyond the radius, as a soft preference (m).
-    pub wall_margin: f64,
+    pub(crate) wall_margin: f64,
     /// The gap to keep from movers (m).
-    pub margin: f64,
+    pub(crate) margin: f64,
 }
 
 /// How far ahead each candidate arc is simulated (s), and in how many steps.
@@ -127,7 +127,7 @@ struct Now<'a> {
 /// The command `(v, omega)` the window chooses given the tracker's wish; braking when every
 /// arc is inadmissible.
 #[must_use]
-pub fn choose(w: &Window<'_>, want: (f64, f64)) -> (f64, f64) {
+pub(crate) fn choose(w: &Window<'_>, want: (f64, f64)) -> (f64, f64) {
     let (v0, om0) = w.vel;
     let (dv, dw) = (w.accel.0 * w.period, w.accel.1 * w.period);
     let (vlo, vhi) = ((v0 - dv).max(0.0), (v0 + dv).min(w.max.0));

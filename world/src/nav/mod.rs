@@ -4,11 +4,11 @@
 //! `goto` skill that ties them together with replanning ([`goto`]).
 
 pub mod floor;
-pub mod global;
-pub mod goto;
-pub mod local;
-pub mod shapes;
-pub mod track;
+pub(crate) mod global;
+pub(crate) mod goto;
+pub(crate) mod local;
+pub(crate) mod shapes;
+pub(crate) mod track;
 
 use crate::problem::Problems;
 use serde::Deserialize;
@@ -18,31 +18,31 @@ use serde::Deserialize;
 #[serde(deny_unknown_fields, default)]
 pub struct NavConfig {
     /// Cruising speed (m/s), at most the wheels' top speed. Default 0.8.
-    pub max_speed: f64,
+    pub(crate) max_speed: f64,
     /// Top turning rate (rad/s). Default 2.0.
-    pub max_omega: f64,
+    pub(crate) max_omega: f64,
     /// Look-ahead distance of the tracker (m). Default 0.5.
-    pub lookahead: f64,
+    pub(crate) lookahead: f64,
     /// Extra clearance from walls the global plan keeps beyond the radius (m). Default 0.1.
     pub wall_margin: f64,
     /// The gap to keep from people and other robots (m, surface to surface). Default 0.3.
-    pub safety_margin: f64,
+    pub(crate) safety_margin: f64,
     /// How near the goal counts as arrived (m). Default 0.15.
-    pub goal_tolerance: f64,
+    pub(crate) goal_tolerance: f64,
     /// How near the heading counts as aligned (rad). Default 0.05.
-    pub heading_tolerance: f64,
+    pub(crate) heading_tolerance: f64,
     /// How often the controller runs (Hz). Default 20.
-    pub control_hz: f64,
+    pub(crate) control_hz: f64,
     /// Seconds without 0.2 m of progress before a replan, and after two replans `stuck`.
     /// Default 6.
-    pub stuck_time: f64,
+    pub(crate) stuck_time: f64,
     /// A goto times out after `timeout_base + timeout_factor * length / max_speed` s.
     /// Default 30.
-    pub timeout_base: f64,
+    pub(crate) timeout_base: f64,
     /// See `timeout_base`. Default 3.
-    pub timeout_factor: f64,
+    pub(crate) timeout_factor: f64,
     /// The mean speed `travel_time` assumes (m/s). Default 0.6.
-    pub cruise_speed: f64,
+    pub(crate) cruise_speed: f64,
 }
 
 impl Default for NavConfig {
@@ -67,7 +67,7 @@ impl Default for NavConfig {
 impl NavConfig {
     /// Checks every value against its documented range; `key` is the table's
     /// (`office.nav`).
-    pub fn check(&self, key: &str, p: &mut Problems) {
+    pub(crate) fn check(&self, key: &str, p: &mut Problems) {
         let fields = [
             ("max_speed", self.max_speed),
             ("max_omega", self.max_omega),

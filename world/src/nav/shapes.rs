@@ -16,7 +16,7 @@ const FRAME: f64 = 1.0;
 /// The blocked cells of a grid as rectangles `[x0, y0, x1, y1]` in cells: maximal runs of
 /// each row, a run extended upwards while the next row has the same run.
 #[must_use]
-pub fn wall_rects(g: &Grid) -> Vec<[u32; 4]> {
+pub(crate) fn wall_rects(g: &Grid) -> Vec<[u32; 4]> {
     let mut open: Vec<[u32; 4]> = Vec::new();
     let mut done = Vec::new();
     for y in 0..g.height() {
@@ -60,7 +60,7 @@ fn rect_box(r: &Rect) -> (Isometry2, Cuboid) {
 /// The contact of a disc at `c` of radius `r` with a rectangle, when they overlap (parry's
 /// `dist` < 0 is the depth; touching is not a contact).
 #[must_use]
-pub fn contact_disc_rect(c: [f64; 2], r: f64, rect: &Rect) -> Option<Contact> {
+pub(crate) fn contact_disc_rect(c: [f64; 2], r: f64, rect: &Rect) -> Option<Contact> {
     let (at, b) = rect_box(rect);
     let disc = Isometry2::translation(c[0], c[1]);
     contact(&disc, &Ball::new(r), &at, &b, 0.0)
@@ -70,7 +70,7 @@ pub fn contact_disc_rect(c: [f64; 2], r: f64, rect: &Rect) -> Option<Contact> {
 
 /// The contact of two discs `[x, y, r]`, when they overlap.
 #[must_use]
-pub fn contact_disc_disc(a: [f64; 3], b: [f64; 3]) -> Option<Contact> {
+pub(crate) fn contact_disc_disc(a: [f64; 3], b: [f64; 3]) -> Option<Contact> {
     let (pa, pb) = (
         Isometry2::translation(a[0], a[1]),
         Isometry2::translation(b[0], b[1]),
@@ -82,7 +82,7 @@ pub fn contact_disc_disc(a: [f64; 3], b: [f64; 3]) -> Option<Contact> {
 
 /// The walls of a floor as parry boxes in a bounding-volume hierarchy.
 #[derive(Clone)]
-pub struct WallShapes {
+pub(crate) struct WallShapes {
     rects: Vec<Rect>,
     bvh: Bvh,
 }
@@ -96,7 +96,7 @@ impl std::fmt::Debug for WallShapes {
 impl WallShapes {
     /// The walls `rects` (m) of a `width` x `height` m map, framed by boxes outside the map.
     #[must_use]
-    pub fn new(mut rects: Vec<Rect>, width: f64, height: f64) -> Self {
+    pub(crate) fn new(mut rects: Vec<Rect>, width: f64, height: f64) -> Self {
         let rect = |x0, y0, x1, y1| Rect { x0, y0, x1, y1 };
         rects.extend([
             rect(-FRAME, -FRAME, width + FRAME, 0.0),
@@ -112,22 +112,10 @@ impl WallShapes {
         WallShapes { rects, bvh }
     }
 
-    /// How many boxes (the frame's four included).
-    #[must_use]
-    pub fn len(&self) -> usize {
-        self.rects.len()
-    }
-
-    /// Whether there are no boxes (never: the frame is always there).
-    #[must_use]
-    pub fn is_empty(&self) -> bool {
-        self.rects.is_empty()
-    }
-
     /// The deepest contact of a disc at `c` of radius `r` with the walls, if it overlaps any:
     /// the hierarchy gives the boxes whose bounds meet the disc's, parry the contacts.
     #[must_use]
-    pub fn contact_disc(&self, c: [f64; 2], r: f64) -> Option<Contact> {
+    pub(crate) fn contact_disc(&self, c: [f64; 2], r: f64) -> Option<Contact> {
         let bound = Aabb::new(
             Point2::new(c[0] - r, c[1] - r),
             Point2::new(c[0] + r, c[1] + r),
@@ -206,7 +194,7 @@ mod tests {
             y1: 3.0,
         };
         let w = WallShapes::new(vec![inner], 5.0, 4.0);
-        assert_eq!(w.len(), 5);
+        assert_eq!(w.rects.len(), 5);
         assert!(w.contact_disc([1.0, 1.0], 0.5).is_none());
         assert!(w.contact_disc([0.2, 1.0], 0.25).is_some());
         assert!(w.contact_disc([4.9, 3.9], 0.05).is_none());

@@ -6,11 +6,11 @@ use crate::math::wrap_angle;
 
 /// Where along a path the robot is.
 #[derive(Clone, Debug, Default, PartialEq)]
-pub struct Tracker {
+pub(crate) struct Tracker {
     /// The path (m).
-    pub path: Vec<[f64; 2]>,
+    pub(crate) path: Vec<[f64; 2]>,
     /// The segment the robot's projection lies on (never decreases).
-    pub seg: usize,
+    pub(crate) seg: usize,
 }
 
 fn project(p: [f64; 2], a: [f64; 2], b: [f64; 2]) -> (f64, [f64; 2]) {
@@ -32,12 +32,12 @@ fn dist(a: [f64; 2], b: [f64; 2]) -> f64 {
 impl Tracker {
     /// A tracker at the start of `path`.
     #[must_use]
-    pub fn new(path: Vec<[f64; 2]>) -> Self {
+    pub(crate) fn new(path: Vec<[f64; 2]>) -> Self {
         Tracker { path, seg: 0 }
     }
 
     /// The look-ahead point for a robot at `p` and the path length left from its projection.
-    pub fn carrot(&mut self, p: [f64; 2], lookahead: f64) -> ([f64; 2], f64) {
+    pub(crate) fn carrot(&mut self, p: [f64; 2], lookahead: f64) -> ([f64; 2], f64) {
         let n = self.path.len();
         if n < 2 {
             let g = self.path.first().copied().unwrap_or(p);
@@ -81,7 +81,7 @@ impl Tracker {
 /// to the goal: turn on the spot beyond 0.8 rad off, else steer proportionally and slow
 /// with the heading error and for the goal (`decel` m/s^2).
 #[must_use]
-pub fn pursue(
+pub(crate) fn pursue(
     pose: [f64; 3],
     carrot: [f64; 2],
     remaining: f64,

@@ -7,7 +7,7 @@ use crate::body::diff_drive::DiffDrive;
 
 /// A courier's body.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub enum Body {
+pub(crate) enum Body {
     /// A wheeled base (`model = "diff_drive"`).
     Ground(DiffDrive),
     /// A courier drone (`model = "multirotor"`).
@@ -17,28 +17,16 @@ pub enum Body {
 impl Body {
     /// The footprint's pose `[x, y, heading]`.
     #[must_use]
-    pub fn pose(&self) -> [f64; 3] {
+    pub(crate) fn pose(&self) -> [f64; 3] {
         match self {
             Body::Ground(b) => b.pose,
             Body::Air(d) => d.pose(),
         }
     }
 
-    /// The horizontal velocity (m/s).
-    #[must_use]
-    pub fn velocity_xy(&self) -> [f64; 2] {
-        match self {
-            Body::Ground(b) => {
-                let (v, _) = b.velocity();
-                [v * b.pose[2].cos(), v * b.pose[2].sin()]
-            }
-            Body::Air(d) => [d.body.vel.x, d.body.vel.y],
-        }
-    }
-
     /// The altitudes it occupies `[bottom, top)` (m); a ground robot is `ground_height` tall.
     #[must_use]
-    pub fn extent(&self, ground_height: f64) -> [f64; 2] {
+    pub(crate) fn extent(&self, ground_height: f64) -> [f64; 2] {
         match self {
             Body::Ground(_) => [0.0, ground_height],
             Body::Air(d) => [d.z(), d.z() + THICKNESS],
@@ -47,7 +35,7 @@ impl Body {
 
     /// The drone, if it is one.
     #[must_use]
-    pub fn drone(&self) -> Option<&Drone> {
+    pub(crate) fn drone(&self) -> Option<&Drone> {
         match self {
             Body::Air(d) => Some(d),
             Body::Ground(_) => None,
@@ -57,6 +45,6 @@ impl Body {
 
 /// Whether two altitude ranges overlap.
 #[must_use]
-pub fn overlap(a: [f64; 2], b: [f64; 2]) -> bool {
+pub(crate) fn overlap(a: [f64; 2], b: [f64; 2]) -> bool {
     a[0] < b[1] && b[0] < a[1]
 }

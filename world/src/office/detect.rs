@@ -27,19 +27,19 @@ const BUMPER: f64 = 0.1;
 
 /// A body the laser saw.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Track {
+pub(crate) struct Track {
     /// Which: people `0..n`, then robots `n + j`.
-    pub who: usize,
+    pub(crate) who: usize,
     /// Where it was seen (m, by the pose estimate).
-    pub p: [f64; 2],
+    pub(crate) p: [f64; 2],
     /// Its estimated velocity (m/s).
-    pub v: [f64; 2],
+    pub(crate) v: [f64; 2],
     /// Its radius (m).
-    pub r: f64,
+    pub(crate) r: f64,
     /// When (s).
-    pub at: f64,
+    pub(crate) at: f64,
     /// How many sightings in a row.
-    pub seen: u32,
+    pub(crate) seen: u32,
 }
 
 impl OfficeWorld {

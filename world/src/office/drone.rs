@@ -20,11 +20,11 @@ pub struct DroneConfig {
     /// default height (1.8 m) with the default safety margin (0.3 m) to spare.
     pub cruise_height: f64,
     /// Its top horizontal speed along the plan (m/s). Default 1.2.
-    pub cruise_speed: f64,
+    pub(crate) cruise_speed: f64,
     /// Its top climbing and descending speed (m/s). Default 0.8.
-    pub climb_speed: f64,
+    pub(crate) climb_speed: f64,
     /// Its top yaw rate (rad/s). Default 1.5.
-    pub yaw_rate: f64,
+    pub(crate) yaw_rate: f64,
     /// The ceiling (m): the drone's top never goes above it. Default 3.0.
     pub ceiling: f64,
     /// The point mass's limits (`[office.drone.limits]`; floor 0 is the ground).
@@ -47,7 +47,7 @@ impl Default for DroneConfig {
 impl DroneConfig {
     /// Checks every value against its documented range, the body under the ceiling and
     /// the speeds within the point mass's; `key` is the table's (`office.drone`).
-    pub fn check(&self, key: &str, p: &mut Problems) {
+    pub(crate) fn check(&self, key: &str, p: &mut Problems) {
         let fields = [
             ("cruise_height", self.cruise_height),
             ("cruise_speed", self.cruise_speed),
@@ -88,7 +88,8 @@ impl DroneConfig {
     ///
     /// # Errors
     /// Every problem found, with keys under `office.drone`.
-    pub fn validate(&self) -> Result<(), Problems> {
+    #[cfg(test)]
+    pub(crate) fn validate(&self) -> Result<(), Problems> {
         let mut p = Problems::default();
         self.check("office.drone", &mut p);
         p.into_result()
@@ -101,11 +102,11 @@ pub struct Drone {
     /// Position (z up, 0 on the ground) and velocity.
     pub body: Multirotor,
     /// Heading (rad).
-    pub yaw: f64,
+    pub(crate) yaw: f64,
     /// The wished velocity (m/s).
-    pub want: Vector3,
+    pub(crate) want: Vector3,
     /// The wished yaw rate (rad/s).
-    pub yaw_want: f64,
+    pub(crate) yaw_want: f64,
     /// The thrust per unit mass of the last step (m/s²).
     pub thrust: Vector3,
 }
@@ -113,7 +114,7 @@ pub struct Drone {
 impl Drone {
     /// A drone on the ground at `[x, y, yaw]`.
     #[must_use]
-    pub fn landed(start: [f64; 3]) -> Self {
+    pub(crate) fn landed(start: [f64; 3]) -> Self {
         Drone {
             body: Multirotor::at(Vector3::new(start[0], start[1], 0.0)),
             yaw: start[2],
@@ -125,7 +126,7 @@ impl Drone {
 
     /// Its footprint's pose `[x, y, yaw]`.
     #[must_use]
-    pub fn pose(&self) -> [f64; 3] {
+    pub(crate) fn pose(&self) -> [f64; 3] {
         [self.body.pos.x, self.body.pos.y, self.yaw]
     }
 
@@ -137,7 +138,7 @@ impl Drone {
 
     /// One physics step of `dt`: accelerate towards the wished velocity within `cfg`'s
     /// limits, and yaw at the wished rate within `yaw_rate`.
-    pub fn step<R: rand::Rng>(&mut self, cfg: &DroneConfig, dt: f64, rng: &mut R) {
+    pub(crate) fn step<R: rand::Rng>(&mut self, cfg: &DroneConfig, dt: f64, rng: &mut R) {
         let acc = (self.want - self.body.vel) / dt;
         self.thrust = self.body.step(acc, &cfg.limits, dt, rng);
         let w = self.yaw_want.clamp(-cfg.yaw_rate, cfg.yaw_rate);
@@ -145,7 +146,7 @@ impl Drone {
     }
 
     /// Stops at once where it is (a contact).
-    pub fn stop(&mut self) {
+    pub(crate) fn stop(&mut self) {
         self.body.vel = Vector3::zeros();
         self.want = Vector3::zeros();
     }
@@ -153,20 +154,20 @@ impl Drone {
 
 /// The yaw rate that turns `yaw` to `target` (proportional, within `max`).
 #[must_use]
-pub fn yaw_rate_to(yaw: f64, target: f64, max: f64) -> f64 {
+pub(crate) fn yaw_rate_to(yaw: f64, target: f64, max: f64) -> f64 {
     (3.0 * wrap_angle(target - yaw)).clamp(-max, max)
 }
 
 /// The climb rate towards altitude `target` from `z` (proportional, within `climb`).
 #[must_use]
-pub fn climb_to(z: f64, target: f64, cfg: &DroneConfig) -> f64 {
+pub(crate) fn climb_to(z: f64, target: f64, cfg: &DroneConfig) -> f64 {
     (cfg.limits.gain * (target - z)).clamp(-cfg.climb_speed, cfg.climb_speed)
 }
 
 /// The horizontal velocity towards `carrot` from `p` with `remaining` metres to go: the
 /// cruise speed, less near the goal so that the drone can brake at half its acceleration.
 #[must_use]
-pub fn cruise_towards(
+pub(crate) fn cruise_towards(
     p: [f64; 2],
     carrot: [f64; 2],
     remaining: f64,

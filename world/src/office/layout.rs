@@ -10,43 +10,43 @@ use std::path::Path;
 
 /// The most cells an office map may have (1000 x 1000; the shipped floor has 200 x 100):
 /// the floor keeps a clearance field sixteen times finer than the map.
-pub const MAX_CELLS: u64 = 1_000_000;
+pub(crate) const MAX_CELLS: u64 = 1_000_000;
 
 /// A named room.
 #[derive(Clone, Debug, PartialEq)]
-pub struct Room {
+pub(crate) struct Room {
     /// Its name.
-    pub name: String,
+    pub(crate) name: String,
     /// Its extent.
-    pub rect: Rect,
+    pub(crate) rect: Rect,
     /// Where `goto` takes a robot and parcels wait.
-    pub goal: [f64; 2],
+    pub(crate) goal: [f64; 2],
 }
 
 /// A door and its random process.
 #[derive(Clone, Debug, PartialEq)]
-pub struct Door {
+pub(crate) struct Door {
     /// Its name.
-    pub name: String,
+    pub(crate) name: String,
     /// The cells it blocks when closed.
-    pub cells: Vec<Cell>,
+    pub(crate) cells: Vec<Cell>,
     /// The squares of those cells as one rectangle (their bounding box).
-    pub rect: Rect,
+    pub(crate) rect: Rect,
     /// Open now.
-    pub open: bool,
+    pub(crate) open: bool,
     /// Closing rate (1/s).
-    pub close_rate: f64,
+    pub(crate) close_rate: f64,
     /// Reopening rate (1/s).
-    pub reopen_rate: f64,
+    pub(crate) reopen_rate: f64,
     /// When it next changes by chance (s), infinite when its rate is 0.
-    pub next_flip: f64,
+    pub(crate) next_flip: f64,
 }
 
 impl Door {
     /// The probability that the door is open `t` seconds from now given it is `open` now
     /// (the two-state Markov chain of its rates).
     #[must_use]
-    pub fn open_prob(&self, open: bool, t: f64) -> f64 {
+    pub(crate) fn open_prob(&self, open: bool, t: f64) -> f64 {
         let (c, o) = (self.close_rate, self.reopen_rate);
         let s = c + o;
         if s <= 0.0 {
@@ -63,7 +63,7 @@ impl Door {
 
     /// The door's long axis (for drawing).
     #[must_use]
-    pub fn axis(&self) -> ([f64; 2], [f64; 2]) {
+    pub(crate) fn axis(&self) -> ([f64; 2], [f64; 2]) {
         let r = &self.rect;
         let (cx, cy) = ((r.x0 + r.x1) / 2.0, (r.y0 + r.y1) / 2.0);
         if r.x1 - r.x0 >= r.y1 - r.y0 {
@@ -79,7 +79,7 @@ impl Door {
 ///
 /// # Errors
 /// About `office.map`: the file and line of what is wrong, or a map too large.
-pub fn load_floor(cfg: &OfficeConfig, base_dir: &Path) -> Result<FloorMap, Problems> {
+pub(crate) fn load_floor(cfg: &OfficeConfig, base_dir: &Path) -> Result<FloorMap, Problems> {
     let path = base_dir.join(&cfg.map);
     let g = load_map(&path).map_err(|e| {
         let place = (e.line > 0).then(|| Place {
@@ -122,7 +122,7 @@ fn one(key: &str, message: String, hint: Option<String>, place: Option<Place>) -
 
 /// Where the rooms and doors are written: in the `[office]` table, or in its `layout` file.
 #[derive(Clone, Debug, PartialEq)]
-pub enum Source {
+pub(crate) enum Source {
     /// The scenario's `[office]` table.
     Table,
     /// A layout file: its name as shown and its text.
@@ -138,7 +138,7 @@ impl Source {
     /// How `local` (`rooms[2].goal`) is named in messages: `office.rooms[2].goal` in the
     /// table, `rooms[2].goal` in a layout file.
     #[must_use]
-    pub fn key(&self, local: &str) -> String {
+    pub(crate) fn key(&self, local: &str) -> String {
         match self {
             Source::Table => format!("office.{local}"),
             Source::File { .. } => local.to_string(),
@@ -147,7 +147,7 @@ impl Source {
 
     /// A problem about `local`: keyed in the scenario, or placed in the layout file.
     #[must_use]
-    pub fn problem(&self, local: &str, message: String, hint: Option<String>) -> Problem {
+    pub(crate) fn problem(&self, local: &str, message: String, hint: Option<String>) -> Problem {
         match self {
             Source::Table => Problem {
                 key: format!("office.{local}"),
@@ -177,7 +177,7 @@ impl Source {
 /// # Errors
 /// A layout file that cannot be read or parsed (its file and line), or a layout beside
 /// rooms or doors in the table.
-pub fn load_layout(
+pub(crate) fn load_layout(
     cfg: &OfficeConfig,
     base_dir: &Path,
 ) -> Result<(Vec<RoomConfig>, Vec<DoorConfig>, Source), Problems> {

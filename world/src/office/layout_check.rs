@@ -9,7 +9,7 @@ use crate::problem::Problems;
 use readylog_planner::grid::Cell;
 
 /// The most doors (a robot's belief about them is a 64-bit mask).
-pub const MAX_DOORS: usize = 64;
+pub(crate) const MAX_DOORS: usize = 64;
 
 fn rect_of(v: [f64; 4]) -> Rect {
     Rect {
@@ -64,7 +64,7 @@ fn check_name(local: &str, name: &str, seen: &[String], src: &Source, p: &mut Pr
 ///
 /// # Errors
 /// Every bad room.
-pub fn rooms(
+pub(crate) fn rooms(
     list: &[RoomConfig],
     map: &FloorMap,
     clear: f64,
@@ -152,7 +152,7 @@ fn check_rates(i: usize, d: &DoorConfig, src: &Source, p: &mut Problems) {
 ///
 /// # Errors
 /// Every bad door, and unknown doors in `office.closed`.
-pub fn doors(
+pub(crate) fn doors(
     list: &[DoorConfig],
     cfg: &OfficeConfig,
     map: &FloorMap,
@@ -215,7 +215,7 @@ pub fn doors(
 ///
 /// # Errors
 /// An unknown name.
-pub fn room_index(rooms: &[Room], key: &str, name: &str) -> Result<usize, String> {
+pub(crate) fn room_index(rooms: &[Room], key: &str, name: &str) -> Result<usize, String> {
     rooms.iter().position(|r| r.name == name).ok_or_else(|| {
         let all: Vec<&str> = rooms.iter().map(|r| r.name.as_str()).collect();
         format!("`{key}`: unknown room `{name}` (rooms: {})", all.join(", "))

@@ -6,27 +6,25 @@
 //! Doors close and reopen at random. `docs/worlds.md` (section Office) is the reference
 //! programs are written against.
 
-pub mod body;
-pub mod config;
+pub(crate) mod body;
+pub(crate) mod config;
 mod contact;
 mod detect;
 pub mod drone;
 mod events;
 mod fly;
-pub mod layout;
-pub mod layout_check;
+pub(crate) mod layout;
+pub(crate) mod layout_check;
 mod model;
 mod motion;
-pub mod people;
+pub(crate) mod people;
 mod plan;
 mod scene;
 mod sense;
-pub mod skills;
+pub(crate) mod skills;
 mod start;
 mod step;
-pub mod world;
+pub(crate) mod world;
 
-pub use crate::nav::shapes::wall_rects;
 pub use config::OfficeConfig;
-pub use model::NO_ROUTE;
 pub use world::{Counters, OfficeWorld};

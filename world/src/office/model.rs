@@ -8,7 +8,7 @@ use crate::model::{Frame, Scene, Sig, SkillDone, WVal, WorldEvent, WorldModel, W
 const NAV: &[&str] = &["arrived", "blocked", "stuck", "timeout"];
 
 /// The value `path_cost` and `travel_time` report when no route exists.
-pub const NO_ROUTE: f64 = 1e6;
+pub(crate) const NO_ROUTE: f64 = 1e6;
 
 impl OfficeWorld {
     fn room_arg(&self, f: &str, v: &WVal) -> Result<usize, String> {

@@ -13,47 +13,47 @@ use rand_chacha::ChaCha8Rng;
 
 /// A walking person.
 #[derive(Clone, Debug, PartialEq)]
-pub struct Person {
+pub(crate) struct Person {
     /// Name (`person1`, ...).
-    pub name: String,
+    pub(crate) name: String,
     /// Position (m).
-    pub p: [f64; 2],
+    pub(crate) p: [f64; 2],
     /// Velocity (m/s).
-    pub v: [f64; 2],
+    pub(crate) v: [f64; 2],
     /// The room the person is in or last was in.
-    pub room: usize,
+    pub(crate) room: usize,
     /// The route being walked (empty when dwelling).
-    pub route: Tracker,
+    pub(crate) route: Tracker,
     /// The room walked to.
-    pub target: usize,
+    pub(crate) target: usize,
     /// Until when the person stays put (s).
-    pub dwell_until: f64,
+    pub(crate) dwell_until: f64,
     /// How long the person has been blocked (s).
-    pub blocked: f64,
+    pub(crate) blocked: f64,
     /// When the person next asks for a delivery (s).
-    pub next_request: f64,
+    pub(crate) next_request: f64,
     /// Until when the person steps back to make room for a robot (s).
-    pub yield_until: f64,
+    pub(crate) yield_until: f64,
 }
 
 /// What a person's step sees.
-pub struct Surroundings<'a> {
+pub(crate) struct Surroundings<'a> {
     /// The floor.
-    pub map: &'a FloorMap,
+    pub(crate) map: &'a FloorMap,
     /// Closed doors.
-    pub closed: &'a [Rect],
+    pub(crate) closed: &'a [Rect],
     /// The other people's positions (including this one, skipped by index).
-    pub others: &'a [[f64; 2]],
+    pub(crate) others: &'a [[f64; 2]],
     /// Robots as `[x, y, r, heading]`.
-    pub robots: &'a [[f64; 4]],
+    pub(crate) robots: &'a [[f64; 4]],
     /// The gap people keep from robots (m).
-    pub margin: f64,
+    pub(crate) margin: f64,
     /// Body radius (m).
-    pub radius: f64,
+    pub(crate) radius: f64,
     /// Walking speed (m/s).
-    pub speed: f64,
+    pub(crate) speed: f64,
     /// The time now (s).
-    pub time: f64,
+    pub(crate) time: f64,
 }
 
 /// What people keep from robots beyond the robots' safety margin (m).
@@ -75,7 +75,7 @@ fn turned(v: [f64; 2], a: f64) -> [f64; 2] {
 
 /// A uniformly random spot of `room` free for a disc of `clear` m, at least 1 m from the
 /// room's goal (where robots stop), or the goal itself after 30 tries.
-pub fn random_spot(map: &FloorMap, room: &Room, clear: f64, rng: &mut ChaCha8Rng) -> [f64; 2] {
+pub(crate) fn random_spot(map: &FloorMap, room: &Room, clear: f64, rng: &mut ChaCha8Rng) -> [f64; 2] {
     let r = &room.rect;
     for _ in 0..30 {
         let x = rng.random_range(r.x0..r.x1);
@@ -91,7 +91,7 @@ pub fn random_spot(map: &FloorMap, room: &Room, clear: f64, rng: &mut ChaCha8Rng
 impl Person {
     /// One step of `dt`: walk along the route (if any), pushed by the crowd, stopping short
     /// of walls and robots. Returns true when the route's end was reached.
-    pub fn walk(&mut self, me: usize, s: &Surroundings<'_>, dt: f64) -> bool {
+    pub(crate) fn walk(&mut self, me: usize, s: &Surroundings<'_>, dt: f64) -> bool {
         if s.time < self.yield_until {
             // Yielding counts as being blocked: long enough, and the person turns back.
             self.blocked += dt;

@@ -14,7 +14,7 @@ type Routes = BTreeMap<(u64, usize, usize), Option<Arc<Vec<[f64; 2]>>>>;
 
 /// Memoised planning state (deterministic: keys are door masks and room indices).
 #[derive(Debug, Default)]
-pub struct Planning {
+pub(crate) struct Planning {
     grids: BTreeMap<(u64, bool), Arc<Grid>>,
     routes: Routes,
     space: SearchSpace,

@@ -7,15 +7,15 @@ use crate::nav::goto::Goto;
 use rand::Rng;
 
 /// Seconds a grasp takes.
-pub const GRAB_TIME: f64 = 2.0;
+pub(crate) const GRAB_TIME: f64 = 2.0;
 /// Seconds putting a parcel down takes.
-pub const DROP_TIME: f64 = 1.0;
+pub(crate) const DROP_TIME: f64 = 1.0;
 /// Seconds an attempt to open a door takes.
-pub const OPEN_TIME: f64 = 3.0;
+pub(crate) const OPEN_TIME: f64 = 3.0;
 
 /// A skill in flight.
 #[derive(Clone, Debug)]
-pub enum Skill {
+pub(crate) enum Skill {
     /// `goto` or `goto_pose`, with what it was called for.
     Goto(Box<Goto>, String),
     /// `turn_to(theta)`.
@@ -26,7 +26,7 @@ pub enum Skill {
 
 /// The skills that end at a time, with their arguments.
 #[derive(Clone, Debug, PartialEq)]
-pub enum Timed {
+pub(crate) enum Timed {
     /// `grab(r)`.
     Grab(u32),
     /// `drop(r)`.
@@ -42,7 +42,7 @@ pub enum Timed {
 impl Skill {
     /// The name shown in frames.
     #[must_use]
-    pub fn label(&self) -> String {
+    pub(crate) fn label(&self) -> String {
         match self {
             Skill::Goto(_, what) => what.clone(),
             Skill::Turn(t) => format!("turn_to({t:.2})"),

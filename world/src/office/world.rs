@@ -22,53 +22,53 @@ use std::sync::Mutex;
 
 /// A courier robot.
 #[derive(Clone, Debug)]
-pub struct Courier {
+pub(crate) struct Courier {
     /// Its name.
-    pub name: String,
+    pub(crate) name: String,
     /// Its team.
-    pub team: String,
+    pub(crate) team: String,
     /// Its body.
-    pub body: Body,
+    pub(crate) body: Body,
     /// The skill in flight.
-    pub skill: Option<Skill>,
+    pub(crate) skill: Option<Skill>,
     /// The end of the last skill, until taken.
-    pub done: Option<SkillDone>,
+    pub(crate) done: Option<SkillDone>,
     /// The doors it believes closed (bit i: door i).
-    pub belief: u64,
+    pub(crate) belief: u64,
     /// The room it is in or last was in.
-    pub here: usize,
+    pub(crate) here: usize,
     /// The request whose parcel it holds.
-    pub carrying: Option<u32>,
+    pub(crate) carrying: Option<u32>,
     /// The sensed pose (the last noisy fix).
-    pub sensed: [f64; 3],
+    pub(crate) sensed: [f64; 3],
     /// Navigation's pose estimate: odometry between fixes, pulled towards each fix.
-    pub est: [f64; 3],
+    pub(crate) est: [f64; 3],
     /// The people and robots its laser saw lately.
-    pub tracks: Vec<super::detect::Track>,
+    pub(crate) tracks: Vec<super::detect::Track>,
     /// The shortest laser range of the last scan (m).
-    pub min_range: f64,
+    pub(crate) min_range: f64,
     /// The command `(v, omega)` of this control period.
-    pub cmd: (f64, f64),
+    pub(crate) cmd: (f64, f64),
     /// Whether it touched something in the last step.
-    pub in_contact: bool,
+    pub(crate) in_contact: bool,
     /// The last laser scan (m, in beam order).
-    pub scan: Vec<f64>,
+    pub(crate) scan: Vec<f64>,
 }
 
 /// A parcel: waiting in a room, or held by a robot.
 #[derive(Clone, Debug, PartialEq)]
-pub struct Parcel {
+pub(crate) struct Parcel {
     /// Its request.
-    pub request: u32,
+    pub(crate) request: u32,
     /// Where it lies (m), when not held.
-    pub p: [f64; 2],
+    pub(crate) p: [f64; 2],
     /// The robot holding it.
-    pub holder: Option<usize>,
+    pub(crate) holder: Option<usize>,
 }
 
 /// How a request ended.
 #[derive(Clone, Debug, PartialEq)]
-pub enum RequestEnd {
+pub(crate) enum RequestEnd {
     /// Delivered at this time (s).
     Served(f64),
     /// A courier gave it up, with this reason.
@@ -77,19 +77,19 @@ pub enum RequestEnd {
 
 /// A delivery request.
 #[derive(Clone, Debug, PartialEq)]
-pub struct Request {
+pub(crate) struct Request {
     /// Its number (1, 2, ...).
-    pub id: u32,
+    pub(crate) id: u32,
     /// Source room.
-    pub from: usize,
+    pub(crate) from: usize,
     /// Destination room.
-    pub to: usize,
+    pub(crate) to: usize,
     /// When it was made (s).
-    pub at: f64,
+    pub(crate) at: f64,
     /// Its parcel.
-    pub parcel: Handle,
+    pub(crate) parcel: Handle,
     /// How it ended, once it has.
-    pub end: Option<RequestEnd>,
+    pub(crate) end: Option<RequestEnd>,
 }
 
 /// The run's counters.
@@ -102,7 +102,7 @@ pub struct Counters {
     /// Contacts with walls or closed doors only.
     pub wall_collisions: u64,
     /// Requests given up.
-    pub failures: u64,
+    pub(crate) failures: u64,
     /// Replans because a route turned out closed.
     pub reroutes: u64,
     /// Robot steps spent navigating.
@@ -431,21 +431,10 @@ impl OfficeWorld {
         &self.counters
     }
 
-    /// The people, in slot order.
-    #[must_use]
-    pub fn people(&self) -> Vec<&Person> {
-        self.people.iter().map(|(_, p)| p).collect()
-    }
-
     /// The people's positions.
     #[must_use]
     pub fn people_positions(&self) -> Vec<[f64; 2]> {
         self.people.iter().map(|(_, p)| p.p).collect()
     }
 
-    /// Robot `i`'s last laser scan (ranges in beam order, m).
-    #[must_use]
-    pub fn last_scan(&self, i: usize) -> &[f64] {
-        &self.robot(i).scan
-    }
 }

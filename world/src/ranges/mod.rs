@@ -8,10 +8,10 @@ mod scenario;
 mod soccer;
 
 /// A full turn (rad) with room for a rounded 6.2832: the bound of angles that may be a turn.
-pub const FULL_TURN: f64 = std::f64::consts::TAU + 1e-4;
+pub(crate) const FULL_TURN: f64 = std::f64::consts::TAU + 1e-4;
 
 /// Half a turn (rad) with room for a rounded 3.1416.
-pub const HALF_TURN: f64 = std::f64::consts::PI + 1e-4;
+pub(crate) const HALF_TURN: f64 = std::f64::consts::PI + 1e-4;
 
 /// One numeric key, what it means, its default and the values it may take.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -24,9 +24,9 @@ pub struct KeyRange {
     /// Its default as written in a scenario; `-` when it must be given.
     pub default: &'static str,
     /// The smallest value accepted.
-    pub lo: f64,
+    pub(crate) lo: f64,
     /// The largest value accepted.
-    pub hi: f64,
+    pub(crate) hi: f64,
     /// Why the range is what it is.
     pub why: &'static str,
 }
@@ -58,14 +58,14 @@ impl KeyRange {
 
     /// The hint of an error about this key: its meaning and why its range is what it is.
     #[must_use]
-    pub fn hint(&self) -> String {
+    pub(crate) fn hint(&self) -> String {
         format!("{}: {}", self.meaning, self.why)
     }
 }
 
 /// A bound as a person writes it: `0.0001`, `1000000`, `6.2833`, `9.2e18`.
 #[must_use]
-pub fn number(v: f64) -> String {
+pub(crate) fn number(v: f64) -> String {
     if v.abs() >= 1e7 {
         return format!("{v:e}");
     }
@@ -83,7 +83,7 @@ pub fn all() -> impl Iterator<Item = &'static KeyRange> {
 
 /// The entry of `key`, indices written out or not (`office.doors[3].close_rate`).
 #[must_use]
-pub fn find(key: &str) -> Option<&'static KeyRange> {
+pub(crate) fn find(key: &str) -> Option<&'static KeyRange> {
     let general = without_indices(key);
     all().find(|r| r.key == general)
 }

@@ -4,7 +4,7 @@
 /// `text` safe inside XML or HTML text and inside a quoted attribute: `&`, `<`, `>`, `"` and
 /// `'` become entities.
 #[must_use]
-pub fn xml(text: &str) -> String {
+pub(crate) fn xml(text: &str) -> String {
     let mut out = String::with_capacity(text.len());
     for c in text.chars() {
         match c {

@@ -4,22 +4,22 @@
 /// A uniform scale and an offset: world point `(x, y)` is drawn at
 /// `(left + x * scale, top + (height - y) * scale)`.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Fit {
+pub(crate) struct Fit {
     /// Pixels per metre.
-    pub scale: f64,
+    pub(crate) scale: f64,
     /// Pixel x of world x = 0.
-    pub left: f64,
+    pub(crate) left: f64,
     /// Pixel y of world y = `height`.
-    pub top: f64,
+    pub(crate) top: f64,
     /// The scene's height (m).
-    pub height: f64,
+    pub(crate) height: f64,
 }
 
 impl Fit {
     /// Fits a `width` x `height` m scene into a `px_w` x `px_h` pixel box leaving `margin`
     /// pixels on every side. A scene without extent is drawn at one pixel per metre.
     #[must_use]
-    pub fn new(width: f64, height: f64, px_w: f64, px_h: f64, margin: f64) -> Self {
+    pub(crate) fn new(width: f64, height: f64, px_w: f64, px_h: f64, margin: f64) -> Self {
         let sx = (px_w - 2.0 * margin) / width;
         let sy = (px_h - 2.0 * margin) / height;
         let scale = sx.min(sy);
@@ -38,7 +38,7 @@ impl Fit {
 
     /// A world point in pixels.
     #[must_use]
-    pub fn point(&self, p: [f64; 2]) -> [f64; 2] {
+    pub(crate) fn point(&self, p: [f64; 2]) -> [f64; 2] {
         [
             self.left + p[0] * self.scale,
             self.top + (self.height - p[1]) * self.scale,
@@ -47,7 +47,7 @@ impl Fit {
 
     /// A world length in pixels.
     #[must_use]
-    pub fn length(&self, metres: f64) -> f64 {
+    pub(crate) fn length(&self, metres: f64) -> f64 {
         metres * self.scale
     }
 }

@@ -6,7 +6,7 @@
 //! DOM exposes to tests.
 
 pub mod escape;
-pub mod fit;
+pub(crate) mod fit;
 pub mod html;
 pub mod style;
 pub mod svg;

@@ -14,33 +14,33 @@ const SPARE: [&str; 6] = [
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct Style {
     /// The floor.
-    pub background: String,
+    pub(crate) background: String,
     /// Lines on the floor.
-    pub floor_line: String,
+    pub(crate) floor_line: String,
     /// Walls and furniture.
-    pub wall: String,
+    pub(crate) wall: String,
     /// Labels.
-    pub label: String,
+    pub(crate) label: String,
     /// An open door (drawn dashed and thin).
-    pub door_open: String,
+    pub(crate) door_open: String,
     /// A closed door (drawn solid and thick).
-    pub door_closed: String,
+    pub(crate) door_closed: String,
     /// The ball.
-    pub ball: String,
+    pub(crate) ball: String,
     /// People.
-    pub person: String,
+    pub(crate) person: String,
     /// Parcels.
-    pub parcel: String,
+    pub(crate) parcel: String,
     /// Robots without a team.
-    pub robot: String,
+    pub(crate) robot: String,
     /// Each team's colour, `[team, colour]`, in order of first appearance.
-    pub teams: Vec<[String; 2]>,
+    pub(crate) teams: Vec<[String; 2]>,
 }
 
 impl Style {
     /// The style of a scene of `kind` (`soccer` has a green field) whose frames are `frames`.
     #[must_use]
-    pub fn new(kind: &str, frames: &[Frame]) -> Self {
+    pub(crate) fn new(kind: &str, frames: &[Frame]) -> Self {
         let teams = frames
             .iter()
             .flat_map(|f| &f.bodies)
@@ -71,14 +71,14 @@ impl Style {
 
     /// The colour of `team`, or the robot colour for a team not in [`Style::teams`].
     #[must_use]
-    pub fn team(&self, team: Option<&str>) -> &str {
+    pub(crate) fn team(&self, team: Option<&str>) -> &str {
         team.and_then(|t| self.teams.iter().find(|[name, _]| name == t))
             .map_or(&self.robot, |[_, colour]| colour)
     }
 
     /// The fill of a body of `kind` in `team`.
     #[must_use]
-    pub fn body(&self, kind: BodyKind, team: Option<&str>) -> &str {
+    pub(crate) fn body(&self, kind: BodyKind, team: Option<&str>) -> &str {
         match kind {
             BodyKind::Robot | BodyKind::Scripted => self.team(team),
             BodyKind::Ball => &self.ball,

@@ -6,7 +6,7 @@ use crate::office::OfficeConfig;
 use crate::problem::{Problems, check_robots};
 
 /// The most physics steps a run may take (10^6 s at the default 10 ms step).
-pub const MAX_RUN_STEPS: f64 = 1e8;
+pub(crate) const MAX_RUN_STEPS: f64 = 1e8;
 
 /// Checks a run's length: `duration` (the scenario's, or `--until`) in its range and at most
 /// [`MAX_RUN_STEPS`] steps of `dt`.

@@ -16,7 +16,7 @@ pub struct ScenarioError {
     /// What is wrong.
     pub message: String,
     /// How to fix it.
-    pub hint: Option<String>,
+    pub(crate) hint: Option<String>,
 }
 
 impl fmt::Display for ScenarioError {
@@ -38,7 +38,7 @@ impl ScenarioError {
     /// `problem` in the scenario `file` of text `text`: at its key's line and column, or
     /// in the file it names.
     #[must_use]
-    pub fn of(file: &str, text: &str, problem: Problem) -> Self {
+    pub(crate) fn of(file: &str, text: &str, problem: Problem) -> Self {
         let (file, at) = match &problem.place {
             Some(p) => (
                 p.file.clone(),
@@ -63,7 +63,7 @@ impl ScenarioErrors {
     /// The scenario's `problems`, placed in its `file` of text `text` and sorted by place:
     /// the scenario's first, in line order, then those of the files it names.
     #[must_use]
-    pub fn of(file: &str, text: &str, problems: Problems) -> Self {
+    pub(crate) fn of(file: &str, text: &str, problems: Problems) -> Self {
         let all = problems
             .0
             .into_iter()
@@ -73,7 +73,7 @@ impl ScenarioErrors {
 
     /// The same errors sorted by place, those in `file` (the scenario) first.
     #[must_use]
-    pub fn sorted(mut self, file: &str) -> Self {
+    pub(crate) fn sorted(mut self, file: &str) -> Self {
         self.0.sort_by_key(|e| {
             let at = e.at.unwrap_or((usize::MAX, 0));
             (e.file != file, e.file.clone(), at)
@@ -83,7 +83,7 @@ impl ScenarioErrors {
 
     /// One problem.
     #[must_use]
-    pub fn one(e: ScenarioError) -> Self {
+    pub(crate) fn one(e: ScenarioError) -> Self {
         ScenarioErrors(vec![e])
     }
 }

@@ -155,7 +155,7 @@ impl Scenario {
 
     /// The folder relative paths are resolved from.
     #[must_use]
-    pub fn base_dir(&self) -> &Path {
+    pub(crate) fn base_dir(&self) -> &Path {
         self.path.parent().unwrap_or(Path::new("."))
     }
 

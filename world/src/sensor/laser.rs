@@ -44,7 +44,7 @@ impl Default for LaserSpec {
 impl LaserSpec {
     /// Checks every value against its documented range; `key` is the table's
     /// (`office.laser`).
-    pub fn check(&self, key: &str, p: &mut Problems) {
+    pub(crate) fn check(&self, key: &str, p: &mut Problems) {
         p.range(&format!("{key}.beams"), self.beams as f64);
         let fields = [
             ("fov", self.fov),
@@ -71,7 +71,7 @@ impl LaserSpec {
 /// The distance along the ray from `(x, y)` in direction `(dx, dy)` (unit) to the first
 /// blocked cell or the map's edge, at most `max`.
 #[must_use]
-pub fn cast_grid(map: &FloorMap, x: f64, y: f64, dx: f64, dy: f64, max: f64) -> f64 {
+pub(crate) fn cast_grid(map: &FloorMap, x: f64, y: f64, dx: f64, dy: f64, max: f64) -> f64 {
     let (ux, uy) = (x / map.res, y / map.res);
     let (mut cx, mut cy) = (ux.floor() as i64, uy.floor() as i64);
     if !map.grid.is_free_i(cx, cy) {
@@ -121,7 +121,7 @@ pub fn cast_grid(map: &FloorMap, x: f64, y: f64, dx: f64, dy: f64, max: f64) -> 
 
 /// The distance along a ray to a rectangle (slab method), `None` when it misses.
 #[must_use]
-pub fn cast_rect(r: &Rect, x: f64, y: f64, dx: f64, dy: f64) -> Option<f64> {
+pub(crate) fn cast_rect(r: &Rect, x: f64, y: f64, dx: f64, dy: f64) -> Option<f64> {
     let (mut t0, mut t1) = (0.0f64, f64::INFINITY);
     for (o, d, lo, hi) in [(x, dx, r.x0, r.x1), (y, dy, r.y0, r.y1)] {
         if d.abs() < 1e-15 {
@@ -139,7 +139,7 @@ pub fn cast_rect(r: &Rect, x: f64, y: f64, dx: f64, dy: f64) -> Option<f64> {
 
 /// The distance along a ray to a disc `[cx, cy, r]`, `None` when it misses or is behind.
 #[must_use]
-pub fn cast_disc(disc: [f64; 3], x: f64, y: f64, dx: f64, dy: f64) -> Option<f64> {
+pub(crate) fn cast_disc(disc: [f64; 3], x: f64, y: f64, dx: f64, dy: f64) -> Option<f64> {
     let (ox, oy) = (x - disc[0], y - disc[1]);
     let b = ox * dx + oy * dy;
     let c = ox * ox + oy * oy - disc[2] * disc[2];

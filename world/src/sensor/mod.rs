@@ -2,8 +2,8 @@
 //! Each runs at its own rate from [`crate::params::SimParams`] (laser 10 Hz, pose 50 Hz by
 //! default), so the physics step does not pay for them.
 
-pub mod laser;
-pub mod pose;
+pub(crate) mod laser;
+pub(crate) mod pose;
 
 pub use laser::{LaserSpec, scan};
-pub use pose::noisy_pose;
+pub(crate) use pose::noisy_pose;

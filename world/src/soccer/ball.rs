@@ -7,30 +7,30 @@ use super::contact::disc_contact;
 use crate::math::Vector2;
 
 /// The ball's radius (m).
-pub const BALL_RADIUS: f64 = 0.11;
+pub(crate) const BALL_RADIUS: f64 = 0.11;
 
 /// The coefficient of restitution of a ball bouncing off a robot.
-pub const RESTITUTION: f64 = 0.4;
+pub(crate) const RESTITUTION: f64 = 0.4;
 
 /// The ball's state.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Ball {
+pub(crate) struct Ball {
     /// Position (m).
-    pub pos: Vector2,
+    pub(crate) pos: Vector2,
     /// Velocity (m/s).
-    pub vel: Vector2,
+    pub(crate) vel: Vector2,
     /// The player holding it (dribbling), by index.
-    pub owner: Option<usize>,
+    pub(crate) owner: Option<usize>,
     /// The last player to touch it, by index.
-    pub last_touch: Option<usize>,
+    pub(crate) last_touch: Option<usize>,
     /// The player who kicked it last and when (s): a kicker cannot catch its own kick at once.
-    pub kick: Option<(usize, f64)>,
+    pub(crate) kick: Option<(usize, f64)>,
 }
 
 impl Ball {
     /// A ball at rest at `pos`, touched by no one.
     #[must_use]
-    pub fn at(pos: Vector2) -> Self {
+    pub(crate) fn at(pos: Vector2) -> Self {
         Ball {
             pos,
             vel: Vector2::zeros(),
@@ -41,7 +41,7 @@ impl Ball {
     }
 
     /// Rolls a free ball for `dt` under the constant deceleration `decel`, exactly.
-    pub fn roll(&mut self, decel: f64, dt: f64) {
+    pub(crate) fn roll(&mut self, decel: f64, dt: f64) {
         let s = self.vel.norm();
         if s <= 0.0 {
             return;
@@ -58,13 +58,13 @@ impl Ball {
 
     /// Where the free ball will be after `t` seconds if nothing touches it.
     #[must_use]
-    pub fn predict(&self, decel: f64, t: f64) -> Vector2 {
+    pub(crate) fn predict(&self, decel: f64, t: f64) -> Vector2 {
         self.pos + self.vel * roll_fraction(self.vel.norm(), decel, t)
     }
 
     /// Where the free ball will stop if nothing touches it.
     #[must_use]
-    pub fn rest_point(&self, decel: f64) -> Vector2 {
+    pub(crate) fn rest_point(&self, decel: f64) -> Vector2 {
         let s = self.vel.norm();
         if s <= 0.0 {
             return self.pos;
@@ -75,7 +75,7 @@ impl Ball {
     /// Bounces the ball off a disc at `centre` of radius `r` moving at `vel`: the ball is put
     /// back at contact distance and its relative normal velocity reversed and damped.
     /// Returns whether it bounced (it was moving into the disc).
-    pub fn bounce_off_disc(&mut self, centre: Vector2, r: f64, vel: Vector2) -> bool {
+    pub(crate) fn bounce_off_disc(&mut self, centre: Vector2, r: f64, vel: Vector2) -> bool {
         let Some(c) = disc_contact(centre, r, self.pos, BALL_RADIUS, 0.0) else {
             return false;
         };
@@ -97,7 +97,7 @@ impl Ball {
 /// The distance a ball at speed `s` rolls in `t` seconds, divided by `s` (so that
 /// `pos + vel * roll_fraction` is its position then).
 #[must_use]
-pub fn roll_fraction(s: f64, decel: f64, t: f64) -> f64 {
+pub(crate) fn roll_fraction(s: f64, decel: f64, t: f64) -> f64 {
     if s <= 0.0 {
         return 0.0;
     }
@@ -108,7 +108,7 @@ pub fn roll_fraction(s: f64, decel: f64, t: f64) -> f64 {
 
 /// The time a ball kicked at speed `s` needs to roll `d` metres, or `None` if it stops short.
 #[must_use]
-pub fn time_to_roll(s: f64, decel: f64, d: f64) -> Option<f64> {
+pub(crate) fn time_to_roll(s: f64, decel: f64, d: f64) -> Option<f64> {
     let disc = s * s - 2.0 * decel * d;
     if disc < 0.0 {
         return None;
@@ -118,7 +118,7 @@ pub fn time_to_roll(s: f64, decel: f64, d: f64) -> Option<f64> {
 
 /// The speed to kick a ball so that it still has speed `arrive` after `d` metres.
 #[must_use]
-pub fn speed_for(d: f64, arrive: f64, decel: f64) -> f64 {
+pub(crate) fn speed_for(d: f64, arrive: f64, decel: f64) -> f64 {
     (arrive * arrive + 2.0 * decel * d).sqrt()
 }
 

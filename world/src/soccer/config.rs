@@ -112,7 +112,7 @@ impl Default for SoccerConfig {
 impl SoccerConfig {
     /// Checks every value against its documented range (keys `soccer.*`) and against the
     /// others: dribbling no faster than running, a pass slower than a shot.
-    pub fn check(&self, p: &mut Problems) {
+    pub(crate) fn check(&self, p: &mut Problems) {
         let fields = [
             ("opponents", self.opponents as f64),
             ("opp_skill", self.opp_skill),
@@ -179,7 +179,7 @@ impl SoccerConfig {
 
     /// The robots' physical limits (both teams).
     #[must_use]
-    pub fn limits(&self) -> OmniLimits {
+    pub(crate) fn limits(&self) -> OmniLimits {
         OmniLimits {
             max_speed: self.max_speed,
             max_accel: self.max_accel,

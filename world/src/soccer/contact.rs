@@ -10,9 +10,9 @@ use crate::math::{Isometry2, Vector2};
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub(crate) struct DiscContact {
     /// From the first disc's centre towards the second's.
-    pub normal: Vector2,
+    pub(crate) normal: Vector2,
     /// Between the surfaces (m); negative is a penetration.
-    pub dist: f64,
+    pub(crate) dist: f64,
 }
 
 /// The contact of a disc of radius `r1` at `c1` with one of radius `r2` at `c2`, when their

@@ -6,64 +6,64 @@ use crate::math::Vector2;
 use crate::model::Scene;
 
 /// The run-off outside the lines (m).
-pub const MARGIN: f64 = 1.0;
+pub(crate) const MARGIN: f64 = 1.0;
 /// The field's length inside the lines (m).
-pub const LENGTH: f64 = 18.0;
+pub(crate) const LENGTH: f64 = 18.0;
 /// The field's width inside the lines (m).
-pub const WIDTH: f64 = 12.0;
+pub(crate) const WIDTH: f64 = 12.0;
 /// The goal mouth's width (m).
-pub const GOAL_WIDTH: f64 = 2.0;
+pub(crate) const GOAL_WIDTH: f64 = 2.0;
 /// The goal's depth behind the line (m).
-pub const GOAL_DEPTH: f64 = 0.5;
+pub(crate) const GOAL_DEPTH: f64 = 0.5;
 /// The penalty area's depth (m) and width (m).
-pub const PENALTY: (f64, f64) = (2.0, 5.0);
+pub(crate) const PENALTY: (f64, f64) = (2.0, 5.0);
 /// The goal area's depth (m) and width (m).
-pub const GOAL_AREA: (f64, f64) = (0.75, 3.0);
+pub(crate) const GOAL_AREA: (f64, f64) = (0.75, 3.0);
 /// The centre circle's radius (m).
-pub const CIRCLE: f64 = 1.5;
+pub(crate) const CIRCLE: f64 = 1.5;
 
 /// The lowest x inside the lines.
-pub const X0: f64 = MARGIN;
+pub(crate) const X0: f64 = MARGIN;
 /// The highest x inside the lines.
-pub const X1: f64 = MARGIN + LENGTH;
+pub(crate) const X1: f64 = MARGIN + LENGTH;
 /// The lowest y inside the lines.
-pub const Y0: f64 = MARGIN;
+pub(crate) const Y0: f64 = MARGIN;
 /// The highest y inside the lines.
-pub const Y1: f64 = MARGIN + WIDTH;
+pub(crate) const Y1: f64 = MARGIN + WIDTH;
 
 /// The centre spot.
 #[must_use]
-pub fn centre() -> Vector2 {
+pub(crate) fn centre() -> Vector2 {
     Vector2::new(MARGIN + LENGTH / 2.0, MARGIN + WIDTH / 2.0)
 }
 
 /// The centre of a goal line: ours (`ours`) on the left, theirs on the right.
 #[must_use]
-pub fn goal(ours: bool) -> Vector2 {
+pub(crate) fn goal(ours: bool) -> Vector2 {
     Vector2::new(if ours { X0 } else { X1 }, MARGIN + WIDTH / 2.0)
 }
 
 /// Whether `p` is inside the scene (lines plus run-off), shrunk by `r`.
 #[must_use]
-pub fn in_scene(p: Vector2, r: f64) -> bool {
+pub(crate) fn in_scene(p: Vector2, r: f64) -> bool {
     p.x >= r && p.y >= r && p.x <= X1 + MARGIN - r && p.y <= Y1 + MARGIN - r
 }
 
 /// `p` clamped into the scene, shrunk by `r`.
 #[must_use]
-pub fn clamp_to_scene(p: Vector2, r: f64) -> Vector2 {
+pub(crate) fn clamp_to_scene(p: Vector2, r: f64) -> Vector2 {
     Vector2::new(p.x.clamp(r, X1 + MARGIN - r), p.y.clamp(r, Y1 + MARGIN - r))
 }
 
 /// `p` clamped inside the lines, shrunk by `r`.
 #[must_use]
-pub fn clamp_to_field(p: Vector2, r: f64) -> Vector2 {
+pub(crate) fn clamp_to_field(p: Vector2, r: f64) -> Vector2 {
     Vector2::new(p.x.clamp(X0 + r, X1 - r), p.y.clamp(Y0 + r, Y1 - r))
 }
 
 /// The scene for replays: field lines, areas, goals, the centre circle.
 #[must_use]
-pub fn scene() -> Scene {
+pub(crate) fn scene() -> Scene {
     let mut lines = Vec::new();
     let mut rect = |x0: f64, y0: f64, x1: f64, y1: f64| {
         lines.push([[x0, y0], [x1, y0]]);

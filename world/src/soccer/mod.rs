@@ -4,21 +4,21 @@
 //! built-in scripted team with the same physical limits. Everything a program sees is
 //! documented in `docs/worlds.md`, "Soccer".
 
-pub mod ball;
-pub mod config;
+pub(crate) mod ball;
+pub(crate) mod config;
 mod contact;
 mod control;
-pub mod field;
+pub(crate) mod field;
 mod iface;
 mod physics;
-pub mod player;
+pub(crate) mod player;
 mod predict;
 pub mod referee;
 mod roster;
 mod script;
 mod sense;
 mod shot;
-pub mod skill;
+pub(crate) mod skill;
 mod start;
 
 pub use config::SoccerConfig;
@@ -44,9 +44,9 @@ const LOG_KEEP: usize = 256;
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct Stats {
     /// Time our team had the ball (held, or last touched while free), s.
-    pub possession_ours: f64,
+    pub(crate) possession_ours: f64,
     /// Time their team had it, s.
-    pub possession_theirs: f64,
+    pub(crate) possession_theirs: f64,
     /// Passes our team kicked.
     pub passes: u32,
     /// Of those, received by the team mate aimed at.
@@ -54,7 +54,7 @@ pub struct Stats {
     /// Robot-robot contacts begun (any two robots).
     pub collisions: u32,
     /// Shots our team kicked.
-    pub shots: u32,
+    pub(crate) shots: u32,
 }
 
 /// The soccer world. A clone is an independent copy, RNG included (for experiments).

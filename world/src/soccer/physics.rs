@@ -29,8 +29,8 @@ const CONTACT_GAP: f64 = 0.05;
 /// A kick a skill asks for: the direction it means (rad) and the speed it means (m/s).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub(crate) struct Kick {
-    pub dir: f64,
-    pub speed: f64,
+    pub(crate) dir: f64,
+    pub(crate) speed: f64,
 }
 
 impl SoccerWorld {

@@ -7,7 +7,7 @@ use crate::model::SkillDone;
 
 /// Which team a player is on: ours (the scenario's robots) or theirs (scripted).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Side {
+pub(crate) enum Side {
     /// Our team: defends the left goal (x = 1), attacks the right.
     Ours,
     /// The opponents: defend the right goal, attack the left.
@@ -17,7 +17,7 @@ pub enum Side {
 impl Side {
     /// The other team.
     #[must_use]
-    pub fn other(self) -> Side {
+    pub(crate) fn other(self) -> Side {
         match self {
             Side::Ours => Side::Theirs,
             Side::Theirs => Side::Ours,
@@ -26,19 +26,19 @@ impl Side {
 
     /// The centre of the goal this team attacks.
     #[must_use]
-    pub fn attacked_goal(self) -> Vector2 {
+    pub(crate) fn attacked_goal(self) -> Vector2 {
         super::field::goal(self == Side::Theirs)
     }
 
     /// The centre of the goal this team defends.
     #[must_use]
-    pub fn own_goal(self) -> Vector2 {
+    pub(crate) fn own_goal(self) -> Vector2 {
         super::field::goal(self == Side::Ours)
     }
 
     /// +1 when the team attacks towards +x, -1 otherwise.
     #[must_use]
-    pub fn dir(self) -> f64 {
+    pub(crate) fn dir(self) -> f64 {
         match self {
             Side::Ours => 1.0,
             Side::Theirs => -1.0,
@@ -48,37 +48,37 @@ impl Side {
 
 /// One player on the field.
 #[derive(Clone, Debug)]
-pub struct Player {
+pub(crate) struct Player {
     /// Its name (a member of `Player`).
-    pub name: String,
+    pub(crate) name: String,
     /// Its team.
-    pub side: Side,
+    pub(crate) side: Side,
     /// Whether the built-in tactics drive it (the opponents; ours with `scripted_ours`).
-    pub scripted: bool,
+    pub(crate) scripted: bool,
     /// Whether it is its team's goalie (for the tactics).
-    pub goalie: bool,
+    pub(crate) goalie: bool,
     /// Its body.
-    pub body: OmniBody,
+    pub(crate) body: OmniBody,
     /// Where it stands at kick-off: position and heading.
-    pub home: (Vector2, f64),
+    pub(crate) home: (Vector2, f64),
     /// The skill it runs.
-    pub skill: Option<Skill>,
+    pub(crate) skill: Option<Skill>,
     /// How its last skill ended, until taken.
-    pub done: Option<SkillDone>,
+    pub(crate) done: Option<SkillDone>,
     /// The command of this step.
-    pub cmd: OmniCmd,
+    pub(crate) cmd: OmniCmd,
     /// When the tactics think next (s), for scripted players.
-    pub next_think: f64,
+    pub(crate) next_think: f64,
     /// Whether it touched another robot in the last step.
-    pub in_contact: bool,
+    pub(crate) in_contact: bool,
     /// Its speed before the last step (m/s).
-    pub prev_speed: f64,
+    pub(crate) prev_speed: f64,
 }
 
 impl Player {
     /// A player at rest at its kick-off pose.
     #[must_use]
-    pub fn new(name: &str, side: Side, home: (Vector2, f64), scripted: bool) -> Self {
+    pub(crate) fn new(name: &str, side: Side, home: (Vector2, f64), scripted: bool) -> Self {
         Player {
             name: name.to_string(),
             side,
@@ -97,7 +97,7 @@ impl Player {
 
     /// The point in front of the robot where a held ball sits.
     #[must_use]
-    pub fn ball_spot(&self, radius: f64) -> Vector2 {
+    pub(crate) fn ball_spot(&self, radius: f64) -> Vector2 {
         self.body.pos + self.body.heading() * (radius + super::ball::BALL_RADIUS)
     }
 }
@@ -105,7 +105,7 @@ impl Player {
 /// The default kick-off formation of a scripted team of `n` (goalie first), for the side
 /// attacking towards -x (theirs); ours mirror it.
 #[must_use]
-pub fn formation(n: usize, side: Side) -> Vec<(Vector2, f64)> {
+pub(crate) fn formation(n: usize, side: Side) -> Vec<(Vector2, f64)> {
     const SPOTS: [(f64, f64); 5] = [
         (18.4, 7.0),
         (15.0, 5.0),

@@ -29,7 +29,7 @@ pub enum Mode {
 impl Mode {
     /// The member of domain `Mode`.
     #[must_use]
-    pub fn name(self) -> &'static str {
+    pub(crate) fn name(self) -> &'static str {
         match self {
             Mode::KickoffOurs => "kickoff_ours",
             Mode::KickoffTheirs => "kickoff_theirs",
@@ -40,7 +40,7 @@ impl Mode {
     }
 
     /// Every member, in the domain's order.
-    pub const ALL: [Mode; 5] = [
+    pub(crate) const ALL: [Mode; 5] = [
         Mode::KickoffOurs,
         Mode::KickoffTheirs,
         Mode::Play,
@@ -50,7 +50,7 @@ impl Mode {
 
     /// The team that alone may touch the ball, outside open play.
     #[must_use]
-    pub fn entitled(self) -> Option<Side> {
+    pub(crate) fn entitled(self) -> Option<Side> {
         match self {
             Mode::KickoffOurs | Mode::RestartOurs => Some(Side::Ours),
             Mode::KickoffTheirs | Mode::RestartTheirs => Some(Side::Theirs),
@@ -61,19 +61,19 @@ impl Mode {
 
 /// The referee's state.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Referee {
+pub(crate) struct Referee {
     /// The mode.
-    pub mode: Mode,
+    pub(crate) mode: Mode,
     /// Since when (s).
-    pub since: f64,
+    pub(crate) since: f64,
     /// Goals: ours, theirs.
-    pub score: [u32; 2],
+    pub(crate) score: [u32; 2],
 }
 
 impl Referee {
     /// A referee in `mode` at time 0, no goals.
     #[must_use]
-    pub fn new(mode: Mode) -> Self {
+    pub(crate) fn new(mode: Mode) -> Self {
         Referee {
             mode,
             since: 0.0,
@@ -82,7 +82,7 @@ impl Referee {
     }
 
     /// Switches mode at time `t`.
-    pub fn set(&mut self, mode: Mode, t: f64) {
+    pub(crate) fn set(&mut self, mode: Mode, t: f64) {
         self.mode = mode;
         self.since = t;
     }
@@ -90,7 +90,7 @@ impl Referee {
 
 /// Where the ball is, for the referee.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub enum BallCall {
+pub(crate) enum BallCall {
     /// In play.
     In,
     /// Wholly over a goal line between the posts: in the right goal (`true`) or the left.
@@ -101,7 +101,7 @@ pub enum BallCall {
 
 /// The referee's call on a ball at `p`.
 #[must_use]
-pub fn call_ball(p: Vector2) -> BallCall {
+pub(crate) fn call_ball(p: Vector2) -> BallCall {
     let mouth = (p.y - field::centre().y).abs() < GOAL_WIDTH / 2.0;
     if p.x > X1 + BALL_RADIUS {
         return if mouth {
@@ -127,7 +127,7 @@ pub fn call_ball(p: Vector2) -> BallCall {
 /// 0.5 m inside the touch line, a goal kick 1.5 m in front of the goal, a corner 0.5 m from
 /// the corner.
 #[must_use]
-pub fn restart_spot(p: Vector2, to: Side) -> Vector2 {
+pub(crate) fn restart_spot(p: Vector2, to: Side) -> Vector2 {
     let cy = field::centre().y;
     let over_goal_line = p.x < X0 || p.x > X1;
     if !over_goal_line {

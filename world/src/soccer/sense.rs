@@ -16,13 +16,13 @@ use rand_distr::{Distribution, StandardNormal};
 #[derive(Clone, Debug, PartialEq)]
 pub(crate) struct Percept {
     /// Pose estimate (x, y, theta).
-    pub pose: (f64, f64, f64),
+    pub(crate) pose: (f64, f64, f64),
     /// Ball estimate.
-    pub ball: Vector2,
+    pub(crate) ball: Vector2,
     /// Whether its own camera saw the ball at the last camera cycle.
-    pub ball_seen: bool,
+    pub(crate) ball_seen: bool,
     /// Every player's estimated position, ours then theirs.
-    pub pos: Vec<Vector2>,
+    pub(crate) pos: Vec<Vector2>,
 }
 
 impl SoccerWorld {

@@ -28,15 +28,15 @@ const HOLD_LEAD: f64 = 0.3;
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct ShotFrom {
     /// The ball's position at the kick.
-    pub pos: Vector2,
+    pub(crate) pos: Vector2,
     /// The shooter's position while it aims.
-    pub at: Vector2,
+    pub(crate) at: Vector2,
     /// The shooter's heading when it starts to aim (rad).
-    pub theta: f64,
+    pub(crate) theta: f64,
     /// How long before it starts to aim the opponents can move (s): 0 for a shot now.
-    pub lead: f64,
+    pub(crate) lead: f64,
     /// Whether the shooter holds the ball while it aims (and may lose it).
-    pub holds: bool,
+    pub(crate) holds: bool,
 }
 
 impl SoccerWorld {

@@ -5,20 +5,20 @@ use crate::math::Vector2;
 
 /// A skill in flight.
 #[derive(Clone, Debug, PartialEq)]
-pub struct Skill {
+pub(crate) struct Skill {
     /// What it does.
-    pub kind: SkillKind,
+    pub(crate) kind: SkillKind,
     /// When it started (s).
-    pub started: f64,
+    pub(crate) started: f64,
     /// When it gives up (s): `timeout`, or its duration for `wait`, `block_goal`, `guard`.
-    pub deadline: f64,
+    pub(crate) deadline: f64,
     /// How it was called, for frames: `goto_pose(3.00, 4.00, 0.00)`.
-    pub label: String,
+    pub(crate) label: String,
 }
 
 /// The skills.
 #[derive(Clone, Debug, PartialEq)]
-pub enum SkillKind {
+pub(crate) enum SkillKind {
     /// `goto_pose(p)`: drive to a pose.
     Goto {
         /// Target position.
@@ -66,7 +66,7 @@ pub enum SkillKind {
 impl SkillKind {
     /// The skill's name as programs call it.
     #[must_use]
-    pub fn name(&self) -> &'static str {
+    pub(crate) fn name(&self) -> &'static str {
         match self {
             SkillKind::Goto { .. } => "goto_pose",
             SkillKind::Turn { .. } => "turn_to",
@@ -80,26 +80,12 @@ impl SkillKind {
         }
     }
 
-    /// Whether the skill has kicked and now only watches the ball.
-    #[must_use]
-    pub fn has_kicked(&self) -> bool {
-        matches!(
-            self,
-            SkillKind::Pass {
-                kicked: Some(_),
-                ..
-            } | SkillKind::Shoot {
-                kicked: Some(_),
-                ..
-            }
-        )
-    }
 }
 
 /// Something that happened to the ball, logged with its time so that a kick's outcome can be
 /// read from what followed it.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum BallEvent {
+pub(crate) enum BallEvent {
     /// A player caught it (it now dribbles it), by index.
     Caught(usize),
     /// It bounced off a player, by index.
@@ -115,7 +101,7 @@ pub enum BallEvent {
 /// What a kick achieved, from the events after it: `Some(outcome)` once decided.
 /// `team(i)` tells whether player `i` is on the kicker's team.
 #[must_use]
-pub fn pass_outcome(
+pub(crate) fn pass_outcome(
     after: &[BallEvent],
     receiver: usize,
     team: impl Fn(usize) -> bool,
@@ -134,7 +120,7 @@ pub fn pass_outcome(
 /// A shot's outcome from the events after it (`team` as for [`pass_outcome`]); `ours`
 /// tells which goal is attacked.
 #[must_use]
-pub fn shot_outcome(
+pub(crate) fn shot_outcome(
     after: &[BallEvent],
     attacks_right: bool,
     team: impl Fn(usize) -> bool,
