@@ -122,7 +122,6 @@ impl<T> Arena<T> {
     pub(crate) fn len(&self) -> usize {
         self.slots.len() - self.free.len()
     }
-
 }
 
 #[cfg(test)]

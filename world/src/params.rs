@@ -8,18 +8,18 @@ use serde::Deserialize;
 #[serde(deny_unknown_fields, default)]
 pub struct SimParams {
     /// The physics step in seconds. Default 0.01 (10 ms).
-    pub(crate) dt: f64,
+    pub dt: f64,
     /// How often each robot's program sees the world (its sensed fluents are refreshed and
     /// a waiting program re-evaluates its conditions), in Hz. Default 10.
-    pub(crate) cycle_hz: f64,
+    pub cycle_hz: f64,
     /// How often the laser scanner fires, in Hz. Default 10.
-    pub(crate) laser_hz: f64,
+    pub laser_hz: f64,
     /// How often the pose estimate is refreshed, in Hz. Default 50.
-    pub(crate) pose_hz: f64,
+    pub pose_hz: f64,
     /// How often the ball is looked for by the camera, in Hz. Default 30.
-    pub(crate) camera_hz: f64,
+    pub camera_hz: f64,
     /// How often a world frame is written to the trace, in Hz. Default 10.
-    pub(crate) frame_hz: f64,
+    pub frame_hz: f64,
 }
 
 impl Default for SimParams {
@@ -71,7 +71,7 @@ impl SimParams {
         }
     }
 
-    /// Checks every value; see [`SimParams::check`].
+    /// Checks every value; see `SimParams::check`.
     ///
     /// # Errors
     /// Every value out of its range.

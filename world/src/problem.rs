@@ -27,7 +27,7 @@ pub struct Problem {
     /// What is wrong, naming the key and the value.
     pub message: String,
     /// How to fix it (for a number: its meaning, and why its range is what it is).
-    pub(crate) hint: Option<String>,
+    pub hint: Option<String>,
     /// Where it is, when not in the scenario itself.
     pub(crate) place: Option<Place>,
 }

@@ -1,6 +1,6 @@
 //! Binding programs to a world: each robot's program runs in its own engine with its own
 //! view of the world (an [`readylog_runtime::Environment`]); all of them step in one world in
-//! a deterministic order (see [`sched`]).
+//! a deterministic order (see `sched`).
 //!
 //! - Skills: an `extern action` starts the world's skill of that name; the world reports its
 //!   outcome by name (an outcome the program does not model is left to its `observe`

@@ -19,7 +19,7 @@ use serde::Deserialize;
 #[serde(deny_unknown_fields, default)]
 pub struct DiffDriveLimits {
     /// The distance between the wheels (m). Default 0.4.
-    pub(crate) wheel_base: f64,
+    pub wheel_base: f64,
     /// The top speed of each wheel's rim (m/s). Default 1.0.
     pub max_wheel_speed: f64,
     /// The top acceleration of each wheel's rim (m/s^2). Default 2.0.

@@ -27,10 +27,10 @@ pub struct MultirotorLimits {
     /// The lowest altitude (m). Default 0.
     pub floor: f64,
     /// The position gain of the setpoint controller (1/s). Default 1.5.
-    pub(crate) gain: f64,
+    pub gain: f64,
     /// Motion noise: the standard deviation of the error on each axis of the commanded
     /// acceleration (m/s²), drawn every step before the limits apply. Default 0.2.
-    pub(crate) noise: f64,
+    pub noise: f64,
 }
 
 impl Default for MultirotorLimits {

@@ -1,5 +1,5 @@
 //! A floor for navigation: the static occupancy grid in metres (y up), its walls as parry
-//! shapes ([`WallShapes`]) for the disc contacts of bodies against walls and movable
+//! shapes (`WallShapes`) for the disc contacts of bodies against walls and movable
 //! blockers (closed doors), and a precomputed lower bound on the clearance for the local
 //! planner.
 
@@ -144,7 +144,13 @@ impl FloorMap {
     /// of the map or a blocker (parry queries; touching is no contact). The clearance field
     /// answers first when it proves the disc clear of every wall.
     #[must_use]
-    pub(crate) fn disc_contact(&self, x: f64, y: f64, r: f64, blockers: &[Rect]) -> Option<Contact> {
+    pub(crate) fn disc_contact(
+        &self,
+        x: f64,
+        y: f64,
+        r: f64,
+        blockers: &[Rect],
+    ) -> Option<Contact> {
         let mut deepest = blockers
             .iter()
             .filter_map(|b| contact_disc_rect([x, y], r, b))
@@ -159,7 +165,7 @@ impl FloorMap {
     }
 
     /// Whether a disc of radius `r` at `(x, y)` overlaps a wall, the outside of the map or a
-    /// blocker ([`Self::disc_contact`]).
+    /// blocker (`Self::disc_contact`).
     #[must_use]
     pub fn disc_hits(&self, x: f64, y: f64, r: f64, blockers: &[Rect]) -> bool {
         self.disc_contact(x, y, r, blockers).is_some()

@@ -8,7 +8,13 @@ use readylog_planner::grid::{Cell, Grid, SearchSpace, jps, string_pull, theta_st
 /// The free cell of `grid` nearest (by cell centres) to `(x, y)` within `reach` cells,
 /// searched ring by ring; the nearest of a ring by Euclidean distance, ties to the first.
 #[must_use]
-pub(crate) fn nearest_free(map: &FloorMap, grid: &Grid, x: f64, y: f64, reach: u32) -> Option<Cell> {
+pub(crate) fn nearest_free(
+    map: &FloorMap,
+    grid: &Grid,
+    x: f64,
+    y: f64,
+    reach: u32,
+) -> Option<Cell> {
     let (cx, cy) = ((x / map.res).floor() as i64, (y / map.res).floor() as i64);
     if grid.is_free_i(cx, cy) {
         return Some((cx as u32, cy as u32));

@@ -96,7 +96,13 @@ impl Goto {
 
     /// One control period at time `now` for a wheeled robot at `pose`: [`Self::progress`],
     /// then the heading alignment at the goal or the tracker's wish.
-    pub(crate) fn control(&mut self, now: f64, pose: [f64; 3], cfg: &NavConfig, decel: f64) -> NavStep {
+    pub(crate) fn control(
+        &mut self,
+        now: f64,
+        pose: [f64; 3],
+        cfg: &NavConfig,
+        decel: f64,
+    ) -> NavStep {
         let max = (cfg.max_speed, cfg.max_omega);
         match self.progress(now, [pose[0], pose[1]], cfg) {
             Progress::Step(s) => s,

@@ -1,7 +1,7 @@
 //! Navigation for wheeled robots on an occupancy floor: the floor and its walls as parry
-//! shapes ([`floor`], [`shapes`]), global planning on the inflated grid ([`global`]),
-//! look-ahead tracking ([`track`]), local avoidance by a dynamic window ([`local`]) and the
-//! `goto` skill that ties them together with replanning ([`goto`]).
+//! shapes ([`floor`], `shapes`), global planning on the inflated grid (`global`),
+//! look-ahead tracking (`track`), local avoidance by a dynamic window (`local`) and the
+//! `goto` skill that ties them together with replanning (`goto`).
 
 pub mod floor;
 pub(crate) mod global;
@@ -18,31 +18,31 @@ use serde::Deserialize;
 #[serde(deny_unknown_fields, default)]
 pub struct NavConfig {
     /// Cruising speed (m/s), at most the wheels' top speed. Default 0.8.
-    pub(crate) max_speed: f64,
+    pub max_speed: f64,
     /// Top turning rate (rad/s). Default 2.0.
-    pub(crate) max_omega: f64,
+    pub max_omega: f64,
     /// Look-ahead distance of the tracker (m). Default 0.5.
-    pub(crate) lookahead: f64,
+    pub lookahead: f64,
     /// Extra clearance from walls the global plan keeps beyond the radius (m). Default 0.1.
     pub wall_margin: f64,
     /// The gap to keep from people and other robots (m, surface to surface). Default 0.3.
-    pub(crate) safety_margin: f64,
+    pub safety_margin: f64,
     /// How near the goal counts as arrived (m). Default 0.15.
-    pub(crate) goal_tolerance: f64,
+    pub goal_tolerance: f64,
     /// How near the heading counts as aligned (rad). Default 0.05.
-    pub(crate) heading_tolerance: f64,
+    pub heading_tolerance: f64,
     /// How often the controller runs (Hz). Default 20.
-    pub(crate) control_hz: f64,
+    pub control_hz: f64,
     /// Seconds without 0.2 m of progress before a replan, and after two replans `stuck`.
     /// Default 6.
-    pub(crate) stuck_time: f64,
+    pub stuck_time: f64,
     /// A goto times out after `timeout_base + timeout_factor * length / max_speed` s.
     /// Default 30.
-    pub(crate) timeout_base: f64,
+    pub timeout_base: f64,
     /// See `timeout_base`. Default 3.
-    pub(crate) timeout_factor: f64,
+    pub timeout_factor: f64,
     /// The mean speed `travel_time` assumes (m/s). Default 0.6.
-    pub(crate) cruise_speed: f64,
+    pub cruise_speed: f64,
 }
 
 impl Default for NavConfig {

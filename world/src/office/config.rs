@@ -14,24 +14,24 @@ use serde::Deserialize;
 pub struct OfficeConfig {
     /// The floor: a Moving AI `.map` file (path relative to the scenario); its last row is
     /// y = 0. Required.
-    pub(crate) map: String,
+    pub map: String,
     /// The side of a map cell (m). Default 0.2.
     #[serde(default = "d_resolution")]
-    pub(crate) resolution: f64,
+    pub resolution: f64,
     /// A TOML file (relative to the scenario) holding `[[rooms]]` and `[[doors]]` tables, used
     /// when this table has none of its own. Default none.
     #[serde(default)]
-    pub(crate) layout: Option<String>,
+    pub layout: Option<String>,
     /// The named rooms, in the order of the `Room` domain.
     #[serde(default)]
-    pub(crate) rooms: Vec<RoomConfig>,
+    pub rooms: Vec<RoomConfig>,
     /// The doors, in the order of the `Door` domain.
     #[serde(default)]
-    pub(crate) doors: Vec<DoorConfig>,
+    pub doors: Vec<DoorConfig>,
     /// Doors closed at the start whatever the layout says (names); the robots believe them
     /// open until they see them (so a route through one is re-planned). Default none.
     #[serde(default)]
-    pub(crate) closed: Vec<String>,
+    pub closed: Vec<String>,
     /// The people who walk about.
     #[serde(default)]
     pub people: PeopleConfig,
@@ -58,13 +58,13 @@ pub struct OfficeConfig {
     pub open_success: f64,
     /// The rate (1/s) at which an open door closes, for doors that set none. Default 0.
     #[serde(default)]
-    pub(crate) door_close_rate: f64,
+    pub door_close_rate: f64,
     /// The rate (1/s) at which a closed door reopens, for doors that set none. Default 1/60.
     #[serde(default = "d_reopen")]
     pub door_reopen_rate: f64,
     /// How near (m) a robot must be to a door's centre to see whether it is open. Default 3.
     #[serde(default = "d_sense")]
-    pub(crate) door_sense_range: f64,
+    pub door_sense_range: f64,
     /// How near (m) a parcel or door must be for `grab` and `open_door`. Default 1.2.
     #[serde(default = "d_reach")]
     pub reach: f64,
@@ -73,32 +73,32 @@ pub struct OfficeConfig {
 /// A named room.
 #[derive(Clone, Debug, PartialEq, Deserialize)]
 #[serde(deny_unknown_fields)]
-pub(crate) struct RoomConfig {
+pub struct RoomConfig {
     /// Its name (a member of `Room`).
-    pub(crate) name: String,
+    pub name: String,
     /// Its extent `[x0, y0, x1, y1]` (m).
-    pub(crate) rect: [f64; 4],
+    pub rect: [f64; 4],
     /// Where `goto` takes a robot and where parcels wait `[x, y]` (m), inside `rect`.
-    pub(crate) goal: [f64; 2],
+    pub goal: [f64; 2],
 }
 
 /// A door: the free map cells whose centres lie in `rect` are blocked while it is closed.
 #[derive(Clone, Debug, PartialEq, Deserialize)]
 #[serde(deny_unknown_fields)]
-pub(crate) struct DoorConfig {
+pub struct DoorConfig {
     /// Its name (a member of `Door`).
-    pub(crate) name: String,
+    pub name: String,
     /// The doorway `[x0, y0, x1, y1]` (m).
-    pub(crate) rect: [f64; 4],
+    pub rect: [f64; 4],
     /// Whether it is open at the start. Default true.
     #[serde(default = "d_true")]
-    pub(crate) open: bool,
+    pub open: bool,
     /// Its closing rate (1/s); default the table's `door_close_rate`.
     #[serde(default)]
-    pub(crate) close_rate: Option<f64>,
+    pub close_rate: Option<f64>,
     /// Its reopening rate (1/s); default the table's `door_reopen_rate`.
     #[serde(default)]
-    pub(crate) reopen_rate: Option<f64>,
+    pub reopen_rate: Option<f64>,
 }
 
 /// People walking between rooms.
@@ -108,18 +108,18 @@ pub struct PeopleConfig {
     /// How many. Default 0.
     pub count: usize,
     /// Walking speed (m/s). Default 0.9.
-    pub(crate) speed: f64,
+    pub speed: f64,
     /// Body radius (m). Default 0.25.
     pub radius: f64,
     /// How tall they are (m): a drone passes over a person only above this. Default 1.8.
     pub height: f64,
     /// The rooms they walk between; default every room.
-    pub(crate) rooms: Vec<String>,
+    pub rooms: Vec<String>,
     /// Mean time (s) spent in a room before walking on (exponential). Default 20.
-    pub(crate) dwell: f64,
+    pub dwell: f64,
     /// Requests each person makes per second (Poisson), from the room the person is in to
     /// another room of `requests.rooms`. Default 0.
-    pub(crate) request_rate: f64,
+    pub request_rate: f64,
 }
 
 impl Default for PeopleConfig {
@@ -143,9 +143,9 @@ pub struct RequestsConfig {
     /// The most requests a run creates (the size of a program's `Req` domain). Default 20.
     pub max: u32,
     /// Requests at fixed times.
-    pub(crate) scheduled: Vec<ScheduledRequest>,
+    pub scheduled: Vec<ScheduledRequest>,
     /// The destinations of Poisson requests; default every room.
-    pub(crate) rooms: Vec<String>,
+    pub rooms: Vec<String>,
 }
 
 impl Default for RequestsConfig {
@@ -161,13 +161,13 @@ impl Default for RequestsConfig {
 /// A request at a fixed time.
 #[derive(Clone, Debug, PartialEq, Deserialize)]
 #[serde(deny_unknown_fields)]
-pub(crate) struct ScheduledRequest {
+pub struct ScheduledRequest {
     /// When (s).
-    pub(crate) at: f64,
+    pub at: f64,
     /// The room the parcel waits in.
-    pub(crate) from: String,
+    pub from: String,
     /// The room it goes to.
-    pub(crate) to: String,
+    pub to: String,
 }
 
 /// The couriers' bodies.
@@ -178,11 +178,11 @@ pub struct RobotConfig {
     pub radius: f64,
     /// How tall a wheeled robot is (m): a drone passes over one only above this, and the
     /// laser scans at half this height. Default 0.5.
-    pub(crate) height: f64,
+    pub height: f64,
     /// The standard deviation of the sensed position (m). Default 0.02.
-    pub(crate) pose_noise: f64,
+    pub pose_noise: f64,
     /// The standard deviation of the sensed heading (rad). Default 0.01.
-    pub(crate) heading_noise: f64,
+    pub heading_noise: f64,
     /// The wheels (`[office.robot.wheels]`).
     pub wheels: DiffDriveLimits,
 }
@@ -257,7 +257,6 @@ impl OfficeConfig {
         self.drone.check("office.drone", p);
         self.laser.check("office.laser", p);
     }
-
 }
 
 impl PeopleConfig {

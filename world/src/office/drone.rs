@@ -20,11 +20,11 @@ pub struct DroneConfig {
     /// default height (1.8 m) with the default safety margin (0.3 m) to spare.
     pub cruise_height: f64,
     /// Its top horizontal speed along the plan (m/s). Default 1.2.
-    pub(crate) cruise_speed: f64,
+    pub cruise_speed: f64,
     /// Its top climbing and descending speed (m/s). Default 0.8.
-    pub(crate) climb_speed: f64,
+    pub climb_speed: f64,
     /// Its top yaw rate (rad/s). Default 1.5.
-    pub(crate) yaw_rate: f64,
+    pub yaw_rate: f64,
     /// The ceiling (m): the drone's top never goes above it. Default 3.0.
     pub ceiling: f64,
     /// The point mass's limits (`[office.drone.limits]`; floor 0 is the ground).

@@ -26,5 +26,8 @@ mod start;
 mod step;
 pub(crate) mod world;
 
-pub use config::OfficeConfig;
+pub use config::{
+    DoorConfig, OfficeConfig, PeopleConfig, RequestsConfig, RobotConfig, RoomConfig,
+    ScheduledRequest,
+};
 pub use world::{Counters, OfficeWorld};

@@ -75,7 +75,12 @@ fn turned(v: [f64; 2], a: f64) -> [f64; 2] {
 
 /// A uniformly random spot of `room` free for a disc of `clear` m, at least 1 m from the
 /// room's goal (where robots stop), or the goal itself after 30 tries.
-pub(crate) fn random_spot(map: &FloorMap, room: &Room, clear: f64, rng: &mut ChaCha8Rng) -> [f64; 2] {
+pub(crate) fn random_spot(
+    map: &FloorMap,
+    room: &Room,
+    clear: f64,
+    rng: &mut ChaCha8Rng,
+) -> [f64; 2] {
     let r = &room.rect;
     for _ in 0..30 {
         let x = rng.random_range(r.x0..r.x1);

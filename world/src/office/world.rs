@@ -102,7 +102,7 @@ pub struct Counters {
     /// Contacts with walls or closed doors only.
     pub wall_collisions: u64,
     /// Requests given up.
-    pub(crate) failures: u64,
+    pub failures: u64,
     /// Replans because a route turned out closed.
     pub reroutes: u64,
     /// Robot steps spent navigating.
@@ -436,5 +436,4 @@ impl OfficeWorld {
     pub fn people_positions(&self) -> Vec<[f64; 2]> {
         self.people.iter().map(|(_, p)| p.p).collect()
     }
-
 }

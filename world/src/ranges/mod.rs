@@ -1,6 +1,6 @@
 //! The documented range of every numeric key of a scenario: its top level, `[params]`,
 //! `[[robots]]`, the office (with its people, requests, doors, robots, navigation, drones
-//! and laser) and the soccer field. Checks ([`crate::problem::Problems::range`]) and the
+//! and laser) and the soccer field. Checks (`crate::problem::Problems::range`) and the
 //! table of `docs/scenarios.md` both come from here; a test keeps the two equal.
 
 mod office;
@@ -24,9 +24,9 @@ pub struct KeyRange {
     /// Its default as written in a scenario; `-` when it must be given.
     pub default: &'static str,
     /// The smallest value accepted.
-    pub(crate) lo: f64,
+    pub lo: f64,
     /// The largest value accepted.
-    pub(crate) hi: f64,
+    pub hi: f64,
     /// Why the range is what it is.
     pub why: &'static str,
 }

@@ -2,7 +2,7 @@
 //! [`Recording`], and an SVG snapshot of one instant ([`svg::write_snapshot`]).
 //!
 //! Both draw the same things in the same colours ([`style::Style`]) with the same
-//! world-to-pixel mapping ([`fit::Fit`]); `docs/replay.md` says what a replay shows and what its
+//! world-to-pixel mapping (`fit::Fit`); `docs/replay.md` says what a replay shows and what its
 //! DOM exposes to tests.
 
 pub mod escape;

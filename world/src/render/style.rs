@@ -49,7 +49,7 @@ impl Style {
     }
 
     /// The style of a scene of `kind` whose bodies are in `teams` (in order of first
-    /// appearance; repeats are ignored): [`Style::new`] without keeping the frames.
+    /// appearance; repeats are ignored): `Style::new` without keeping the frames.
     #[must_use]
     pub fn of_teams<'t>(kind: &str, teams: impl IntoIterator<Item = &'t str>) -> Self {
         let soccer = kind == "soccer";

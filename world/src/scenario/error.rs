@@ -16,7 +16,7 @@ pub struct ScenarioError {
     /// What is wrong.
     pub message: String,
     /// How to fix it.
-    pub(crate) hint: Option<String>,
+    pub hint: Option<String>,
 }
 
 impl fmt::Display for ScenarioError {

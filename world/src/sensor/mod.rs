@@ -1,4 +1,4 @@
-//! Sensors: a 2D laser scanner by ray casting ([`laser`]) and a noisy pose ([`pose`]).
+//! Sensors: a 2D laser scanner by ray casting (`laser`) and a noisy pose (`pose`).
 //! Each runs at its own rate from [`crate::params::SimParams`] (laser 10 Hz, pose 50 Hz by
 //! default), so the physics step does not pay for them.
 

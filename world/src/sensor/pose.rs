@@ -6,7 +6,12 @@ use rand_distr::{Distribution, Normal};
 
 /// The pose as sensed: `pose` plus normal noise of deviation `sd_xy` (m) on each of x and y
 /// and `sd_theta` (rad) on the heading; exact when both are 0.
-pub(crate) fn noisy_pose(pose: [f64; 3], sd_xy: f64, sd_theta: f64, rng: &mut impl Rng) -> [f64; 3] {
+pub(crate) fn noisy_pose(
+    pose: [f64; 3],
+    sd_xy: f64,
+    sd_theta: f64,
+    rng: &mut impl Rng,
+) -> [f64; 3] {
     let mut draw = |sd: f64| {
         if sd > 0.0 {
             Normal::new(0.0, sd).map_or(0.0, |n| n.sample(rng))

@@ -167,7 +167,7 @@ impl SoccerConfig {
         }
     }
 
-    /// Checks every value; see [`SoccerConfig::check`].
+    /// Checks every value; see `SoccerConfig::check`.
     ///
     /// # Errors
     /// Every problem found.

@@ -44,9 +44,9 @@ const LOG_KEEP: usize = 256;
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct Stats {
     /// Time our team had the ball (held, or last touched while free), s.
-    pub(crate) possession_ours: f64,
+    pub possession_ours: f64,
     /// Time their team had it, s.
-    pub(crate) possession_theirs: f64,
+    pub possession_theirs: f64,
     /// Passes our team kicked.
     pub passes: u32,
     /// Of those, received by the team mate aimed at.
@@ -54,7 +54,7 @@ pub struct Stats {
     /// Robot-robot contacts begun (any two robots).
     pub collisions: u32,
     /// Shots our team kicked.
-    pub(crate) shots: u32,
+    pub shots: u32,
 }
 
 /// The soccer world. A clone is an independent copy, RNG included (for experiments).

@@ -79,7 +79,6 @@ impl SkillKind {
             SkillKind::Guard { .. } => "guard",
         }
     }
-
 }
 
 /// Something that happened to the ball, logged with its time so that a kick's outcome can be
