@@ -576,7 +576,7 @@ pub enum QuantKind {
 impl QuantKind {
     /// The keyword as written in source.
     #[must_use]
-    pub fn keyword(self) -> &'static str {
+    pub(crate) fn keyword(self) -> &'static str {
         match self {
             QuantKind::Exists => "exists",
             QuantKind::Forall => "forall",

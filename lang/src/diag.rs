@@ -19,7 +19,7 @@ pub enum Severity {
 impl Severity {
     /// `"error"` or `"warning"`.
     #[must_use]
-    pub fn as_str(self) -> &'static str {
+    pub(crate) fn as_str(self) -> &'static str {
         match self {
             Severity::Error => "error",
             Severity::Warning => "warning",
@@ -66,7 +66,7 @@ impl Diagnostic {
 
     /// Adds a label under the caret.
     #[must_use]
-    pub fn with_label(mut self, label: impl Into<String>) -> Self {
+    pub(crate) fn with_label(mut self, label: impl Into<String>) -> Self {
         self.label = Some(label.into());
         self
     }
@@ -75,13 +75,6 @@ impl Diagnostic {
     #[must_use]
     pub fn with_hint(mut self, hint: impl Into<String>) -> Self {
         self.hint = Some(hint.into());
-        self
-    }
-
-    /// Adds a related place.
-    #[must_use]
-    pub fn with_related(mut self, file: FileId, span: Span, note: impl Into<String>) -> Self {
-        self.related.push((file, span, note.into()));
         self
     }
 

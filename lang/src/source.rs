@@ -1,7 +1,5 @@
 //! Source files and the map from byte offsets to lines and columns.
 
-use crate::span::Span;
-
 /// Identifies a file in a [`SourceMap`].
 pub type FileId = usize;
 
@@ -38,12 +36,6 @@ impl SourceFile {
         let start = self.line_starts[line];
         let col = self.text[start..offset].chars().count();
         (line + 1, col + 1)
-    }
-
-    /// The text of a span.
-    #[must_use]
-    pub fn slice(&self, span: Span) -> &str {
-        &self.text[span.start.min(self.text.len())..span.end.min(self.text.len())]
     }
 }
 

@@ -4,7 +4,7 @@ use crate::ast::{BinOp, Expr, ExprKind, UnOp};
 
 /// A constant number.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub enum Num {
+pub(crate) enum Num {
     /// An integer.
     Int(i64),
     /// A real.
@@ -14,7 +14,7 @@ pub enum Num {
 impl Num {
     /// The value as a real.
     #[must_use]
-    pub fn as_f64(self) -> f64 {
+    pub(crate) fn as_f64(self) -> f64 {
         match self {
             Num::Int(i) => i as f64,
             Num::Real(r) => r,
@@ -27,7 +27,7 @@ impl Num {
 /// The tree is walked with an explicit stack (a chain of ten thousand `+` is as flat as it
 /// looks); any other operand, an overflow or a division by zero gives `None` at once.
 #[must_use]
-pub fn fold(e: &Expr) -> Option<Num> {
+pub(crate) fn fold(e: &Expr) -> Option<Num> {
     enum Step<'a> {
         Visit(&'a Expr),
         Neg,

@@ -150,6 +150,6 @@ impl Env {
 }
 
 /// The names of the built-in types, for suggestions.
-pub const BUILTIN_TYPES: [&str; 8] = [
+pub(crate) const BUILTIN_TYPES: [&str; 8] = [
     "bool", "int", "real", "text", "vec2", "vec3", "pose", "list",
 ];

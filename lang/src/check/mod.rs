@@ -21,7 +21,7 @@ pub mod repl;
 mod scc;
 mod stmt;
 mod suggest;
-pub mod types;
+pub(crate) mod types;
 
 pub use call::{builtin_instead, builtin_takes};
 pub use env::Env;
@@ -133,19 +133,24 @@ impl Checker {
 
 impl Diagnostic {
     /// Sets the hint in place (for the checker's `&mut` builder style).
-    pub fn hint(&mut self, hint: impl Into<String>) -> &mut Self {
+    pub(crate) fn hint(&mut self, hint: impl Into<String>) -> &mut Self {
         self.hint = Some(hint.into());
         self
     }
 
     /// Sets the label in place.
-    pub fn label(&mut self, label: impl Into<String>) -> &mut Self {
+    pub(crate) fn label(&mut self, label: impl Into<String>) -> &mut Self {
         self.label = Some(label.into());
         self
     }
 
     /// Adds a related place in place.
-    pub fn related(&mut self, file: FileId, span: Span, note: impl Into<String>) -> &mut Self {
+    pub(crate) fn related(
+        &mut self,
+        file: FileId,
+        span: Span,
+        note: impl Into<String>,
+    ) -> &mut Self {
         self.related.push((file, span, note.into()));
         self
     }

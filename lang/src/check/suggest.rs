@@ -2,10 +2,10 @@
 
 /// Names longer than this get no suggestion: the edit distance costs the product of the two
 /// lengths, and a name of thousands of characters is no typo.
-pub const MAX_SUGGESTED: usize = 64;
+pub(crate) const MAX_SUGGESTED: usize = 64;
 
 /// The candidate closest to `name` by edit distance, when it is close enough to be a typo.
-pub fn did_you_mean<'a>(
+pub(crate) fn did_you_mean<'a>(
     name: &str,
     candidates: impl IntoIterator<Item = &'a str>,
 ) -> Option<&'a str> {

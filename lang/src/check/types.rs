@@ -3,7 +3,7 @@
 use std::fmt;
 
 /// Index of a domain in the checker's table.
-pub type DomainId = usize;
+pub(crate) type DomainId = usize;
 
 /// A checked type.
 #[derive(Clone, Debug, PartialEq)]
@@ -58,7 +58,7 @@ impl fmt::Display for Ty {
 
 /// How a value fits an expected type.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Fit {
+pub(crate) enum Fit {
     /// It fits.
     Yes,
     /// It is an optional where a value is needed: unwrap it first.
@@ -70,7 +70,7 @@ pub enum Fit {
 impl Ty {
     /// True for `int`, `real` and integer-range domains.
     #[must_use]
-    pub fn is_numeric(&self, ranges: &dyn Fn(DomainId) -> bool) -> bool {
+    pub(crate) fn is_numeric(&self, ranges: &dyn Fn(DomainId) -> bool) -> bool {
         match self {
             Ty::Int | Ty::Real | Ty::Error => true,
             Ty::Domain(d, _) => ranges(*d),
@@ -80,14 +80,14 @@ impl Ty {
 
     /// True when the type is unknown because of an earlier error.
     #[must_use]
-    pub fn is_error(&self) -> bool {
+    pub(crate) fn is_error(&self) -> bool {
         matches!(self, Ty::Error)
     }
 
     /// Whether a value of type `self` may be used where `expected` is required.
     /// `ranges` tells which domains are integer ranges (subtypes of `int`).
     #[must_use]
-    pub fn fits(&self, expected: &Ty, ranges: &dyn Fn(DomainId) -> bool) -> Fit {
+    pub(crate) fn fits(&self, expected: &Ty, ranges: &dyn Fn(DomainId) -> bool) -> Fit {
         use Ty::*;
         let yes = |b: bool| if b { Fit::Yes } else { Fit::No };
         match (self, expected) {

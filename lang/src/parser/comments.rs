@@ -3,7 +3,7 @@
 use crate::span::{Span, Spanned};
 
 /// Every `//` and `/* */` comment outside text literals, in order.
-pub fn scan(text: &str) -> Vec<Spanned<String>> {
+pub(crate) fn scan(text: &str) -> Vec<Spanned<String>> {
     let bytes = text.as_bytes();
     let mut out = Vec::new();
     let mut i = 0;

@@ -8,7 +8,7 @@ use crate::span::{Span, Spanned};
 use pest::error::{Error, ErrorVariant, InputLocation};
 
 /// The diagnostic for a pest error.
-pub fn syntax_error(
+pub(crate) fn syntax_error(
     file: FileId,
     text: &str,
     comments: &[Spanned<String>],

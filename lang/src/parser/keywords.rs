@@ -29,17 +29,18 @@ static TOKENS: LazyLock<Vec<bool>> = LazyLock::new(|| {
 });
 
 /// The reserved words, which cannot name anything, in the grammar's order.
-pub fn keywords() -> &'static [String] {
+#[cfg(test)]
+pub(crate) fn keywords() -> &'static [String] {
     &WORDS
 }
 
 /// True for a reserved word.
-pub fn is_keyword(word: &str) -> bool {
+pub(crate) fn is_keyword(word: &str) -> bool {
     SORTED.binary_search(&word).is_ok()
 }
 
 /// True for a keyword token such as `K_test`, which builders skip.
-pub fn is_keyword_token(r: Rule) -> bool {
+pub(crate) fn is_keyword_token(r: Rule) -> bool {
     TOKENS.get(r as usize).copied().unwrap_or(false)
 }
 

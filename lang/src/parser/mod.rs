@@ -11,7 +11,6 @@ mod nesting;
 mod primary;
 mod stmt;
 
-pub use keywords::keywords;
 pub use nesting::{MAX_EXPR_DEPTH, MAX_NESTING};
 
 use crate::ast::File;
@@ -25,7 +24,7 @@ mod grammar {
     /// The pest parser generated from `grammar.pest`.
     #[derive(pest_derive::Parser)]
     #[grammar = "grammar.pest"]
-    pub struct Grammar;
+    pub(crate) struct Grammar;
 }
 
 use grammar::{Grammar, Rule};
