@@ -376,7 +376,7 @@ pub struct Program {
     pub limits: crate::limits::Limits,
     /// The hot expressions compiled to closures, built on first use by [`Program::code`]
     /// (so after a world has bound the program; the IR is not changed after that).
-    pub compiled: std::sync::OnceLock<std::sync::Arc<crate::code::ProgramCode>>,
+    pub(crate) compiled: std::sync::OnceLock<std::sync::Arc<crate::code::ProgramCode>>,
 }
 
 impl Program {
@@ -391,7 +391,7 @@ impl Program {
 
     /// The compiled form of the program's hot expressions (compiled on the first call).
     #[must_use]
-    pub fn code(&self) -> &crate::code::ProgramCode {
+    pub(crate) fn code(&self) -> &crate::code::ProgramCode {
         self.compiled
             .get_or_init(|| std::sync::Arc::new(crate::code::ProgramCode::of(self)))
     }

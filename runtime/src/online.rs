@@ -60,11 +60,11 @@ pub struct Summary {
 /// An online run of one program.
 pub struct Runner<'p> {
     /// The semantics (node tables, plans).
-    pub sem: Semantics<'p>,
+    pub(crate) sem: Semantics<'p>,
     /// The engine's view of the world.
-    pub state: State,
+    pub(crate) state: State,
     /// What remains of the program.
-    pub node: NodeId,
+    pub(crate) node: NodeId,
     opts: RunOptions,
     rng: ChaCha8Rng,
     sources: &'p SourceMap,
@@ -117,6 +117,30 @@ impl<'p> Runner<'p> {
     /// thread, such as a signal handler), returning the summary so far, ended `interrupted`.
     pub fn cancel_when(&mut self, flag: Arc<AtomicBool>) {
         self.cancel = Some(flag);
+    }
+
+    /// The semantics the run steps with (its node tables, plans and counters).
+    #[must_use]
+    pub fn semantics(&self) -> &Semantics<'p> {
+        &self.sem
+    }
+
+    /// The semantics, to set what a run may change before it starts
+    /// ([`Semantics::set_clock`]).
+    pub fn semantics_mut(&mut self) -> &mut Semantics<'p> {
+        &mut self.sem
+    }
+
+    /// The engine's view of the world now.
+    #[must_use]
+    pub fn state(&self) -> &State {
+        &self.state
+    }
+
+    /// Replaces the engine's view of the world between steps (a REPL applying an exogenous
+    /// event to a paused run).
+    pub fn set_state(&mut self, state: State) {
+        self.state = state;
     }
 
     fn cancelled(&self) -> bool {

@@ -70,7 +70,7 @@ pub enum Note {
         size: usize,
         /// Configurations expanded, table hits, peak table size.
         stats: crate::dt::SolveStats,
-        /// Wall-clock planning time, when a [`Semantics::clock`] is set.
+        /// Wall-clock planning time, when a clock is set ([`Semantics::set_clock`]).
         time_ms: Option<f64>,
     },
     /// A plan no longer fits the world; searching again.
@@ -85,35 +85,35 @@ pub enum Note {
 /// The transition semantics of one program, with its node tables and plans.
 pub struct Semantics<'p> {
     /// The program.
-    pub prog: &'p Program,
+    pub(crate) prog: &'p Program,
     /// Hash-consed remainders.
-    pub nodes: Nodes,
+    pub(crate) nodes: Nodes,
     /// Plans found by `search`.
-    pub plans: Vec<Plan>,
+    pub(crate) plans: Vec<Plan>,
     /// True while a search explores (nested searches are then plain bodies).
-    pub searching: bool,
+    pub(crate) searching: bool,
     /// Trace notes produced since the last call to `take_notes`.
-    pub notes: Vec<Note>,
+    pub(crate) notes: Vec<Note>,
     /// The time limit for `wait_for` look-ahead.
-    pub time_limit: f64,
+    pub(crate) time_limit: f64,
     /// Policies found by `solve`.
-    pub policies: crate::dt::Policies,
+    pub(crate) policies: crate::dt::Policies,
     /// Whether `solve` memoises (on by default).
-    pub memo: bool,
+    pub(crate) memo: bool,
     /// A wall clock to time each `solve` with (none by default: traces stay deterministic).
-    pub clock: Option<crate::dt::Clock>,
+    pub(crate) clock: Option<crate::dt::Clock>,
     /// Online: the outcome of the last action done (`Some(None)` for a deterministic one),
     /// so an executing policy follows the branch of the outcome that happened.
-    pub last_outcome: Option<Option<usize>>,
+    pub(crate) last_outcome: Option<Option<usize>>,
     /// Online: an exogenous event happened since the last action started (it invalidates
     /// an executing policy's expectations).
-    pub exog_seen: bool,
+    pub(crate) exog_seen: bool,
     /// Per executing `solve` (statement, frame): how often it planned again, and where
     /// (position and state, hashed) it last did.
     pub(crate) replans: rustc_hash::FxHashMap<(StmtId, EnvId), (u32, Option<u64>)>,
     /// How many plans `solve` has made (each is reported once in the notes, unless it was
     /// made only to look at what could run).
-    pub plans_made: u64,
+    pub(crate) plans_made: u64,
     /// While set, `is_final` answers whether `solve` may stop: a `pconc` branch that can
     /// step takes precedence over stopping ([`Semantics::stop_or_trans`]).
     pub(crate) stop_rule: bool,
@@ -156,6 +156,18 @@ impl<'p> Semantics<'p> {
             args: Vec::new(),
             no_args: Arc::from(Vec::new()),
         }
+    }
+
+    /// Times each `solve` with `clock` (a wall clock makes traces differ between runs:
+    /// `--timings` only); `None`, the default, times nothing.
+    pub fn set_clock(&mut self, clock: Option<crate::dt::Clock>) {
+        self.clock = clock;
+    }
+
+    /// How many plans `solve` has made.
+    #[must_use]
+    pub fn plans_made(&self) -> u64 {
+        self.plans_made
     }
 
     /// The node that runs procedure `p` with arguments.

@@ -237,7 +237,7 @@ fn moved_parcel_runner(times: &[f64], opts: &str) -> Result<(Vec<Event>, u64), R
     let mut runner = Runner::new(&prog, &sources, main, s0, RunOptions::default());
     let mut events = Vec::new();
     runner.run(&mut env, &mut |e| events.push(e.clone()))?;
-    Ok((events, runner.sem.plans_made))
+    Ok((events, runner.semantics().plans_made()))
 }
 
 #[test]

@@ -196,7 +196,9 @@ pub fn run(args: &RunArgs) -> ExitCode {
     let mut runner = Runner::new(&prog, &sources, proc, state, opts);
     runner.cancel_when(cancel);
     if args.timings {
-        runner.sem.clock = Some(super::solve::wall_ms);
+        runner
+            .semantics_mut()
+            .set_clock(Some(super::solve::wall_ms));
     }
     let quiet = args.quiet;
     let mut out = std::io::stdout().lock();
@@ -218,7 +220,7 @@ pub fn run(args: &RunArgs) -> ExitCode {
     drop(out);
     let exit = match &result {
         Ok(s) => trace::ended(&s.ended, s.time),
-        Err(e) => trace::failed(Some(runner.state.time), e.message.clone()),
+        Err(e) => trace::failed(Some(runner.state().time), e.message.clone()),
     };
     if let Some(Err(code)) = trace.map(|t| t.close(&exit)) {
         return code;

@@ -125,7 +125,7 @@ impl Session {
             };
             let mut watch = |s: &State| check_watches(watches, &g.prog, s);
             let r = runner.run_paused(world, &mut sink, &pauses, resume, &mut watch);
-            (r, runner.state.clone(), runner.steps_taken())
+            (r, runner.state().clone(), runner.steps_taken())
         });
         self.cancel.store(false, Ordering::SeqCst);
         self.state = state;
@@ -173,7 +173,8 @@ impl Session {
     /// Sets the state of the session and of a paused run (after an exogenous event).
     pub fn set_state(&mut self, s: State) {
         if let Some(live) = &mut self.live {
-            live.runner.with_dependent_mut(|_, r| r.state = s.clone());
+            live.runner
+                .with_dependent_mut(|_, r| r.set_state(s.clone()));
             let seed = self.seed.0.wrapping_add(self.seed.1);
             self.seed.1 += 1;
             live.world = Symbolic::new(s.clone(), seed, Vec::new());

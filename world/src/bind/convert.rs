@@ -140,10 +140,8 @@ mod tests {
 
     #[test]
     fn symbols_round_trip_by_name() {
-        let prog = Program {
-            symbols: vec!["mailroom".into(), "lab".into()],
-            ..Program::default()
-        };
+        let mut prog = Program::default();
+        prog.symbols = vec!["mailroom".into(), "lab".into()];
         let s = Symbols::of(&prog);
         let w = WVal::List(vec![WVal::Sym("lab".into()), WVal::Int(3), WVal::None]);
         let v = s.value(&w).unwrap();

@@ -111,7 +111,7 @@ fn robot_main(
     let result = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
         let mut env = RobotEnv::new(i, tx.clone(), rx, &r.prog, &state, Signature::default());
         let mut runner = Runner::new(&r.prog, &r.sources, r.proc, state, opts);
-        runner.sem.clock = clock;
+        runner.semantics_mut().set_clock(clock);
         match runner.run(&mut env, &mut |e| forward(&tx, i, e)) {
             Ok(s) => Ok(Some(s)),
             Err(e) if e.message == STOPPED => Ok(None),
