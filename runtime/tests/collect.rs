@@ -71,7 +71,7 @@ fn run(c: &Compiled, collect_above: usize) -> (Vec<String>, usize) {
         events.push(e.to_json().to_string())
     });
     assert!(r.is_ok(), "{:?}", r.err().map(|e| e.message));
-    (events, runner.sem.table_size())
+    (events, runner.semantics().table_size())
 }
 
 #[test]

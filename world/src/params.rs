@@ -40,7 +40,7 @@ impl Default for SimParams {
 /// number, so 24,420 steps of 10 ms read `244.2`, not the `244.20000000000002` of
 /// `24420.0 * 0.01`; otherwise it is the product.
 #[must_use]
-pub fn step_time(steps: u64, dt: f64) -> f64 {
+pub(crate) fn step_time(steps: u64, dt: f64) -> f64 {
     let per_second = (1.0 / dt).round();
     if per_second >= 1.0 && (per_second * dt - 1.0).abs() < 1e-12 {
         steps as f64 / per_second
@@ -52,12 +52,12 @@ pub fn step_time(steps: u64, dt: f64) -> f64 {
 impl SimParams {
     /// Every physics steps, how many physics steps make one period of a rate in Hz (at least 1).
     #[must_use]
-    pub fn steps_per(&self, hz: f64) -> u64 {
+    pub(crate) fn steps_per(&self, hz: f64) -> u64 {
         ((1.0 / (hz * self.dt)).round() as u64).max(1)
     }
 
     /// Checks every value against its documented range (keys `params.dt`, ...).
-    pub fn check(&self, p: &mut Problems) {
+    pub(crate) fn check(&self, p: &mut Problems) {
         let fields = [
             ("dt", self.dt),
             ("cycle_hz", self.cycle_hz),
@@ -71,7 +71,7 @@ impl SimParams {
         }
     }
 
-    /// Checks every value; see [`SimParams::check`].
+    /// Checks every value; see `SimParams::check`.
     ///
     /// # Errors
     /// Every value out of its range.

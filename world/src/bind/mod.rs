@@ -1,6 +1,6 @@
 //! Binding programs to a world: each robot's program runs in its own engine with its own
 //! view of the world (an [`readylog_runtime::Environment`]); all of them step in one world in
-//! a deterministic order (see [`sched`]).
+//! a deterministic order (see `sched`).
 //!
 //! - Skills: an `extern action` starts the world's skill of that name; the world reports its
 //!   outcome by name (an outcome the program does not model is left to its `observe`
@@ -16,11 +16,11 @@ pub mod check;
 pub mod convert;
 mod link;
 mod load;
-pub mod sched;
-pub mod shared;
-pub mod solo;
+pub(crate) mod sched;
+pub(crate) mod shared;
+pub(crate) mod solo;
 
-pub use link::STOPPED;
+pub(crate) use link::STOPPED;
 pub use load::{LoadError, RobotProgram, load_program};
 pub use sched::{Observer, Outcome};
 pub use solo::SoloEnv;
@@ -111,7 +111,7 @@ fn robot_main(
     let result = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
         let mut env = RobotEnv::new(i, tx.clone(), rx, &r.prog, &state, Signature::default());
         let mut runner = Runner::new(&r.prog, &r.sources, r.proc, state, opts);
-        runner.sem.clock = clock;
+        runner.semantics_mut().set_clock(clock);
         match runner.run(&mut env, &mut |e| forward(&tx, i, e)) {
             Ok(s) => Ok(Some(s)),
             Err(e) if e.message == STOPPED => Ok(None),

@@ -10,7 +10,7 @@ use rand_distr::{Distribution, StandardNormal};
 use serde::Deserialize;
 
 /// Gravity (m/s²).
-pub const GRAVITY: f64 = 9.81;
+pub(crate) const GRAVITY: f64 = 9.81;
 
 /// The limits of a multirotor. Every default is a small quadrotor. A scenario's
 /// `[office.drone.limits]` table may set any field.
@@ -58,7 +58,7 @@ pub struct Multirotor {
 impl MultirotorLimits {
     /// Checks every value against its documented range; `key` is the table's
     /// (`office.drone.limits`).
-    pub fn check(&self, key: &str, p: &mut Problems) {
+    pub(crate) fn check(&self, key: &str, p: &mut Problems) {
         let fields = [
             ("max_speed", self.max_speed),
             ("max_accel", self.max_accel),

@@ -1,14 +1,14 @@
 //! Navigation for wheeled robots on an occupancy floor: the floor and its walls as parry
-//! shapes ([`floor`], [`shapes`]), global planning on the inflated grid ([`global`]),
-//! look-ahead tracking ([`track`]), local avoidance by a dynamic window ([`local`]) and the
-//! `goto` skill that ties them together with replanning ([`goto`]).
+//! shapes ([`floor`], `shapes`), global planning on the inflated grid (`global`),
+//! look-ahead tracking (`track`), local avoidance by a dynamic window (`local`) and the
+//! `goto` skill that ties them together with replanning (`goto`).
 
 pub mod floor;
-pub mod global;
-pub mod goto;
-pub mod local;
-pub mod shapes;
-pub mod track;
+pub(crate) mod global;
+pub(crate) mod goto;
+pub(crate) mod local;
+pub(crate) mod shapes;
+pub(crate) mod track;
 
 use crate::problem::Problems;
 use serde::Deserialize;
@@ -67,7 +67,7 @@ impl Default for NavConfig {
 impl NavConfig {
     /// Checks every value against its documented range; `key` is the table's
     /// (`office.nav`).
-    pub fn check(&self, key: &str, p: &mut Problems) {
+    pub(crate) fn check(&self, key: &str, p: &mut Problems) {
         let fields = [
             ("max_speed", self.max_speed),
             ("max_omega", self.max_omega),

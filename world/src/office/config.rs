@@ -202,13 +202,13 @@ impl Default for RobotConfig {
 /// The rooms and doors of a `layout` file.
 #[derive(Clone, Debug, PartialEq, Deserialize)]
 #[serde(deny_unknown_fields)]
-pub struct Layout {
+pub(crate) struct Layout {
     /// The rooms.
     #[serde(default)]
-    pub rooms: Vec<RoomConfig>,
+    pub(crate) rooms: Vec<RoomConfig>,
     /// The doors.
     #[serde(default)]
-    pub doors: Vec<DoorConfig>,
+    pub(crate) doors: Vec<DoorConfig>,
 }
 
 fn d_resolution() -> f64 {
@@ -237,7 +237,7 @@ impl OfficeConfig {
     /// Checks every plain value against its documented range (keys `office.*`); the floor,
     /// rooms, doors (with their rates) and robots are checked when the world is built,
     /// against the map.
-    pub fn check(&self, p: &mut Problems) {
+    pub(crate) fn check(&self, p: &mut Problems) {
         let fields = [
             ("resolution", self.resolution),
             ("grasp_success", self.grasp_success),
@@ -256,16 +256,6 @@ impl OfficeConfig {
         self.nav.check("office.nav", p);
         self.drone.check("office.drone", p);
         self.laser.check("office.laser", p);
-    }
-
-    /// Checks the plain values; see [`OfficeConfig::check`].
-    ///
-    /// # Errors
-    /// Every value out of its range.
-    pub fn validate(&self) -> Result<(), Problems> {
-        let mut p = Problems::default();
-        self.check(&mut p);
-        p.into_result()
     }
 }
 

@@ -2,11 +2,11 @@
 //! [`Recording`], and an SVG snapshot of one instant ([`svg::write_snapshot`]).
 //!
 //! Both draw the same things in the same colours ([`style::Style`]) with the same
-//! world-to-pixel mapping ([`fit::Fit`]); `docs/replay.md` says what a replay shows and what its
+//! world-to-pixel mapping (`fit::Fit`); `docs/replay.md` says what a replay shows and what its
 //! DOM exposes to tests.
 
 pub mod escape;
-pub mod fit;
+pub(crate) mod fit;
 pub mod html;
 pub mod style;
 pub mod svg;

@@ -4,21 +4,21 @@
 //! built-in scripted team with the same physical limits. Everything a program sees is
 //! documented in `docs/worlds.md`, "Soccer".
 
-pub mod ball;
-pub mod config;
+pub(crate) mod ball;
+pub(crate) mod config;
 mod contact;
 mod control;
-pub mod field;
+pub(crate) mod field;
 mod iface;
 mod physics;
-pub mod player;
+pub(crate) mod player;
 mod predict;
 pub mod referee;
 mod roster;
 mod script;
 mod sense;
 mod shot;
-pub mod skill;
+pub(crate) mod skill;
 mod start;
 
 pub use config::SoccerConfig;
