@@ -13,10 +13,13 @@ impl Semantics<'_> {
             Node::Nil => Ok(true),
             Node::List { list, pos, env } => self.final_list(list, pos, env, s),
             Node::Stmt { stmt, env } => self.final_stmt(stmt, env, s),
-            Node::Seq(a, b) | Node::Conc(a, b) => Ok(self.is_final(a, s)? && self.is_final(b, s)?),
-            Node::PConc(a, b) => Ok((self.is_interrupt(a) || self.is_final(a, s)?)
-                && (self.is_interrupt(b) || self.is_final(b, s)?)),
-            Node::WithCtrl { body, .. } => self.is_final(body, s),
+            Node::Seq(a, b) => self.final_seq(a, b, s),
+            Node::Conc(a, b) => self.nested(|sem| Ok(sem.is_final(a, s)? && sem.is_final(b, s)?)),
+            Node::PConc(a, b) => self.nested(|sem| {
+                Ok((sem.is_interrupt(a) || sem.is_final(a, s)?)
+                    && (sem.is_interrupt(b) || sem.is_final(b, s)?))
+            }),
+            Node::WithCtrl { body, .. } => self.nested(|sem| sem.is_final(body, s)),
             Node::Policy(pos) => self.policy_final(pos, s),
             Node::Planned { plan, pos, .. } => {
                 let p = &self.plans[plan as usize];
@@ -53,8 +56,21 @@ impl Semantics<'_> {
         Ok(false)
     }
 
+    /// Whether the sequence `a; b` is final: every part of its spine is (in a loop).
+    fn final_seq(&mut self, mut a: NodeId, mut b: NodeId, s: &State) -> Result<bool, RunError> {
+        loop {
+            if !self.is_final(a, s)? {
+                return Ok(false);
+            }
+            match self.nodes.get(b) {
+                Node::Seq(x, y) => (a, b) = (x, y),
+                _ => return self.is_final(b, s),
+            }
+        }
+    }
+
     /// Whether the node of `list` from `pos` in frame `env` is final, without interning it
-    /// (nor its head statement's node).
+    /// (nor its head statement's node): every statement from `pos` on is (a `let` always is).
     pub(crate) fn final_list(
         &mut self,
         list: ListId,
@@ -62,14 +78,14 @@ impl Semantics<'_> {
         env: EnvId,
         s: &State,
     ) -> Result<bool, RunError> {
-        let Some(&sid) = self.prog.lists[list as usize].get(pos as usize) else {
-            return Ok(true);
-        };
-        // Final when the head is (a `let` always is) and what follows is too.
-        if !self.final_stmt(sid, env, s)? {
-            return Ok(false);
+        let prog = self.prog;
+        let rest = prog.lists[list as usize].get(pos as usize..).unwrap_or(&[]);
+        for &sid in rest {
+            if !self.final_stmt(sid, env, s)? {
+                return Ok(false);
+            }
         }
-        self.final_list(list, pos + 1, env, s)
+        Ok(true)
     }
 
     /// A branch that is only `whenever`s waiting for their conditions.
@@ -111,7 +127,7 @@ impl Semantics<'_> {
                     .and_then(|a| crate::trans::proc_args_fit(prog, *p, &a).map(|()| a))
                     .map_err(at)?;
                 let body = self.call_node(*p, args);
-                self.is_final(body, s)
+                self.nested(|sem| sem.is_final(body, s))
             }
             Stmt::If(c, t, e) => {
                 let branch = if self.cond(sid, c, env, s).map_err(at)? {

@@ -5,6 +5,15 @@
 use crate::domain::Domain;
 use crate::error::RunError;
 
+/// At every level of [`Limits::depth`], Trans and Final make sure that at least this many
+/// bytes of stack are left, and continue on a new stack segment of [`STACK_SEGMENT`] bytes
+/// when not, so any depth up to the limit fits any thread's stack. It holds a level with
+/// room for what the deepest level evaluates; `runtime/tests/limits.rs` measures a level
+/// and checks the bound.
+pub const STACK_RED_ZONE: usize = 256 * 1024;
+/// The size of a stack segment added when less than [`STACK_RED_ZONE`] is left.
+pub const STACK_SEGMENT: usize = 4 * 1024 * 1024;
+
 /// The default of [`Limits::depth`].
 pub const DEFAULT_DEPTH: u32 = 10_000;
 /// The default of [`Limits::enumerate`].

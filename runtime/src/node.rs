@@ -132,13 +132,32 @@ impl Nodes {
         &self.envs[id as usize]
     }
 
-    /// `a` then `b`, simplified when either is `Nil`.
+    /// `a` then `b`, simplified when either is `Nil`. Sequences nest to the right (the
+    /// first part of a `Seq` is never a `Seq`), so a remainder a million calls deep is a
+    /// spine that Trans and Final walk in a loop.
     pub fn seq(&mut self, a: NodeId, b: NodeId) -> NodeId {
         match (self.get(a), self.get(b)) {
             (Node::Nil, _) => b,
             (_, Node::Nil) => a,
+            (Node::Seq(..), _) => self.seq_spine(a, b),
             _ => self.intern(Node::Seq(a, b)),
         }
+    }
+
+    /// `a; b` for a sequence `a`: the parts of `a` in front of `b` (`(x; y); b` is
+    /// `x; (y; b)`, which has the same transitions in the same order).
+    fn seq_spine(&mut self, a: NodeId, b: NodeId) -> NodeId {
+        let mut parts = Vec::new();
+        let mut last = a;
+        while let Node::Seq(p, q) = self.get(last) {
+            parts.push(p);
+            last = q;
+        }
+        let mut acc = self.intern(Node::Seq(last, b));
+        for p in parts.into_iter().rev() {
+            acc = self.intern(Node::Seq(p, acc));
+        }
+        acc
     }
 
     /// How many nodes exist (for statistics).

@@ -675,35 +675,72 @@ impl<'p> Runner<'p> {
         }
     }
 
-    /// The procedures a remainder is inside, innermost first.
+    /// The procedures a remainder is inside, innermost first (at most 64): those of its
+    /// first part, then the first procedure of each later part of its sequences. Walked in
+    /// loops, so a remainder a million calls deep costs no stack.
     fn owners(&self, n: NodeId) -> Vec<String> {
-        let prog = self.prog();
-        let owner = |l: ListId| {
-            prog.list_owner
-                .get(l as usize)
-                .copied()
-                .flatten()
-                .map(|p| prog.procs[p as usize].name.clone())
-        };
-        let mut out = match self.sem.nodes.get(n) {
-            Node::Seq(a, b) => {
-                let mut inner = self.owners(a);
-                inner.extend(self.owners(b).into_iter().take(1));
-                inner
+        let nodes = &self.sem.nodes;
+        // Down to the innermost first part, keeping the rest of each sequence on the way.
+        let mut rests = Vec::new();
+        let mut head = n;
+        loop {
+            match nodes.get(head) {
+                Node::Seq(a, b) => {
+                    rests.push(b);
+                    head = a;
+                }
+                Node::Conc(a, _) | Node::PConc(a, _) | Node::WithCtrl { body: a, .. } => head = a,
+                _ => break,
             }
-            Node::List { list, .. } => owner(list).into_iter().collect(),
-            Node::Conc(a, _) | Node::PConc(a, _) | Node::WithCtrl { body: a, .. } => self.owners(a),
-            // An executing policy: the procedure of its `solve` statement.
-            Node::Policy(pos) => prog
-                .lists
-                .iter()
-                .position(|l| l.contains(&pos.stmt))
-                .and_then(|l| owner(l as ListId))
-                .into_iter()
-                .collect(),
-            Node::Stmt { .. } | Node::Planned { .. } | Node::Nil => Vec::new(),
-        };
-        out.dedup();
+        }
+        let mut out: Vec<String> = self.owner(head).into_iter().collect();
+        for rest in rests.into_iter().rev() {
+            let mut part = rest;
+            loop {
+                let (first, next) = match nodes.get(part) {
+                    Node::Seq(a, b) => (a, Some(b)),
+                    _ => (part, None),
+                };
+                if let Some(p) = self.first_owner(first) {
+                    if out.last() != Some(&p) {
+                        out.push(p);
+                    }
+                }
+                if out.len() >= 64 {
+                    return out;
+                }
+                match next {
+                    Some(b) => part = b,
+                    None => break,
+                }
+            }
+        }
         out
+    }
+
+    /// The innermost procedure of a part of a remainder: that of its first part.
+    fn first_owner(&self, mut n: NodeId) -> Option<String> {
+        loop {
+            match self.sem.nodes.get(n) {
+                Node::Seq(a, _)
+                | Node::Conc(a, _)
+                | Node::PConc(a, _)
+                | Node::WithCtrl { body: a, .. } => n = a,
+                _ => return self.owner(n),
+            }
+        }
+    }
+
+    /// The procedure a remainder that is not a sequence nor concurrent branches is in.
+    fn owner(&self, n: NodeId) -> Option<String> {
+        let prog = self.prog();
+        let list = match self.sem.nodes.get(n) {
+            Node::List { list, .. } => list,
+            // An executing policy: the procedure of its `solve` statement.
+            Node::Policy(pos) => prog.lists.iter().position(|l| l.contains(&pos.stmt))? as ListId,
+            _ => return None,
+        };
+        let p = prog.list_owner.get(list as usize).copied().flatten()?;
+        Some(prog.procs[p as usize].name.clone())
     }
 }

@@ -7,6 +7,7 @@
 use crate::error::RunError;
 use crate::eval::Ctx;
 use crate::ir::*;
+use crate::limits::{STACK_RED_ZONE, STACK_SEGMENT};
 use crate::node::{EnvId, Node, NodeId, Nodes};
 use crate::plan::Plan;
 use crate::state::State;
@@ -111,13 +112,16 @@ pub struct Semantics<'p> {
     /// made only to look at what could run).
     pub plans_made: u64,
     depth: u32,
+    /// What follows the node being expanded (`Nil` at the top): every transition found
+    /// has its remainder followed by it. Passing the rest of a sequence down, instead of
+    /// appending it to each remainder on the way back, builds remainders that nest to the
+    /// right (see [`Nodes::seq`]) at constant cost per level.
+    cont: NodeId,
     /// A buffer for the arguments of actions.
     args: Vec<Value>,
     /// The arguments of actions without any, shared.
     no_args: Arc<[Value]>,
 }
-
-const MAX_DEPTH: u32 = 2_000;
 
 impl<'p> Semantics<'p> {
     /// Semantics for a program.
@@ -138,6 +142,7 @@ impl<'p> Semantics<'p> {
             replans: Default::default(),
             plans_made: 0,
             depth: 0,
+            cont: 0,
             args: Vec::new(),
             no_args: Arc::from(Vec::new()),
         }
@@ -191,26 +196,56 @@ impl<'p> Semantics<'p> {
 
     /// Appends every transition of `n` in `s` to `out`, in online preference order.
     pub fn trans(&mut self, n: NodeId, s: &State, out: &mut Vec<Tr>) -> Result<(), RunError> {
-        self.nested(|sem| sem.trans_node(n, s, out))
+        let outer = std::mem::take(&mut self.cont);
+        let r = self.trans_node(n, s, out);
+        self.cont = outer;
+        r
     }
 
-    /// Runs `k` one level deeper, as `trans` does for each node it visits (the guard against
-    /// unbounded recursion).
-    fn nested(
+    /// Runs `k` with `then` in front of what follows (see [`Semantics::cont`]), which is as
+    /// it was again when `k` returns.
+    fn then<T>(
         &mut self,
-        k: impl FnOnce(&mut Self) -> Result<(), RunError>,
-    ) -> Result<(), RunError> {
-        self.depth += 1;
-        if self.depth > MAX_DEPTH {
-            self.depth = 0;
-            return Err(RunError::new(
-                "procedures call each other without doing anything (unbounded recursion)",
-            )
-            .with_hint(
-                "make sure every recursive call comes after an action or a test that can fail",
-            ));
-        }
+        then: NodeId,
+        k: impl FnOnce(&mut Self) -> Result<T, RunError>,
+    ) -> Result<T, RunError> {
+        let outer = self.cont;
+        self.cont = self.nodes.seq(then, outer);
         let r = k(self);
+        self.cont = outer;
+        r
+    }
+
+    /// The remainder `x` followed by what follows the node being expanded.
+    fn followed(&mut self, x: NodeId) -> NodeId {
+        self.nodes.seq(x, self.cont)
+    }
+
+    /// Puts what follows the node being expanded behind the remainders of `out`, found
+    /// without it.
+    fn wrap_cont(&mut self, out: &mut [Tr]) {
+        if self.cont != 0 {
+            let cont = self.cont;
+            self.wrap(out, |ns, x| ns.seq(x, cont));
+        }
+    }
+
+    /// Runs `k` one level deeper: the guard of the recursion that a program can make as
+    /// deep as it likes (procedure calls, `conc`, `pconc` and `with_ctrl` nodes inside each
+    /// other; sequences are walked in loops). Deeper than [`Limits::depth`] is an error; the
+    /// stack is grown when less than [`STACK_RED_ZONE`] is left. The depth is one less again
+    /// when `k` returns, whatever it returns.
+    ///
+    /// [`Limits::depth`]: crate::limits::Limits::depth
+    pub(crate) fn nested<T>(
+        &mut self,
+        k: impl FnOnce(&mut Self) -> Result<T, RunError>,
+    ) -> Result<T, RunError> {
+        if self.depth >= self.prog.limits.depth {
+            return Err(self.prog.limits.too_deep());
+        }
+        self.depth += 1;
+        let r = stacker::maybe_grow(STACK_RED_ZONE, STACK_SEGMENT, || k(self));
         self.depth -= 1;
         r
     }
@@ -225,12 +260,10 @@ impl<'p> Semantics<'p> {
         s: &State,
         out: &mut Vec<Tr>,
     ) -> Result<(), RunError> {
-        self.nested(|sem| {
-            if pos as usize >= sem.prog.lists[list as usize].len() {
-                return Ok(());
-            }
-            sem.trans_list(list, pos, env, s, out)
-        })
+        if pos as usize >= self.prog.lists[list as usize].len() {
+            return Ok(());
+        }
+        self.trans_list(list, pos, env, s, out)
     }
 
     fn wrap(&mut self, out: &mut [Tr], f: impl Fn(&mut Nodes, NodeId) -> NodeId) {
@@ -244,88 +277,128 @@ impl<'p> Semantics<'p> {
             Node::Nil => Ok(()),
             Node::List { list, pos, env } => self.trans_list(list, pos, env, s, out),
             Node::Stmt { stmt, env } => self.trans_stmt(stmt, env, s, out),
-            Node::Seq(a, b) => {
+            Node::Seq(a, b) => self.trans_seq(a, b, s, out),
+            Node::Conc(a, b) => self.nested(|sem| {
                 let start = out.len();
-                self.trans(a, s, out)?;
-                self.wrap(&mut out[start..], |ns, x| ns.seq(x, b));
-                if self.is_final(a, s)? {
-                    self.trans(b, s, out)?;
-                }
-                Ok(())
-            }
-            Node::Conc(a, b) => {
-                let start = out.len();
-                self.trans(a, s, out)?;
-                self.wrap(&mut out[start..], |ns, x| conc(ns, x, b));
+                sem.trans(a, s, out)?;
+                sem.wrap(&mut out[start..], |ns, x| conc(ns, x, b));
                 let mid = out.len();
-                self.trans(b, s, out)?;
-                self.wrap(&mut out[mid..], |ns, x| conc(ns, a, x));
+                sem.trans(b, s, out)?;
+                sem.wrap(&mut out[mid..], |ns, x| conc(ns, a, x));
+                sem.wrap_cont(&mut out[start..]);
                 Ok(())
-            }
-            Node::PConc(a, b) => {
+            }),
+            Node::PConc(a, b) => self.nested(|sem| {
                 let start = out.len();
-                self.trans(a, s, out)?;
-                self.wrap(&mut out[start..], |ns, x| pconc(ns, x, b));
+                sem.trans(a, s, out)?;
+                sem.wrap(&mut out[start..], |ns, x| pconc(ns, x, b));
                 if out.len() == start {
-                    self.trans(b, s, out)?;
-                    self.wrap(&mut out[start..], |ns, x| pconc(ns, a, x));
+                    sem.trans(b, s, out)?;
+                    sem.wrap(&mut out[start..], |ns, x| pconc(ns, a, x));
                 }
+                sem.wrap_cont(&mut out[start..]);
                 Ok(())
-            }
-            Node::WithCtrl { stmt, env, body } => {
-                let Stmt::WithCtrl(c, _) = &self.prog.stmts[stmt as usize].0 else {
-                    return Ok(());
-                };
-                if self
-                    .cond(stmt, c, env, s)
-                    .map_err(|e| e.at(self.loc(stmt)))?
-                {
-                    let start = out.len();
-                    self.trans(body, s, out)?;
-                    self.wrap(&mut out[start..], |ns, x| {
-                        if ns.get(x) == Node::Nil {
-                            0
-                        } else {
-                            ns.intern(Node::WithCtrl { stmt, env, body: x })
-                        }
-                    });
-                }
+            }),
+            Node::WithCtrl { stmt, env, body } => self.nested(|sem| {
+                let start = out.len();
+                sem.trans_with_ctrl(stmt, env, body, s, out)?;
+                sem.wrap_cont(&mut out[start..]);
                 Ok(())
-            }
+            }),
             Node::Planned {
                 stmt,
                 env,
                 plan,
                 pos,
-            } => self.trans_planned(stmt, env, plan, pos, s, out),
-            Node::Policy(pos) => self.trans_policy(pos, s, out),
+            } => {
+                let start = out.len();
+                self.trans_planned(stmt, env, plan, pos, s, out)?;
+                self.wrap_cont(&mut out[start..]);
+                Ok(())
+            }
+            Node::Policy(pos) => {
+                let start = out.len();
+                self.trans_policy(pos, s, out)?;
+                self.wrap_cont(&mut out[start..]);
+                Ok(())
+            }
         }
     }
 
-    fn trans_list(
+    /// Trans of the sequence `a; b`, along its spine (see [`Nodes::seq`]) in a loop: a step
+    /// of each part whose parts before it are all final.
+    fn trans_seq(
         &mut self,
-        list: ListId,
-        pos: u32,
-        env: EnvId,
+        mut a: NodeId,
+        mut b: NodeId,
         s: &State,
         out: &mut Vec<Tr>,
     ) -> Result<(), RunError> {
-        let sid = self.prog.lists[list as usize][pos as usize];
-        if let Stmt::Let(slot, e) = &self.prog.stmts[sid as usize].0 {
-            let env2 = self
-                .bind_let(*slot, e, env, s)
-                .map_err(|e| e.at(self.loc(sid)))?;
-            let rest = self.list(list, pos + 1, env2);
-            return self.trans(rest, s, out);
+        loop {
+            self.then(b, |sem| sem.trans_node(a, s, out))?;
+            if !self.is_final(a, s)? {
+                return Ok(());
+            }
+            match self.nodes.get(b) {
+                Node::Seq(x, y) => (a, b) = (x, y),
+                _ => return self.trans_node(b, s, out),
+            }
         }
-        // The head statement's node is not interned: `trans` and `is_final` of it are
-        // `trans_stmt` and `final_stmt`.
-        let rest = self.list(list, pos + 1, env);
-        let start = out.len();
-        self.nested(|sem| sem.trans_stmt(sid, env, s, out))?;
-        self.wrap(&mut out[start..], |ns, x| ns.seq(x, rest));
-        if rest != 0 && self.final_stmt(sid, env, s)? {
-            self.trans(rest, s, out)?;
+    }
+
+    fn trans_with_ctrl(
+        &mut self,
+        stmt: StmtId,
+        env: EnvId,
+        body: NodeId,
+        s: &State,
+        out: &mut Vec<Tr>,
+    ) -> Result<(), RunError> {
+        let Stmt::WithCtrl(c, _) = &self.prog.stmts[stmt as usize].0 else {
+            return Ok(());
+        };
+        if self
+            .cond(stmt, c, env, s)
+            .map_err(|e| e.at(self.loc(stmt)))?
+        {
+            let start = out.len();
+            self.trans(body, s, out)?;
+            self.wrap(&mut out[start..], |ns, x| {
+                if ns.get(x) == Node::Nil {
+                    0
+                } else {
+                    ns.intern(Node::WithCtrl { stmt, env, body: x })
+                }
+            });
+        }
+        Ok(())
+    }
+
+    /// Trans of the statements of `list` from `pos`, in a loop over the statements: a step
+    /// of the first, and of each later one while those before it are final.
+    fn trans_list(
+        &mut self,
+        list: ListId,
+        mut pos: u32,
+        mut env: EnvId,
+        s: &State,
+        out: &mut Vec<Tr>,
+    ) -> Result<(), RunError> {
+        while let Some(&sid) = self.prog.lists[list as usize].get(pos as usize) {
+            pos += 1;
+            if let Stmt::Let(slot, e) = &self.prog.stmts[sid as usize].0 {
+                env = self
+                    .bind_let(*slot, e, env, s)
+                    .map_err(|e| e.at(self.loc(sid)))?;
+                continue;
+            }
+            // The head statement's node is not interned: `trans` and `is_final` of it are
+            // `trans_stmt` and `final_stmt`.
+            let rest = self.list(list, pos, env);
+            self.then(rest, |sem| sem.trans_stmt(sid, env, s, out))?;
+            if rest == 0 || !self.final_stmt(sid, env, s)? {
+                break;
+            }
         }
         Ok(())
     }
@@ -358,7 +431,7 @@ impl<'p> Semantics<'p> {
                 if self.possible(*a, args, s).map_err(at)? {
                     out.push(Tr {
                         step: Step::Action(*a, args.clone()),
-                        next: 0,
+                        next: self.cont,
                     });
                 }
                 Ok(())
@@ -379,7 +452,7 @@ impl<'p> Semantics<'p> {
                     };
                     out.push(Tr {
                         step: Step::Action(*a, args),
-                        next: 0,
+                        next: self.cont,
                     });
                 }
                 vals.clear();
@@ -392,13 +465,14 @@ impl<'p> Semantics<'p> {
                     .and_then(|a| proc_args_fit(prog, *p, &a).map(|()| a))
                     .map_err(at)?;
                 let body = self.call_node(*p, args);
-                self.trans(body, s, out).map_err(|e| backtrace(e, prog, *p))
+                self.nested(|sem| sem.trans_node(body, s, out))
+                    .map_err(|e| backtrace(e, prog, *p))
             }
             Stmt::Test(c) => {
                 if self.cond(sid, c, env, s).map_err(at)? {
                     out.push(Tr {
                         step: Step::Tau,
-                        next: 0,
+                        next: self.cont,
                     });
                 }
                 Ok(())
@@ -438,16 +512,15 @@ impl<'p> Semantics<'p> {
                 .map_err(at),
             Stmt::Conc(_) | Stmt::PConc(_) | Stmt::WithCtrl(..) => {
                 let n = self.lift(sid, env);
-                self.trans(n, s, out)
+                self.trans_node(n, s, out)
             }
-            Stmt::WaitFor(_) => self.wait_step(
-                sid,
-                env,
-                s,
-                0,
-                |sem| sem.nodes.intern(Node::Stmt { stmt: sid, env }),
-                out,
-            ),
+            Stmt::WaitFor(_) => {
+                let start = out.len();
+                let me = |sem: &mut Self| sem.nodes.intern(Node::Stmt { stmt: sid, env });
+                self.wait_step(sid, env, s, 0, me, out)?;
+                self.wrap_cont(&mut out[start..]);
+                Ok(())
+            }
             Stmt::Prob(p, t, e) => {
                 let p = Ctx::new(prog, s)
                     .eval(p, &mut self.frame(env))
@@ -460,7 +533,9 @@ impl<'p> Semantics<'p> {
                     ))));
                 }
                 let heads = self.list(*t, 0, env);
+                let heads = self.followed(heads);
                 let tails = e.map_or(0, |l| self.list(l, 0, env));
+                let tails = self.followed(tails);
                 out.push(Tr {
                     step: Step::Chance { p, heads: true },
                     next: heads,
@@ -471,17 +546,25 @@ impl<'p> Semantics<'p> {
                 });
                 Ok(())
             }
-            Stmt::Search(budget, body) => {
-                self.trans_search(sid, budget.as_ref(), *body, env, s, out)
+            Stmt::Search(..) | Stmt::Solve(..) => {
+                let start = out.len();
+                match stmt {
+                    Stmt::Search(budget, body) => {
+                        self.trans_search(sid, budget.as_ref(), *body, env, s, out)?;
+                    }
+                    Stmt::Solve(_, body) => self.trans_solve(sid, *body, env, s, out)?,
+                    _ => {}
+                }
+                self.wrap_cont(&mut out[start..]);
+                Ok(())
             }
-            Stmt::Solve(_, body) => self.trans_solve(sid, *body, env, s, out),
             Stmt::Report(es) => {
                 let vals = Ctx::new(prog, s)
                     .args(es, &mut self.frame(env))
                     .map_err(at)?;
                 out.push(Tr {
                     step: Step::Report(Arc::from(vals)),
-                    next: 0,
+                    next: self.cont,
                 });
                 Ok(())
             }
@@ -534,8 +617,7 @@ impl<'p> Semantics<'p> {
         Ok(some)
     }
 
-    /// What `trans` gives for a `while` whose condition holds: [`Semantics::repeat`] one
-    /// level deeper.
+    /// What `trans` gives for a `while` whose condition holds ([`Semantics::repeat`]).
     pub(crate) fn repeat_nested(
         &mut self,
         sid: StmtId,
@@ -544,7 +626,10 @@ impl<'p> Semantics<'p> {
         s: &State,
         out: &mut Vec<Tr>,
     ) -> Result<(), RunError> {
-        self.nested(|sem| sem.repeat(sid, body, env, s, out))
+        let outer = std::mem::take(&mut self.cont);
+        let r = self.repeat(sid, body, env, s, out);
+        self.cont = outer;
+        r
     }
 
     /// The body once more, then the statement again (`while`, `loop`, `star`, `whenever`).
@@ -557,10 +642,7 @@ impl<'p> Semantics<'p> {
         out: &mut Vec<Tr>,
     ) -> Result<(), RunError> {
         let again = self.nodes.intern(Node::Stmt { stmt: sid, env });
-        let start = out.len();
-        self.trans_list_at(body, 0, env, s, out)?;
-        self.wrap(&mut out[start..], |ns, x| ns.seq(x, again));
-        Ok(())
+        self.then(again, |sem| sem.trans_list_at(body, 0, env, s, out))
     }
 
     #[allow(clippy::too_many_arguments)]
@@ -575,8 +657,7 @@ impl<'p> Semantics<'p> {
         out: &mut Vec<Tr>,
     ) -> Result<(), RunError> {
         for env2 in self.pick_envs(slot, range, cond, env, s)? {
-            let n = self.list(body, 0, env2);
-            self.trans(n, s, out)?;
+            self.trans_list_at(body, 0, env2, s, out)?;
         }
         Ok(())
     }

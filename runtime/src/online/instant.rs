@@ -5,8 +5,10 @@
 
 use crate::error::RunError;
 use crate::event::call_text;
-use crate::ir::Program;
+use crate::ir::{ActionId, Program};
 use crate::trans::{Step, Tr};
+use crate::value::Value;
+use std::sync::Arc;
 
 /// The instant a run is at and what it did there.
 #[derive(Debug, Default)]
@@ -15,8 +17,8 @@ pub(crate) struct Instant {
     time: f64,
     /// Transitions taken at it while a `wait_for` waited.
     steps: u64,
-    /// The last action done at it, as the trace shows it.
-    last: Option<String>,
+    /// The last action done at it, with its arguments.
+    last: Option<(ActionId, Arc<[Value]>)>,
 }
 
 impl Instant {
@@ -36,7 +38,7 @@ impl Instant {
             };
         }
         if let Step::Action(a, args) = &t.step {
-            self.last = Some(call_text(&prog.actions[*a as usize].name, args, prog));
+            self.last = Some((*a, args.clone()));
         }
         if !trs.iter().any(|t| matches!(t.step, Step::Wait(..))) {
             self.steps = 0;
@@ -46,6 +48,10 @@ impl Instant {
         if self.steps <= prog.limits.instant {
             return Ok(());
         }
-        Err(prog.limits.time_stands_still(time, self.last.as_deref()))
+        let last = self
+            .last
+            .as_ref()
+            .map(|(a, args)| call_text(&prog.actions[*a as usize].name, args, prog));
+        Err(prog.limits.time_stands_still(time, last.as_deref()))
     }
 }
