@@ -217,3 +217,93 @@ fn plan_a_3d_city_world_with_the_multirotor_roadmap() {
     assert_eq!(out.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&out.stderr).contains("--algo multirotor"));
 }
+
+#[test]
+fn huge_bounds_are_bad_input_before_any_planning() {
+    // prm, lazyprm and rrtconnect once ran forever here: squared distances overflowed.
+    let w = temp(
+        "huge.toml",
+        "[world]\nmin = [0, 0]\nmax = [1e160, 1e160]\nstart = [1, 1]\ngoal = [9, 9]\n\n\
+         [[polygon]]\npoints = [[4, -1], [6, -1], [6, 20], [4, 20]]\n",
+    );
+    let w = w.to_str().unwrap();
+    let algos = [
+        "prm",
+        "lazyprm",
+        "rrtconnect",
+        "rrt",
+        "rrtstar",
+        "visgraph",
+        "apf",
+        "harmonic",
+        "kinorrt",
+    ];
+    for algo in algos {
+        let out = readylog(&["plan", w, "--algo", algo]);
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{algo}: {err}");
+        assert!(
+            err.contains("huge.toml:3:7: max must be finite numbers in [-1e6, 1e6]"),
+            "{algo}: {err}"
+        );
+        assert!(
+            err.contains("hint: world files hold coordinates"),
+            "{algo}: {err}"
+        );
+    }
+    let out = readylog(&["bench", "continuous", w, "--algo", "prm", "--runs", "1"]);
+    assert_eq!(
+        out.status.code(),
+        Some(2),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+}
+
+#[test]
+fn bench_continuous_exits_1_when_no_run_succeeds_and_refuses_zero_runs() {
+    // Both once exited 0: a table of NaN for --runs 0, and for runs that all failed.
+    let walled = temp(
+        "walled.toml",
+        "[world]\nmin = [0, 0]\nmax = [10, 10]\nstart = [1, 1]\ngoal = [9, 9]\n\n\
+         [[polygon]]\npoints = [[4, -1], [6, -1], [6, 11], [4, 11]]\n",
+    );
+    let w = walled.to_str().unwrap();
+    let out = readylog(&[
+        "bench",
+        "continuous",
+        w,
+        "--algo",
+        "rrtconnect",
+        "--runs",
+        "3",
+        "--budget",
+        "200",
+    ]);
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(1), "{err}");
+    assert!(
+        err.contains("rrtconnect: none of the 3 runs found a path"),
+        "{err}"
+    );
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert!(
+        text.contains("0 of 3 runs solved") && !text.contains("NaN"),
+        "{text}"
+    );
+    let b = bench_world();
+    for (args, want) in [
+        (vec!["--runs", "0"], "--runs must be at least 1"),
+        (
+            vec!["--seed", "18446744073709551615", "--runs", "2"],
+            "below 2^64",
+        ),
+    ] {
+        let mut all = vec!["bench", "continuous", b.as_str(), "--algo", "prm"];
+        all.extend(args);
+        let out = readylog(&all);
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{all:?}: {err}");
+        assert!(err.contains(want), "{err}");
+    }
+}

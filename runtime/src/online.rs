@@ -13,6 +13,8 @@ use crate::value::{Shown, Value};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use readylog_lang::SourceMap;
+use std::sync::Arc;
+use std::sync::atomic::{AtomicBool, Ordering};
 
 pub mod debug;
 mod instant;
@@ -47,8 +49,12 @@ pub struct Summary {
     pub actions: u64,
     /// Simulated time at the end.
     pub time: f64,
-    /// Why it stopped: "final", or the limit reached.
+    /// Why it stopped: "final", the limit reached ("time limit"), or "interrupted" (the
+    /// flag of [`Runner::cancel_when`] was set).
     pub ended: String,
+    /// How often an executing `solve` policy reached its horizon with the rest of the body
+    /// dropped.
+    pub cuts: u64,
 }
 
 /// An online run of one program.
@@ -64,12 +70,15 @@ pub struct Runner<'p> {
     sources: &'p SourceMap,
     steps: u64,
     actions: u64,
+    cuts: u64,
     /// The transitions (and the notes made finding them) that the check for preemption
     /// computed at the configuration an action was halted in, so that the next step does
     /// not compute them again (a `solve` there would plan twice for one break).
     looked: Option<Looked>,
     /// The instant the run is at, to find time standing still.
     instant: instant::Instant,
+    /// Once set (by another thread: a signal handler), the run stops at the next step.
+    cancel: Option<Arc<AtomicBool>>,
 }
 
 /// Transitions computed at a configuration: remainder, state, transitions, notes.
@@ -97,9 +106,23 @@ impl<'p> Runner<'p> {
             sources,
             steps: 0,
             actions: 0,
+            cuts: 0,
             looked: None,
             instant: instant::Instant::default(),
+            cancel: None,
         }
+    }
+
+    /// Makes [`Runner::run`] stop before its next step once `flag` is set (from another
+    /// thread, such as a signal handler), returning the summary so far, ended `interrupted`.
+    pub fn cancel_when(&mut self, flag: Arc<AtomicBool>) {
+        self.cancel = Some(flag);
+    }
+
+    fn cancelled(&self) -> bool {
+        self.cancel
+            .as_ref()
+            .is_some_and(|c| c.load(Ordering::Relaxed))
     }
 
     fn prog(&self) -> &'p Program {
@@ -127,6 +150,9 @@ impl<'p> Runner<'p> {
         sink: &mut dyn FnMut(&Event),
     ) -> Result<Summary, RunError> {
         loop {
+            if self.cancelled() {
+                return Ok(self.summary("interrupted"));
+            }
             if self.steps >= self.opts.max_steps {
                 return Err(RunError::new(format!(
                     "the run used up its budget of {} steps",
@@ -213,6 +239,13 @@ impl<'p> Runner<'p> {
                 p: *p,
                 first: *heads,
             }),
+            Step::Cut(stmt) => {
+                self.cuts += 1;
+                sink(&Event::Cut {
+                    time: self.state.time,
+                    line: line_of(self.prog().stmts[*stmt as usize].1, self.sources),
+                });
+            }
             Step::Tau | Step::Wait(..) => {}
         }
         self.node = t.next;
@@ -587,6 +620,7 @@ impl<'p> Runner<'p> {
             actions: self.actions,
             time: self.state.time,
             ended: ended.to_string(),
+            cuts: self.cuts,
         }
     }
 
@@ -736,8 +770,11 @@ impl<'p> Runner<'p> {
         let prog = self.prog();
         let list = match self.sem.nodes.get(n) {
             Node::List { list, .. } => list,
-            // An executing policy: the procedure of its `solve` statement.
-            Node::Policy(pos) => prog.lists.iter().position(|l| l.contains(&pos.stmt))? as ListId,
+            // An executing policy: the procedure of its `solve` statement; a statement alone
+            // (the last of its list, or a loop again): its list's procedure.
+            Node::Policy(crate::node::PolicyPos { stmt, .. }) | Node::Stmt { stmt, .. } => {
+                prog.lists.iter().position(|l| l.contains(&stmt))? as ListId
+            }
             _ => return None,
         };
         let p = prog.list_owner.get(list as usize).copied().flatten()?;

@@ -25,6 +25,10 @@ pub enum Step {
     Report(Arc<[Value]>),
     /// `wait_for`: block until the condition of the statement holds.
     Wait(StmtId, EnvId),
+    /// An executing `solve` policy (of the statement given) reached its horizon while the
+    /// body could not end there: the rest of the body is dropped (a silent step, for the
+    /// trace).
+    Cut(StmtId),
     /// `prob p`: `heads` is taken with probability `p`.
     Chance {
         /// The probability of heads.
@@ -111,6 +115,9 @@ pub struct Semantics<'p> {
     /// How many plans `solve` has made (each is reported once in the notes, unless it was
     /// made only to look at what could run).
     pub plans_made: u64,
+    /// While set, `is_final` answers whether `solve` may stop: a `pconc` branch that can
+    /// step takes precedence over stopping ([`Semantics::stop_or_trans`]).
+    pub(crate) stop_rule: bool,
     depth: u32,
     /// What follows the node being expanded (`Nil` at the top): every transition found
     /// has its remainder followed by it. Passing the rest of a sequence down, instead of
@@ -141,6 +148,7 @@ impl<'p> Semantics<'p> {
             exog_seen: false,
             replans: Default::default(),
             plans_made: 0,
+            stop_rule: false,
             depth: 0,
             cont: 0,
             args: Vec::new(),
@@ -157,12 +165,20 @@ impl<'p> Semantics<'p> {
         self.list(body, 0, env)
     }
 
-    /// The node for a list from `pos`.
+    /// The node for a list from `pos`. Each remainder has one form: the last statement of
+    /// a list is its statement's node, and a statement followed by the rest of its list is
+    /// the list's node (see `trans_list`), so a loop back to the same
+    /// configuration comes back to the same node.
     pub fn list(&mut self, list: ListId, pos: u32, env: EnvId) -> NodeId {
-        if pos as usize >= self.prog.lists[list as usize].len() {
-            return 0;
+        let stmts = &self.prog.lists[list as usize];
+        match stmts.len().checked_sub(pos as usize + 1) {
+            None => 0,
+            Some(0) => self.nodes.intern(Node::Stmt {
+                stmt: stmts[pos as usize],
+                env,
+            }),
+            Some(_) => self.nodes.intern(Node::List { list, pos, env }),
         }
-        self.nodes.intern(Node::List { list, pos, env })
     }
 
     pub(crate) fn frame(&self, env: EnvId) -> Vec<Value> {
@@ -395,12 +411,35 @@ impl<'p> Semantics<'p> {
             // The head statement's node is not interned: `trans` and `is_final` of it are
             // `trans_stmt` and `final_stmt`.
             let rest = self.list(list, pos, env);
+            let start = out.len();
             self.then(rest, |sem| sem.trans_stmt(sid, env, s, out))?;
+            if rest != 0 {
+                self.loops_to_list(&mut out[start..], list, pos - 1, env, rest);
+            }
             if rest == 0 || !self.final_stmt(sid, env, s)? {
                 break;
             }
         }
         Ok(())
+    }
+
+    /// A remainder of the statement at `pos` of `list` that is that statement again (a
+    /// loop whose body ended) followed by the rest of the list and what follows is this
+    /// list's node followed by what follows, so that a loop back to the same configuration
+    /// comes back to the same node.
+    fn loops_to_list(&mut self, out: &mut [Tr], list: ListId, pos: u32, env: EnvId, rest: NodeId) {
+        let stmt = self.prog.lists[list as usize][pos as usize];
+        for t in out {
+            let Node::Seq(head, tail) = self.nodes.get(t.next) else {
+                continue;
+            };
+            if self.nodes.get(head) == (Node::Stmt { stmt, env })
+                && tail == self.nodes.seq(rest, self.cont)
+            {
+                let again = self.nodes.intern(Node::List { list, pos, env });
+                t.next = self.nodes.seq(again, self.cont);
+            }
+        }
     }
 
     fn bind_let(&mut self, slot: u16, e: &Ex, env: EnvId, s: &State) -> Result<EnvId, RunError> {

@@ -1,20 +1,24 @@
 //! `readylog run`: execute a program online against the symbolic environment.
 
+use super::output::interrupt;
+use super::output::trace::{self, Trace};
 use clap::Args;
 use readylog_lang::ast::{ExprKind, UnOp};
 use readylog_lang::check::{Env, Ty, check, load, read_from_disk};
 use readylog_lang::{SourceMap, parse_expr};
 use readylog_runtime::event::Event;
-use readylog_runtime::external::External;
+use readylog_runtime::external::{External, Hello, Wire};
 use readylog_runtime::ir::{Named, ProcId, Program};
 use readylog_runtime::symbolic::{Scheduled, Symbolic};
 use readylog_runtime::{
-    ActionCall, Environment, RunError, RunOptions, Runner, Value, act, compile,
+    ActionCall, Binding, Environment, RunError, RunOptions, Runner, Value, act, compile_bound,
 };
 use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 use std::sync::Arc;
+
+use super::env_process::{Limits, Process, Silence, parse_silence};
 
 /// The seed used when `--seed` is not given.
 pub const DEFAULT_SEED: u64 = 1;
@@ -34,9 +38,13 @@ pub struct RunArgs {
     /// Stop at this simulated time, in seconds. Default 3600, or the scenario's `duration`.
     #[arg(long, value_name = "T")]
     pub until: Option<f64>,
-    /// Stop with an error after this many transitions.
-    #[arg(long, default_value_t = 1_000_000, value_name = "N")]
-    pub max_steps: u64,
+    /// Stop with an error after this many transitions. Default 1,000,000, or the
+    /// scenario's `max_steps`.
+    #[arg(long, value_name = "N")]
+    pub max_steps: Option<u64>,
+    /// The limits that protect the machine (of every robot's program, for a scenario).
+    #[command(flatten)]
+    pub limits: super::limits::LimitArgs,
     /// An exogenous event: "TIME action(args)", for example "5.0 request(3, lab, hall)". Repeatable.
     #[arg(long, value_name = "EVENT")]
     pub exog: Vec<String>,
@@ -48,9 +56,15 @@ pub struct RunArgs {
     pub trace: Option<PathBuf>,
     /// Run against an external environment: a command that speaks the JSON-lines protocol
     /// of docs/protocol.md on its stdin/stdout (a robot, a simulator), instead of the
-    /// symbolic environment.
-    #[arg(long, value_name = "CMD")]
+    /// symbolic environment. The environment raises the exogenous events, so `--exog` and
+    /// `--exog-file` do not go with it.
+    #[arg(long, value_name = "CMD", conflicts_with_all = ["exog", "exog_file"])]
     pub env: Option<String>,
+    /// With `--env`: how long the environment may stay silent, in seconds (`inf`: forever);
+    /// by default 10 s for the answer to the handshake and 30 s while an `advance` is
+    /// pending (a `time` message is a keep-alive). Silence past it ends the run (exit 1).
+    #[arg(long, value_name = "SECONDS", requires = "env", value_parser = parse_silence)]
+    pub env_timeout: Option<Silence>,
     /// Print only the summary.
     #[arg(long)]
     pub quiet: bool,
@@ -79,10 +93,15 @@ pub fn load_checked(path: &Path) -> Option<(SourceMap, Env, Program)> {
         }
         return None;
     }
+    compile_file(path, &Binding::default())
+}
+
+/// Loads, checks and compiles a program known to check clean, bound to `binding`.
+fn compile_file(path: &Path, binding: &Binding) -> Option<(SourceMap, Env, Program)> {
     let text = read_from_disk(path).ok()?;
     let (loaded, _) = load(&path.display().to_string(), text, &mut read_from_disk);
     let (env, _) = check(&loaded);
-    let prog = compile(&loaded, &env);
+    let prog = compile_bound(&loaded, &env, binding);
     Some((loaded.sources, env, prog))
 }
 
@@ -114,6 +133,11 @@ pub fn load_proc(
 /// Runs `readylog run`.
 pub fn run(args: &RunArgs) -> ExitCode {
     if args.file.extension().is_some_and(|e| e == "toml") {
+        if args.env.is_some() {
+            return super::bad_input(
+                "--env runs a program (.rlg) against a process; a scenario brings its own world",
+            );
+        }
         return super::run_world::run(args);
     }
     if args.replay.is_some() || args.svg.is_some() {
@@ -123,10 +147,11 @@ pub fn run(args: &RunArgs) -> ExitCode {
     }
     let seed = args.seed.unwrap_or(DEFAULT_SEED);
     let until = args.until.unwrap_or(3600.0);
-    let (sources, env, prog, proc) = match load_proc(&args.file, &args.proc, "run") {
+    let (sources, env, mut prog, proc) = match load_proc(&args.file, &args.proc, "run") {
         Ok(loaded) => loaded,
         Err(code) => return code,
     };
+    args.limits.apply(&mut prog);
     let mut schedule = Vec::new();
     for spec in &args.exog {
         match parse_event(spec, &prog, &env) {
@@ -143,33 +168,42 @@ pub fn run(args: &RunArgs) -> ExitCode {
     if until.is_nan() || until < 0.0 {
         return super::bad_input("--until must be a non-negative number of seconds");
     }
+    let trace = match args.trace.as_deref().map(Trace::create).transpose() {
+        Ok(t) => t,
+        Err(code) => return code,
+    };
+    let cancel = interrupt::install();
+    let external = match &args.env {
+        None => None,
+        Some(cmd) => match connect(args, cmd, &env, &mut prog, &sources, trace.as_ref()) {
+            Ok(e) => Some(e),
+            Err(code) => return code,
+        },
+    };
     let state = match act::initial_state(&prog) {
         Ok(s) => s,
-        Err(e) => return report_failure(&e, &sources, &[]),
+        Err(e) => return failed_before_start(trace.as_ref(), &e, &sources),
     };
     let opts = RunOptions {
         until,
-        max_steps: args.max_steps,
+        max_steps: args.max_steps.unwrap_or(1_000_000),
         seed,
     };
-    let mut world: Box<dyn Environment> = match &args.env {
+    let mut world: Box<dyn Environment> = match external {
         None => Box::new(Symbolic::new(state.clone(), seed, schedule)),
-        Some(cmd) => match External::start(cmd, &prog) {
-            Ok(e) => Box::new(e),
-            Err(e) => return report_failure(&e, &sources, &[]),
-        },
+        Some(e) => Box::new(e),
     };
     let mut runner = Runner::new(&prog, &sources, proc, state, opts);
+    runner.cancel_when(cancel);
     if args.timings {
         runner.sem.clock = Some(super::solve::wall_ms);
     }
-    let mut lines: Vec<String> = Vec::new();
     let quiet = args.quiet;
     let mut out = std::io::stdout().lock();
     let result = {
         let mut sink = |e: &Event| {
-            if args.trace.is_some() {
-                lines.push(e.to_json().to_string());
+            if let Some(t) = &trace {
+                t.line(&e.to_json().to_string());
             }
             if !quiet {
                 let _ = writeln!(out, "{}", e.text());
@@ -182,28 +216,72 @@ pub fn run(args: &RunArgs) -> ExitCode {
         runner.run(world.as_mut(), &mut sink)
     };
     drop(out);
-    if let Some(path) = &args.trace {
-        if let Err(e) = write_atomic(path, &lines) {
-            return super::bad_input(format!(
-                "cannot write the trace to `{}`: {e}",
-                path.display()
-            ));
-        }
+    let exit = match &result {
+        Ok(s) => trace::ended(&s.ended, s.time),
+        Err(e) => trace::failed(Some(runner.state.time), e.message.clone()),
+    };
+    if let Some(Err(code)) = trace.map(|t| t.close(&exit)) {
+        return code;
     }
     match result {
         Ok(s) => {
+            let cuts = match s.cuts {
+                0 => String::new(),
+                1 => ", 1 solve policy cut at its horizon".to_string(),
+                n => format!(", {n} solve policies cut at their horizon"),
+            };
             let _ = writeln!(
                 std::io::stdout(),
-                "summary: {} after {} actions, {} steps, at t = {}",
+                "summary: {} after {} actions, {} steps, at t = {}{cuts}",
                 s.ended,
                 s.actions,
                 s.steps,
                 readylog_runtime::value::real(s.time)
             );
+            if s.ended == interrupt::INTERRUPTED {
+                return super::failed("run interrupted");
+            }
             ExitCode::from(super::EXIT_OK)
         }
         Err(e) => report_failure(&e, &sources, &e.backtrace),
     }
+}
+
+/// A failure before the first step: the trace (already created) is closed `failed`.
+fn failed_before_start(trace: Option<&Trace>, e: &RunError, sources: &SourceMap) -> ExitCode {
+    if let Some(Err(code)) = trace.map(|t| t.close(&trace::failed(Some(0.0), e.message.clone()))) {
+        return code;
+    }
+    report_failure(e, sources, &[])
+}
+
+/// Starts the `--env` process and does the handshake (a command that cannot be started is
+/// bad input); when the environment declares the members of `extern domain`s, the program
+/// is compiled again with them. A failure closes the trace `failed`.
+fn connect(
+    args: &RunArgs,
+    cmd: &str,
+    env: &Env,
+    prog: &mut Program,
+    sources: &SourceMap,
+    trace: Option<&Trace>,
+) -> Result<External, ExitCode> {
+    let failed = |e: RunError| failed_before_start(trace, &e, sources);
+    let process = Process::spawn(cmd, Limits::new(args.env_timeout)).map_err(|msg| {
+        if let Some(t) = trace {
+            let _ = t.close(&trace::failed(Some(0.0), msg.clone()));
+        }
+        super::bad_input(msg)
+    })?;
+    let mut wire = Wire::new(Box::new(process));
+    let hello = Hello::exchange(&mut wire).map_err(failed)?;
+    let binding = hello.binding(env).map_err(failed)?;
+    if !binding.domains.is_empty() {
+        let (_, _, bound) = compile_file(&args.file, &binding)
+            .ok_or_else(|| super::bad_input(format!("cannot read `{}`", args.file.display())))?;
+        *prog = bound;
+    }
+    External::new(wire, hello, prog, env).map_err(failed)
 }
 
 /// Prints a run-time failure with its place and backtrace; exit code 1.
@@ -228,14 +306,6 @@ pub fn report_failure(e: &RunError, sources: &SourceMap, backtrace: &[String]) -
         eprintln!("  hint: {h}");
     }
     ExitCode::from(super::EXIT_FAILED)
-}
-
-fn write_atomic(path: &Path, lines: &[String]) -> std::io::Result<()> {
-    let tmp = path.with_extension("jsonl.tmp");
-    let mut text = lines.join("\n");
-    text.push('\n');
-    std::fs::write(&tmp, text)?;
-    std::fs::rename(&tmp, path)
 }
 
 fn read_event_file(path: &Path, prog: &Program, env: &Env) -> Result<Vec<Scheduled>, String> {
