@@ -15,7 +15,7 @@ pub const STACK_RED_ZONE: usize = 256 * 1024;
 pub const STACK_SEGMENT: usize = 4 * 1024 * 1024;
 
 /// The default of [`Limits::depth`].
-pub const DEFAULT_DEPTH: u32 = 10_000;
+pub const DEFAULT_DEPTH: u32 = 2_000;
 /// The default of [`Limits::enumerate`].
 pub const DEFAULT_ENUMERATE: u64 = 1_000_000;
 /// The default of [`Limits::instant`].

@@ -8,7 +8,7 @@ use readylog_runtime::ir::Program;
 #[derive(Args, Debug, Clone, Copy, Default)]
 pub struct LimitArgs {
     /// How many procedure calls and nested `conc`, `pconc` and `with_ctrl` branches one
-    /// step may be inside at once (default 10,000).
+    /// step may be inside at once (default 2,000).
     #[arg(long, value_name = "N", value_parser = clap::value_parser!(u32).range(1..))]
     pub max_depth: Option<u32>,
     /// How many values one `pick`, quantifier, aggregate or `for` effect may enumerate from a
