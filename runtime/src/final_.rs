@@ -13,11 +13,14 @@ impl Semantics<'_> {
             Node::Nil => Ok(true),
             Node::List { list, pos, env } => self.final_list(list, pos, env, s),
             Node::Stmt { stmt, env } => self.final_stmt(stmt, env, s),
-            Node::Seq(a, b) | Node::Conc(a, b) => Ok(self.is_final(a, s)? && self.is_final(b, s)?),
-            Node::PConc(a, b) => Ok((self.is_interrupt(a) || self.is_final(a, s)?)
-                && !(self.stop_rule && self.can_step(a, s)?)
-                && (self.is_interrupt(b) || self.is_final(b, s)?)),
-            Node::WithCtrl { body, .. } => self.is_final(body, s),
+            Node::Seq(a, b) => self.final_seq(a, b, s),
+            Node::Conc(a, b) => self.nested(|sem| Ok(sem.is_final(a, s)? && sem.is_final(b, s)?)),
+            Node::PConc(a, b) => self.nested(|sem| {
+                Ok((sem.is_interrupt(a) || sem.is_final(a, s)?)
+                    && !(sem.stop_rule && sem.can_step(a, s)?)
+                    && (sem.is_interrupt(b) || sem.is_final(b, s)?))
+            }),
+            Node::WithCtrl { body, .. } => self.nested(|sem| sem.is_final(body, s)),
             Node::Policy(pos) => {
                 self.opaque();
                 self.policy_final(pos, s)
@@ -82,31 +85,42 @@ impl Semantics<'_> {
         r.map(|()| !out.is_empty())
     }
 
+    /// Whether the sequence `a; b` is final: every part of its spine is (in a loop).
+    fn final_seq(&mut self, mut a: NodeId, mut b: NodeId, s: &State) -> Result<bool, RunError> {
+        loop {
+            if !self.is_final(a, s)? {
+                return Ok(false);
+            }
+            match self.nodes.get(b) {
+                Node::Seq(x, y) => (a, b) = (x, y),
+                _ => return self.is_final(b, s),
+            }
+        }
+    }
+
     /// Whether the node of `list` from `pos` in frame `env` is final, without interning it
-    /// (nor its head statement's node).
+    /// (nor its head statement's node): every statement from `pos` on is, in a loop. A `let`
+    /// is final; what follows is read with its name bound, as `trans` reads it.
     pub(crate) fn final_list(
         &mut self,
         list: ListId,
         pos: u32,
-        env: EnvId,
+        mut env: EnvId,
         s: &State,
     ) -> Result<bool, RunError> {
-        let Some(&sid) = self.prog.lists[list as usize].get(pos as usize) else {
-            return Ok(true);
-        };
-        // A `let` is final; what follows is read with its name bound, as `trans` reads it.
-        if let Stmt::Let(slot, e) = &self.prog.stmts[sid as usize].0 {
-            self.visit(sid);
-            let env2 = self
-                .bind_let(*slot, e, env, s)
-                .map_err(|e| e.at(self.loc(sid)))?;
-            return self.final_list(list, pos + 1, env2, s);
+        let prog = self.prog;
+        let rest = prog.lists[list as usize].get(pos as usize..).unwrap_or(&[]);
+        for &sid in rest {
+            if let Stmt::Let(slot, e) = &prog.stmts[sid as usize].0 {
+                self.visit(sid);
+                env = self
+                    .bind_let(*slot, e, env, s)
+                    .map_err(|e| e.at(prog.stmts[sid as usize].1))?;
+            } else if !self.final_stmt(sid, env, s)? {
+                return Ok(false);
+            }
         }
-        // Final when the head is and what follows is too.
-        if !self.final_stmt(sid, env, s)? {
-            return Ok(false);
-        }
-        self.final_list(list, pos + 1, env, s)
+        Ok(true)
     }
 
     /// A branch that is only `whenever`s waiting for their conditions.
@@ -149,7 +163,7 @@ impl Semantics<'_> {
                     .and_then(|a| crate::trans::proc_args_fit(prog, *p, &a).map(|()| a))
                     .map_err(at)?;
                 let body = self.call_node(*p, args);
-                self.is_final(body, s)
+                self.nested(|sem| sem.is_final(body, s))
             }
             Stmt::If(c, t, e) => {
                 let branch = if self.cond(sid, c, env, s).map_err(at)? {
