@@ -455,8 +455,10 @@ pub struct ProgramCode {
     /// Actions.
     pub(crate) actions: Vec<ActionCode>,
     /// The condition of each statement that has one (`test`, `if`, `while`, `whenever`,
-    /// `with_ctrl`, `wait_for`).
+    /// `with_ctrl`, `wait_for`, the filter of `pick`).
     pub(crate) conds: Vec<Option<Cond>>,
+    /// The value of each `let` statement.
+    pub(crate) lets: Vec<Option<Code>>,
     /// The arguments of each action statement whose arguments are all constants (one list
     /// shared by the statements that call an action with the same ones).
     pub(crate) const_args: Vec<Option<std::sync::Arc<[Value]>>>,
@@ -500,7 +502,16 @@ impl ProgramCode {
                 | Stmt::While(c, _)
                 | Stmt::Whenever(c, _)
                 | Stmt::WithCtrl(c, _)
-                | Stmt::WaitFor(c) => Some(cond(prog, &inline(c))),
+                | Stmt::WaitFor(c)
+                | Stmt::Pick(_, _, Some(c), _) => Some(cond(prog, &inline(c))),
+                _ => None,
+            })
+            .collect();
+        let lets = prog
+            .stmts
+            .iter()
+            .map(|(s, _)| match s {
+                Stmt::Let(_, e) => Some(code(prog, &inline(e))),
                 _ => None,
             })
             .collect();
@@ -528,6 +539,7 @@ impl ProgramCode {
             fn_conds,
             actions,
             conds,
+            lets,
             const_args,
             special: std::sync::OnceLock::new(),
         }

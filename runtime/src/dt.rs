@@ -26,7 +26,7 @@ use std::sync::Arc;
 mod dag;
 mod expansion;
 mod nan;
-mod recipe;
+pub(crate) mod recipe;
 pub(crate) mod tape;
 
 pub use dag::{DagBranch, DagNode, PolicyDag};

@@ -114,7 +114,7 @@ impl Semantics<'_> {
             if let Stmt::Let(slot, e) = &prog.stmts[sid as usize].0 {
                 self.visit(sid);
                 env = self
-                    .bind_let(*slot, e, env, s)
+                    .bind_let(sid, *slot, e, env, s)
                     .map_err(|e| e.at(prog.stmts[sid as usize].1))?;
             } else if !self.final_stmt(sid, env, s)? {
                 return Ok(false);
@@ -198,7 +198,7 @@ impl Semantics<'_> {
             }
             Stmt::Pick(slot, range, cond, body) => {
                 for env2 in self
-                    .pick_envs(*slot, range, cond.as_ref(), env, s)
+                    .pick_envs(sid, *slot, range, cond.as_ref(), env, s)
                     .map_err(at)?
                 {
                     let n = self.list(*body, 0, env2);

@@ -421,7 +421,7 @@ impl<'p> Semantics<'p> {
             self.visit(sid);
             if let Stmt::Let(slot, e) = &self.prog.stmts[sid as usize].0 {
                 env = self
-                    .bind_let(*slot, e, env, s)
+                    .bind_let(sid, *slot, e, env, s)
                     .map_err(|e| e.at(self.loc(sid)))?;
                 continue;
             }
@@ -462,15 +462,21 @@ impl<'p> Semantics<'p> {
         }
     }
 
+    /// The frame `env` with `let` statement `sid`'s value (`e`, by its compiled form) in
+    /// `slot`.
     pub(crate) fn bind_let(
         &mut self,
+        sid: StmtId,
         slot: u16,
         e: &Ex,
         env: EnvId,
         s: &State,
     ) -> Result<EnvId, RunError> {
-        let mut frame = self.frame(env);
-        let v = Ctx::new(self.prog, s).eval(e, &mut frame)?;
+        let ctx = Ctx::new(self.prog, s);
+        let v = match self.prog.code().lets.get(sid as usize) {
+            Some(Some(c)) => self.with_env(env, |f| ctx.run(c, f)),
+            _ => self.with_env(env, |f| ctx.eval(e, f)),
+        }?;
         let mut frame = self.frame(env);
         if frame.len() <= slot as usize {
             frame.resize(slot as usize + 1, Value::None);
@@ -576,7 +582,7 @@ impl<'p> Semantics<'p> {
                 Ok(())
             }
             Stmt::Pick(slot, range, cond, body) => self
-                .trans_pick(*slot, range, cond.as_ref(), *body, env, s, out)
+                .trans_pick(sid, *slot, range, cond.as_ref(), *body, env, s, out)
                 .map_err(at),
             Stmt::Conc(_) | Stmt::PConc(_) | Stmt::WithCtrl(..) => {
                 let n = self.lift(sid, env);
@@ -714,6 +720,7 @@ impl<'p> Semantics<'p> {
     #[allow(clippy::too_many_arguments)]
     fn trans_pick(
         &mut self,
+        sid: StmtId,
         slot: u16,
         range: &Range,
         cond: Option<&Ex>,
@@ -722,15 +729,17 @@ impl<'p> Semantics<'p> {
         s: &State,
         out: &mut Vec<Tr>,
     ) -> Result<(), RunError> {
-        for env2 in self.pick_envs(slot, range, cond, env, s)? {
+        for env2 in self.pick_envs(sid, slot, range, cond, env, s)? {
             self.trans_list_at(body, 0, env2, s, out)?;
         }
         Ok(())
     }
 
-    /// The frames of a `pick`, one per value that passes the filter, in domain order.
+    /// The frames of `pick` statement `sid`, one per value that passes the filter (by its
+    /// compiled form), in domain order.
     pub(crate) fn pick_envs(
         &mut self,
+        sid: StmtId,
         slot: u16,
         range: &Range,
         cond: Option<&Ex>,
@@ -744,17 +753,23 @@ impl<'p> Semantics<'p> {
         }
         let items = ctx.range(range, &mut frame)?;
         let mut envs = Vec::new();
-        // The filter runs on a copy (it may write slots of its own), one buffer for all values.
-        let mut scratch = Vec::new();
+        let compiled = self
+            .prog
+            .code()
+            .conds
+            .get(sid as usize)
+            .and_then(Option::as_ref);
+        // The filter runs on a copy (it may write slots of its own) from the pool of frames.
         for v in items {
             frame[slot as usize] = v;
-            if let Some(c) = cond {
-                scratch.clone_from(&frame);
-                if !ctx.truth(c, &mut scratch)? {
-                    continue;
-                }
+            let pass = match (cond, compiled) {
+                (None, _) => true,
+                (Some(_), Some(c)) => crate::eval::with_frame(&frame, 0, |f| ctx.run_cond(c, f))?,
+                (Some(c), None) => crate::eval::with_frame(&frame, 0, |f| ctx.truth(c, f))?,
+            };
+            if pass {
+                envs.push(self.nodes.env_of(&frame));
             }
-            envs.push(self.nodes.env_of(&frame));
         }
         Ok(envs)
     }

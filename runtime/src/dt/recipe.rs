@@ -3,7 +3,10 @@
 //! conditions and preconditions instead of walking its statements and interning its
 //! successors.
 //!
-//! The first expansion of a remainder runs `Semantics::stop_or_trans` with a tape: the
+//! An expansion is `Semantics::stop_or_trans` for `solve` (or what [`Recipes::new`] is
+//! given: `search` expands by Final, then Trans).
+//!
+//! The first expansion of a remainder runs the expansion with a tape: the
 //! questions asked, in order, with their answers, lead to what it gave (finality and
 //! transitions). A later expansion of the same remainder asks the recorded questions in the
 //! new state, following the answers, and takes what it finds at the end; an answer never
@@ -47,18 +50,30 @@ enum Step<'p> {
 
 /// Where an expansion's result is.
 #[derive(Clone, Copy, Debug)]
-pub(super) enum Got {
+pub(crate) enum Got {
     /// In the recipe: [`Recipes::leaf`].
     Leaf(u32),
     /// Expanded directly into the caller's buffer, with its finality.
     Fresh(bool),
 }
 
+/// How a remainder is expanded in a state: whether it may stop, and its transitions
+/// appended to the buffer.
+pub(crate) type Expand<'p> =
+    fn(&mut Semantics<'p>, NodeId, &State, &mut Vec<Tr>) -> Result<bool, RunError>;
+
 /// The decision trees of the remainders expanded so far, by remainder.
-#[derive(Default)]
-pub(super) struct Recipes<'p> {
+pub(crate) struct Recipes<'p> {
     roots: Vec<u32>,
     steps: Vec<Step<'p>>,
+    expand: Expand<'p>,
+}
+
+impl Default for Recipes<'_> {
+    /// Recipes of `solve`'s expansion, `Semantics::stop_or_trans`.
+    fn default() -> Self {
+        Recipes::new(|sem, n, s, buf| sem.stop_or_trans(n, s, buf))
+    }
 }
 
 /// Where to link a new step: a root, or a branch of a step.
@@ -69,9 +84,18 @@ enum Link {
 }
 
 impl<'p> Recipes<'p> {
-    /// What `Semantics::stop_or_trans` gives at `(n, s)`: a leaf of the recipe, or the
-    /// result expanded into `buf`; `frame` is a frame for the questions.
-    pub(super) fn stop_or_trans(
+    /// Recipes of the expansion `expand`.
+    pub(crate) fn new(expand: Expand<'p>) -> Self {
+        Recipes {
+            roots: Vec::new(),
+            steps: Vec::new(),
+            expand,
+        }
+    }
+
+    /// What the expansion gives at `(n, s)`: a leaf of the recipe, or the result expanded
+    /// into `buf`; `frame` is a frame for the questions.
+    pub(crate) fn stop_or_trans(
         &mut self,
         sem: &mut Semantics<'p>,
         n: NodeId,
@@ -81,14 +105,14 @@ impl<'p> Recipes<'p> {
     ) -> Result<Got, RunError> {
         let mut at = self.roots.get(n as usize).copied().unwrap_or(UNSEEN);
         if at == OPAQUE {
-            return direct(sem, n, s, buf);
+            return direct(self.expand, sem, n, s, buf);
         }
         while at != UNSEEN {
             match &self.steps[at as usize] {
                 Step::Leaf { .. } => return Ok(Got::Leaf(at)),
                 Step::Ask { ask, code, next } => match ask.answer(sem, s, frame, *code) {
                     Ok(b) => at = next[usize::from(b)],
-                    Err(_) => return direct(sem, n, s, buf),
+                    Err(_) => return direct(self.expand, sem, n, s, buf),
                 },
             }
         }
@@ -96,7 +120,7 @@ impl<'p> Recipes<'p> {
     }
 
     /// The finality, transitions and action codes of leaf `i`.
-    pub(super) fn leaf(&self, i: u32) -> Found<'_, 'p> {
+    pub(crate) fn leaf(&self, i: u32) -> Found<'_, 'p> {
         match &self.steps[i as usize] {
             Step::Leaf { fin, trs, codes } => (*fin, trs, codes),
             Step::Ask { .. } => (false, &[], &[]),
@@ -113,7 +137,7 @@ impl<'p> Recipes<'p> {
     ) -> Result<Got, RunError> {
         buf.clear();
         let was = sem.tape.replace(Tape::default());
-        let r = sem.stop_or_trans(n, s, buf);
+        let r = (self.expand)(sem, n, s, buf);
         let tape = std::mem::replace(&mut sem.tape, was).unwrap_or_default();
         let fin = r?;
         if tape.opaque {
@@ -198,15 +222,16 @@ fn action_code<'p>(prog: &'p Program, t: &Tr) -> Option<&'p ActionCode> {
     }
 }
 
-/// `Semantics::stop_or_trans` into `buf`, without a tape.
-fn direct(
-    sem: &mut Semantics<'_>,
+/// The expansion into `buf`, without a tape.
+fn direct<'p>(
+    expand: Expand<'p>,
+    sem: &mut Semantics<'p>,
     n: NodeId,
     s: &State,
     buf: &mut Vec<Tr>,
 ) -> Result<Got, RunError> {
     buf.clear();
-    sem.stop_or_trans(n, s, buf).map(Got::Fresh)
+    expand(sem, n, s, buf).map(Got::Fresh)
 }
 
 #[cfg(test)]
