@@ -97,11 +97,12 @@ fn const_args(prog: &Program, sid: StmtId) -> Option<&std::sync::Arc<[crate::val
 }
 
 /// Whether `trans` and `final` of statement `sid` read the state only by questions (and
-/// by the statements below it, checked as they are reached).
+/// by the statements below it, checked as they are reached): a call does when its
+/// arguments read only the frame.
 fn replayable(prog: &Program, sid: StmtId) -> bool {
     match &prog.stmts[sid as usize].0 {
         Stmt::Action(..) => const_args(prog, sid).is_some(),
-        Stmt::Call(_, args) => args.is_empty(),
+        Stmt::Call(_, args) => args.iter().all(reads_only_locals),
         Stmt::Nil
         | Stmt::Fail
         | Stmt::Test(_)
@@ -122,6 +123,23 @@ fn replayable(prog: &Program, sid: StmtId) -> bool {
         | Stmt::Solve(..)
         | Stmt::Report(_) => false,
     }
+}
+
+/// Whether `e` reads nothing but locals and constants, so that its value is fixed by the
+/// frame (walked with an explicit stack: expressions nest deeply).
+fn reads_only_locals(e: &crate::ir::Ex) -> bool {
+    use crate::ir::Ex;
+    let mut todo = vec![e];
+    while let Some(e) = todo.pop() {
+        match e {
+            Ex::Const(_) | Ex::Local(_) => {}
+            Ex::Not(a) | Ex::Neg(a) => todo.push(a),
+            Ex::And(a, b) | Ex::Or(a, b) | Ex::Bin(_, a, b) => todo.extend([&**a, &**b]),
+            Ex::If(c, a, b) => todo.extend([&**c, &**a, &**b]),
+            _ => return false,
+        }
+    }
+    true
 }
 
 impl Semantics<'_> {
