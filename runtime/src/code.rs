@@ -175,6 +175,18 @@ fn dense0(p: &Program, f: FluentId) -> Option<usize> {
     fl.dense.as_ref().filter(|d| d.is_empty()).map(|_| fl.base)
 }
 
+/// The first slot and the bounds of a dense fluent of one integer-range parameter (its
+/// instance for `i` is at the first slot plus `i - lo`).
+fn dense1(p: &Program, f: FluentId) -> Option<(usize, i64, i64)> {
+    let fl = &p.fluents[f as usize];
+    match fl.dense.as_deref() {
+        Some(&[d]) => p.domains[d as usize]
+            .bounds()
+            .map(|(lo, hi)| (fl.base, lo, hi)),
+        _ => None,
+    }
+}
+
 /// The parts of `a and b and ...`, left to right.
 fn conjuncts<'e>(e: &'e Ex, out: &mut Vec<&'e Ex>) {
     match e {
@@ -300,6 +312,18 @@ fn fluent(p: &Program, f: FluentId, args: &[Ex]) -> Code {
     let mut args: Vec<Code> = args.iter().map(|x| code(p, x)).collect();
     let b = if args.len() == 2 { args.pop() } else { None };
     let a = args.pop().expect("one or two arguments");
+    if let (None, Some((first, lo, hi))) = (&b, dense1(p, f)) {
+        return Box::new(move |c, fr, base| match a(c, fr, base)? {
+            // In the domain: read in place (a trajectory, or anything else, the usual way).
+            Value::Int(i) if i >= lo && i <= hi => {
+                match c.state.dense_slot(first + i.abs_diff(lo) as usize) {
+                    Value::Traj(_) => c.fluent_in(f, &[Value::Int(i)]),
+                    v => Ok(v.clone()),
+                }
+            }
+            x => c.fluent_in(f, &[x]),
+        });
+    }
     match b {
         None => Box::new(move |c, fr, base| c.fluent_in(f, &[a(c, fr, base)?])),
         Some(b) => Box::new(move |c, fr, base| {
@@ -644,6 +668,25 @@ mod tests {
         let walked = ctx.eval(e, &mut vec![Value::None; 4]);
         let compiled = ctx.run(&code(prog, e), &mut vec![Value::None; 4]);
         [walked, compiled]
+    }
+
+    #[test]
+    fn a_fluent_of_one_range_parameter_is_read_compiled_as_the_walker_reads_it() {
+        let prog = program(
+            "domain F = 3..6
+             fluent lit(x: F): bool = false
+             init lit(4) = true;",
+        );
+        let s = crate::act::initial_state(&prog).unwrap();
+        let lit = prog.fluents.iter().position(|f| f.name == "lit").unwrap() as FluentId;
+        let args = [2, 3, 4, 6, 7].map(Value::Int);
+        for (i, x) in args.into_iter().chain([Value::Bool(true)]).enumerate() {
+            let [w, c] = both(&prog, &Ex::Fluent(lit, vec![Ex::Const(x)]), &s);
+            assert_eq!(w, c);
+            // Outside the domain (2, 7, a bool) an error; lit(4) true, the others false.
+            let want = [None, Some(false), Some(true), Some(false), None, None][i];
+            assert_eq!(c.ok(), want.map(Value::Bool), "{i}");
+        }
     }
 
     #[test]
