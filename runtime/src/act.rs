@@ -145,7 +145,7 @@ impl<'a> Call<'a> {
     }
 
     /// [`Call::apply`] with `f` as the frame, writing the new state into the allocation of
-    /// `spare` (from `State::into_spare`) when it can. `f` has any contents when `fresh`,
+    /// one of the `spare` dense vectors (from `State::into_spare`) when it writes any. `f` has any contents when `fresh`,
     /// else it is the frame of an earlier `apply_reusing` of this call (effects write only
     /// the locals after the arguments, which are reset).
     pub(crate) fn apply_reusing(
@@ -153,7 +153,7 @@ impl<'a> Call<'a> {
         s: &State,
         outcome: Option<usize>,
         (f, fresh): (&mut Vec<Value>, bool),
-        spare: Option<std::sync::Arc<[Value]>>,
+        spare: &mut Vec<std::sync::Arc<[Value]>>,
     ) -> Result<State, RunError> {
         if fresh || f.len() < self.args.len() {
             self.fill(f);
@@ -161,7 +161,7 @@ impl<'a> Call<'a> {
             f.truncate(self.args.len());
             self.pad(f);
         }
-        apply_in(self.prog, s, self.act, self.code, outcome, f, spare)
+        apply_in(self.prog, s, self.act, self.code, outcome, f, Some(spare))
     }
 }
 
@@ -253,7 +253,7 @@ fn apply_in(
     code: Option<&ActionCode>,
     outcome: Option<usize>,
     f: &mut Vec<Value>,
-    spare: Option<std::sync::Arc<[Value]>>,
+    spare: Option<&mut Vec<std::sync::Arc<[Value]>>>,
 ) -> Result<State, RunError> {
     let ctx = Ctx::new(prog, s);
     let effs = match outcome {
@@ -267,8 +267,14 @@ fn apply_in(
     let mut next = if effs.is_empty() {
         s.clone()
     } else {
-        s.copy_for_write_into(spare)
+        s.copy_for_write_into(spare.and_then(Vec::pop))
     };
+    if let Some(w) = code.and_then(|c| c.writes_of(outcome)) {
+        if w.apply(&ctx, f, next.dense_mut()) {
+            next.time += duration_in(&ctx, act, f)?;
+            return Ok(next);
+        }
+    }
     // Effects are simultaneous: every value is computed in `s`, so each write can go into
     // `next` at once; the first write outside its fluent's domains is reported, after any
     // error computing the writes, as when the writes were collected first.
@@ -299,6 +305,19 @@ fn apply_in(
     }
     next.time += duration_in(&ctx, act, f)?;
     Ok(next)
+}
+
+/// The state after doing `a` with `outcome` in `s` by the effects interpreter alone, with
+/// the action's frame in `f`.
+#[cfg(test)]
+pub(crate) fn apply_walked(
+    prog: &Program,
+    s: &State,
+    a: ActionId,
+    outcome: Option<usize>,
+    f: &mut Vec<Value>,
+) -> Result<State, RunError> {
+    apply_in(prog, s, &prog.actions[a as usize], None, outcome, f, None)
 }
 
 /// The duration of `a` in `s` (0 without a `duration`); a duration that is negative,

@@ -14,6 +14,11 @@ use crate::value::Value;
 use readylog_lang::ast::BinOp;
 
 mod ints;
+mod num;
+mod writes;
+
+pub(crate) use num::{Num, num};
+pub(crate) use writes::Writes;
 
 /// A compiled expression: its value in a context, with locals in the frame at `fr[base]`.
 pub(crate) type Code = Box<dyn Fn(&Ctx<'_>, &mut Vec<Value>, usize) -> R + Send + Sync>;
@@ -443,6 +448,20 @@ pub(crate) struct ActionCode {
     /// probability is a constant (valid: in [0, 1], summing to 1) and no outcome has a
     /// `requires`, so no state changes them.
     pub fixed: Option<Box<[(usize, f64)]>>,
+    /// The deterministic effects as direct writes, when they have that form.
+    pub writes: Option<Writes>,
+    /// Per outcome, its effects as direct writes, when they have that form.
+    pub outcome_writes: Vec<Option<Writes>>,
+}
+
+impl ActionCode {
+    /// The direct writes of the effects of `outcome` (the deterministic effects for `None`).
+    pub(crate) fn writes_of(&self, outcome: Option<usize>) -> Option<&Writes> {
+        match outcome {
+            Some(i) => self.outcome_writes.get(i)?.as_ref(),
+            None => self.writes.as_ref(),
+        }
+    }
 }
 
 /// The compiled form of a program's hot expressions, built on first use (see
@@ -605,6 +624,12 @@ pub(crate) fn action_code(p: &Program, a: &Action) -> ActionCode {
         fixed: fixed_outcomes(a),
         requires: a.requires.as_ref().map(|x| cond(p, x)),
         effects: effects(p, &a.effects, &a.name),
+        writes: writes::writes(p, &a.effects),
+        outcome_writes: a
+            .outcomes
+            .iter()
+            .map(|o| writes::writes(p, &o.effects))
+            .collect(),
         outcomes: a
             .outcomes
             .iter()

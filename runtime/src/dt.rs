@@ -27,6 +27,7 @@ mod dag;
 mod expansion;
 mod nan;
 mod recipe;
+mod reuse;
 pub(crate) mod tape;
 
 pub use dag::{DagBranch, DagNode, PolicyDag};
@@ -116,11 +117,6 @@ impl Policies {
         self.marks.resize(self.nodes.len() - 1, None);
         self.marks.push(mark);
         (self.nodes.len() - 1) as PolicyId
-    }
-
-    fn truncate(&mut self, len: usize) {
-        self.nodes.truncate(len);
-        self.marks.truncate(len);
     }
 
     /// For a marker: the remainder it was planned at and the remainder its silent step
@@ -224,10 +220,14 @@ pub struct Solver<'a, 'p> {
     pool: Vec<Expansion>,
     /// The reward, compiled.
     reward: Option<crate::code::Code>,
+    /// The reward compiled as a number, when it has that form (else `reward` runs).
+    reward_num: Option<crate::code::Num>,
     /// Per remainder, its expansions by the answers to their questions.
     recipes: recipe::Recipes<'p>,
     /// Buffers for expansions: spare state vectors, an action frame.
     bufs: expansion::Bufs,
+    /// Branch vectors of dropped policy nodes.
+    branches: reuse::BranchPool,
 }
 
 /// The deepest `solve` recursion (configurations on one path of the plan, silent steps
@@ -279,6 +279,10 @@ impl<'a, 'p> Solver<'a, 'p> {
                 .reward
                 .as_ref()
                 .map(|e| crate::code::code(prog, &crate::inline::inline(prog, e))),
+            reward_num: cfg
+                .reward
+                .as_ref()
+                .and_then(|e| crate::code::num(prog, &crate::inline::inline(prog, e))),
             cfg,
             policies,
             memo: HashMap::default(),
@@ -296,6 +300,7 @@ impl<'a, 'p> Solver<'a, 'p> {
             pool: Vec::new(),
             recipes: recipe::Recipes::default(),
             bufs: expansion::Bufs::default(),
+            branches: reuse::BranchPool::default(),
         }
     }
 
@@ -336,10 +341,17 @@ impl<'a, 'p> Solver<'a, 'p> {
         }
         self.stats.rewards += 1;
         self.frame.clear();
-        let v = Ctx::new(self.sem.prog, s)
-            .run(r, &mut self.frame)?
-            .as_f64()
-            .ok_or_else(|| RunError::new("the reward is not a number"))?;
+        let ctx = Ctx::new(self.sem.prog, s);
+        let fast = self.reward_num.as_ref().and_then(|n| n(&ctx, &mut self.frame, 0));
+        let v = match fast {
+            Some(v) => v,
+            None => {
+                self.frame.clear();
+                ctx.run(r, &mut self.frame)?
+                    .as_f64()
+                    .ok_or_else(|| RunError::new("the reward is not a number"))?
+            }
+        };
         if v.is_nan() {
             return Err(nan::nan_reward(self.sem.prog, s));
         }
@@ -532,7 +544,8 @@ impl<'a, 'p> Solver<'a, 'p> {
                     // A loser: its children's policies go (nothing shares them without memo).
                     self.kids.truncate(kids);
                     if !self.cfg.memo {
-                        self.policies.truncate(pol);
+                        let len = self.policies.nodes.len();
+                        self.drop_policies(pol, len);
                     }
                 }
                 _ => {
@@ -579,12 +592,7 @@ impl<'a, 'p> Solver<'a, 'p> {
                 *x -= d;
             }
         };
-        self.policies.nodes.drain(to..from);
-        if self.policies.marks.len() > to {
-            self.policies
-                .marks
-                .drain(to..from.min(self.policies.marks.len()));
-        }
+        self.drop_policies(to, from);
         for p in &mut self.policies.nodes[to..] {
             match p {
                 PolicyNode::Act { branches, .. } => {
@@ -599,6 +607,12 @@ impl<'a, 'p> Solver<'a, 'p> {
             }
         }
         self.kids[kids..].iter_mut().for_each(shift);
+    }
+
+    /// Drops the policy nodes in `start..end`, keeping their buffers.
+    fn drop_policies(&mut self, start: usize, end: usize) {
+        let spare = &mut self.bufs.spare;
+        self.policies.remove((start, end), spare, &mut self.branches);
     }
 
     /// The value of one alternative; its children's policies are pushed on `kids`.
@@ -666,18 +680,19 @@ impl<'a, 'p> Solver<'a, 'p> {
             } => PolicyNode::Act {
                 action: *action,
                 args: args.clone(),
-                branches: ex
-                    .outs_of(*outs)
-                    .iter()
-                    .zip(kids)
-                    .map(|((outcome, prob, after), kid)| Branch {
-                        outcome: *outcome,
-                        prob: *prob,
-                        after: after.clone(),
-                        node: *next,
-                        next: *kid,
-                    })
-                    .collect(),
+                branches: {
+                    let mut b = self.branches.take();
+                    b.extend(ex.outs_of(*outs).iter().zip(kids).map(
+                        |((outcome, prob, after), kid)| Branch {
+                            outcome: *outcome,
+                            prob: *prob,
+                            after: after.clone(),
+                            node: *next,
+                            next: *kid,
+                        },
+                    ));
+                    b
+                },
             },
             Alt::Silent(_) => PolicyNode::Marker(kids[0]),
             Alt::Wait { step, after, next } => PolicyNode::Wait {

@@ -154,6 +154,11 @@ impl State {
         self.sparse.as_deref().map_or(&[], Vec::as_slice)
     }
 
+    /// The dense values to write into, copied first when another state shares them.
+    pub(crate) fn dense_mut(&mut self) -> &mut [Value] {
+        Arc::make_mut(&mut self.dense)
+    }
+
     /// Stores a value in dense slot `i`.
     pub(crate) fn set_slot(&mut self, i: usize, v: Value) {
         Arc::make_mut(&mut self.dense)[i] = v;

@@ -27,7 +27,7 @@ enum Src {
 
 /// An operand: its source plus a constant.
 #[derive(Clone, Copy, Debug)]
-struct Term {
+pub(super) struct Term {
     src: Src,
     add: i64,
 }
@@ -98,7 +98,7 @@ pub(super) fn call(
 
 /// The integer in local `i` of `fr`.
 #[inline]
-fn local(fr: &[Value], i: usize) -> Option<i64> {
+pub(super) fn local(fr: &[Value], i: usize) -> Option<i64> {
     match fr.get(i) {
         Some(Value::Int(x)) => Some(*x),
         _ => None,
@@ -125,7 +125,7 @@ fn run(parts: &[Part], c: &Ctx<'_>, local: impl Fn(usize) -> Option<i64>) -> Opt
 
 /// An operand's integer.
 #[inline]
-fn value(t: Term, c: &Ctx<'_>, local: impl Fn(usize) -> Option<i64>) -> Option<i64> {
+pub(super) fn value(t: Term, c: &Ctx<'_>, local: impl Fn(usize) -> Option<i64>) -> Option<i64> {
     let x = match t.src {
         Src::Local(i) => local(i)?,
         Src::Slot(s) => match c.state.dense_slot(s) {
@@ -161,7 +161,7 @@ fn part(p: &Program, e: &Ex, params: Option<usize>) -> Option<Part> {
 }
 
 /// `e` as an operand.
-fn term(p: &Program, e: &Ex, params: Option<usize>) -> Option<Term> {
+pub(super) fn term(p: &Program, e: &Ex, params: Option<usize>) -> Option<Term> {
     let src = |src| Some(Term { src, add: 0 });
     match e {
         Ex::Const(Value::Int(k)) => src(Src::Const(*k)),

@@ -167,7 +167,7 @@ fn outcomes(
         outs.push((
             None,
             1.0,
-            call.apply_reusing(s, None, frame, bufs.spare.pop())?,
+            call.apply_reusing(s, None, frame, &mut bufs.spare)?,
         ));
         return Ok(());
     }
@@ -188,7 +188,7 @@ fn outcomes(
         outs.push((
             Some(i),
             p,
-            call.apply_reusing(s, Some(i), frame, bufs.spare.pop())?,
+            call.apply_reusing(s, Some(i), frame, &mut bufs.spare)?,
         ));
     }
     Ok(())
