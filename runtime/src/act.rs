@@ -264,17 +264,22 @@ fn apply_in(
         Some(i) => c.outcomes.get(i).map(|o| &o.2),
         None => Some(&c.effects),
     });
-    let mut next = if effs.is_empty() {
-        s.clone()
-    } else {
-        s.copy_for_write_into(spare.and_then(Vec::pop))
-    };
-    if let Some(w) = code.and_then(|c| c.writes_of(outcome)) {
-        if w.apply(&ctx, f, next.dense_mut()) {
-            next.time += duration_in(&ctx, act, f)?;
-            return Ok(next);
-        }
+    if effs.is_empty() {
+        let mut next = s.clone();
+        next.time += duration_in(&ctx, act, f)?;
+        return Ok(next);
     }
+    let spare = spare.and_then(Vec::pop);
+    let mut next = match code.and_then(|c| c.writes_of(outcome)) {
+        Some(w) => match s.copy_writing(spare, |d| w.apply(&ctx, f, d)) {
+            (mut next, true) => {
+                next.time += duration_in(&ctx, act, f)?;
+                return Ok(next);
+            }
+            (next, false) => next,
+        },
+        None => s.copy_for_write_into(spare),
+    };
     // Effects are simultaneous: every value is computed in `s`, so each write can go into
     // `next` at once; the first write outside its fluent's domains is reported, after any
     // error computing the writes, as when the writes were collected first.

@@ -454,7 +454,9 @@ impl<'a, 'p> Solver<'a, 'p> {
         }
     }
 
-    fn expand(&mut self, n: NodeId, s: &State, h: u32) -> Result<Res, RunError> {
+    /// Counts a configuration expanded at the current depth: an error past the budget or
+    /// the deepest recursion.
+    fn count(&mut self) -> Result<(), RunError> {
         self.stats.nodes += 1;
         if self.stats.nodes > self.cfg.budget {
             return Err(RunError::new(format!("`solve` used up its budget of {} nodes", self.cfg.budget))
@@ -466,6 +468,22 @@ impl<'a, 'p> Solver<'a, 'p> {
             ))
             .with_hint("lower the horizon, or split the body into several `solve` statements"));
         }
+        Ok(())
+    }
+
+    /// What [`Solver::value`] gives for a configuration in state `s` with no action left,
+    /// without memo (nothing to look up or keep): a leaf at the horizon, counted one level
+    /// down, without the recursion.
+    fn at_horizon(&mut self, s: &State) -> Result<Res, RunError> {
+        self.depth += 1;
+        let counted = self.count();
+        self.depth -= 1;
+        counted?;
+        self.leaf(s, self.horizon, 1.0)
+    }
+
+    fn expand(&mut self, n: NodeId, s: &State, h: u32) -> Result<Res, RunError> {
+        self.count()?;
         if h == 0 {
             return self.leaf(s, self.horizon, 1.0);
         }
@@ -627,8 +645,12 @@ impl<'a, 'p> Solver<'a, 'p> {
             Alt::Act { outs, next, .. } => {
                 let g = self.cfg.discount;
                 let (mut q, mut p, mut low) = (0.0, 0.0, NO_CUT);
+                let last = h == 1 && !self.cfg.memo;
                 for (_, prob, after) in ex.outs_of(*outs) {
-                    let r = self.value(*next, after, h - 1, false)?;
+                    let r = match last {
+                        true => self.at_horizon(after)?,
+                        false => self.value(*next, after, h - 1, false)?,
+                    };
                     let v = self.inner_reward(after)? + r.q;
                     q += prob * g * v;
                     p += prob * r.p;

@@ -128,13 +128,36 @@ impl State {
     /// by [`State::into_spare`]) when it has the right length.
     #[must_use]
     pub(crate) fn copy_for_write_into(&self, spare: Option<Arc<[Value]>>) -> State {
-        let Some(mut dense) = spare.filter(|d| d.len() == self.dense.len()) else {
-            return self.copy_for_write();
-        };
-        match Arc::get_mut(&mut dense) {
-            Some(d) => d.clone_from_slice(&self.dense),
-            None => return self.copy_for_write(),
+        if let Some(mut d) = spare.filter(|d| d.len() == self.dense.len()) {
+            if let Some(v) = Arc::get_mut(&mut d) {
+                crate::value::copy_values(v, &self.dense);
+                return self.with_dense(d);
+            }
         }
+        self.copy_for_write()
+    }
+
+    /// [`State::copy_for_write_into`], then `write` on the copy's dense values (which no
+    /// other state holds), with what it gives.
+    pub(crate) fn copy_writing<R>(
+        &self,
+        spare: Option<Arc<[Value]>>,
+        write: impl FnOnce(&mut [Value]) -> R,
+    ) -> (State, R) {
+        if let Some(mut d) = spare.filter(|d| d.len() == self.dense.len()) {
+            if let Some(v) = Arc::get_mut(&mut d) {
+                crate::value::copy_values(v, &self.dense);
+                let r = write(v);
+                return (self.with_dense(d), r);
+            }
+        }
+        let mut next = self.copy_for_write();
+        let r = write(Arc::make_mut(&mut next.dense));
+        (next, r)
+    }
+
+    /// This state with the dense values `dense`.
+    fn with_dense(&self, dense: Arc<[Value]>) -> State {
         State {
             dense,
             sparse: self.sparse.clone(),
@@ -152,11 +175,6 @@ impl State {
     /// The sparse entries (empty when there are none).
     fn sparse_list(&self) -> &[SparseEntry] {
         self.sparse.as_deref().map_or(&[], Vec::as_slice)
-    }
-
-    /// The dense values to write into, copied first when another state shares them.
-    pub(crate) fn dense_mut(&mut self) -> &mut [Value] {
-        Arc::make_mut(&mut self.dense)
     }
 
     /// Stores a value in dense slot `i`.

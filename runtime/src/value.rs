@@ -32,6 +32,20 @@ pub enum Value {
     Traj(Traj),
 }
 
+/// Copies `src` into `dst` (of the same length) value by value: a number, flag or symbol
+/// over one of the same kind is overwritten in place, anything else cloned.
+pub(crate) fn copy_values(dst: &mut [Value], src: &[Value]) {
+    for (d, s) in dst.iter_mut().zip(src) {
+        match (d, s) {
+            (Value::Int(a), Value::Int(b)) => *a = *b,
+            (Value::Bool(a), Value::Bool(b)) => *a = *b,
+            (Value::Sym(a), Value::Sym(b)) => *a = *b,
+            (Value::Real(a), Value::Real(b)) => *a = *b,
+            (d, s) => d.clone_from(s),
+        }
+    }
+}
+
 /// A continuous fluent's value as a function of time.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Traj {

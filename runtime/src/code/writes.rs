@@ -64,16 +64,18 @@ impl Writes {
     #[inline]
     pub(crate) fn apply(&self, c: &Ctx<'_>, fr: &[Value], out: &mut [Value]) -> bool {
         for (slot, v) in &self.0 {
-            let x = match v {
-                Val::Const(k) => k.clone(),
+            let Some(o) = out.get_mut(*slot) else {
+                return false;
+            };
+            match v {
+                Val::Const(k) => o.clone_from(k),
                 Val::Int(t, lo, hi) => match value(*t, c, |i| local(fr, i)) {
-                    Some(x) if *lo <= x && x <= *hi => Value::Int(x),
+                    Some(x) if *lo <= x && x <= *hi => match o {
+                        Value::Int(y) => *y = x,
+                        o => *o = Value::Int(x),
+                    },
                     _ => return false,
                 },
-            };
-            match out.get_mut(*slot) {
-                Some(o) => *o = x,
-                None => return false,
             }
         }
         true
