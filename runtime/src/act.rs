@@ -59,7 +59,9 @@ impl<'a> Call<'a> {
     pub(crate) fn possible_in(&self, s: &State, f: &mut Vec<Value>) -> Result<bool, RunError> {
         match &self.act.requires {
             Some(_) => {
-                self.fill(f);
+                if !self.frame_free() {
+                    self.fill(f);
+                }
                 self.requires_in(s, f)
             }
             None => Ok(true),
@@ -91,6 +93,11 @@ impl<'a> Call<'a> {
             (Some(c), None) => ctx.truth(c, f),
             (None, None) => Ok(true),
         }
+    }
+
+    /// Whether the call's code reads nothing of its frame ([`ActionCode::frame_free`]).
+    fn frame_free(&self) -> bool {
+        self.code.is_some_and(|c| c.frame_free)
     }
 
     /// Makes `f` the frame of the call: the arguments, then `none` for the locals (what
@@ -155,7 +162,9 @@ impl<'a> Call<'a> {
         (f, fresh): (&mut Vec<Value>, bool),
         spare: &mut Vec<std::sync::Arc<[Value]>>,
     ) -> Result<State, RunError> {
-        if fresh || f.len() < self.args.len() {
+        if self.frame_free() {
+            // Nothing reads the frame.
+        } else if fresh || f.len() < self.args.len() {
             self.fill(f);
         } else {
             f.truncate(self.args.len());

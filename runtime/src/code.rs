@@ -452,6 +452,10 @@ pub(crate) struct ActionCode {
     pub writes: Option<Writes>,
     /// Per outcome, its effects as direct writes, when they have that form.
     pub outcome_writes: Vec<Option<Writes>>,
+    /// Nothing of this code reads the action's frame (its parameters are constants here,
+    /// nothing uses another slot, and it has no `duration`), so the frame need not hold
+    /// the arguments.
+    pub frame_free: bool,
 }
 
 impl ActionCode {
@@ -618,9 +622,33 @@ fn fixed_outcomes(a: &Action) -> Option<Box<[(usize, f64)]>> {
     ((total - 1.0).abs() <= 1e-9 && !a.outcomes.is_empty()).then(|| out.into())
 }
 
+/// Whether action `a` reads no frame slot (see [`ActionCode::frame_free`]).
+fn frame_free(a: &Action) -> bool {
+    use crate::inline::slot_free;
+    a.duration.is_none()
+        && a.requires.as_ref().is_none_or(slot_free)
+        && effects_slot_free(&a.effects)
+        && a.outcomes.iter().all(|o| {
+            slot_free(&o.prob)
+                && o.requires.as_ref().is_none_or(slot_free)
+                && effects_slot_free(&o.effects)
+        })
+}
+
+/// Whether effects read no frame slot.
+fn effects_slot_free(effs: &[Eff]) -> bool {
+    use crate::inline::slot_free;
+    effs.iter().all(|e| match e {
+        Eff::Assign(_, args, v) => args.iter().all(slot_free) && slot_free(v),
+        Eff::If(c, t, o) => slot_free(c) && effects_slot_free(t) && effects_slot_free(o),
+        Eff::For(..) => false,
+    })
+}
+
 /// An action's precondition, outcomes and effects, compiled.
 pub(crate) fn action_code(p: &Program, a: &Action) -> ActionCode {
     ActionCode {
+        frame_free: frame_free(a),
         fixed: fixed_outcomes(a),
         requires: a.requires.as_ref().map(|x| cond(p, x)),
         effects: effects(p, &a.effects, &a.name),

@@ -340,7 +340,9 @@ impl<'a, 'p> Solver<'a, 'p> {
             }
         }
         self.stats.rewards += 1;
-        self.frame.clear();
+        if !self.frame.is_empty() {
+            self.frame.clear();
+        }
         let ctx = Ctx::new(self.sem.prog, s);
         let fast = self.reward_num.as_ref().and_then(|n| n(&ctx, &mut self.frame, 0));
         let v = match fast {

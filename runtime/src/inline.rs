@@ -99,7 +99,7 @@ fn inlinable<'p>(prog: &'p Program, open: &[FnId], f: FnId) -> Option<&'p Ex> {
 
 /// Whether `e` uses no frame slot (no local, no bound variable) in the forms the inliner
 /// looks into, and has no other form.
-fn slot_free(e: &Ex) -> bool {
+pub(crate) fn slot_free(e: &Ex) -> bool {
     match e {
         Ex::Const(_) => true,
         Ex::Fn(_, xs) | Ex::Fluent(_, xs) | Ex::Builtin(_, xs) | Ex::List(xs) => {
