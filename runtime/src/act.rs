@@ -342,10 +342,16 @@ pub fn duration(prog: &Program, s: &State, a: ActionId, args: &[Value]) -> Resul
 }
 
 /// [`duration`] with the action's frame in `f`.
+#[inline]
 fn duration_in(ctx: &Ctx<'_>, act: &Action, f: &mut Vec<Value>) -> Result<f64, RunError> {
-    let Some(d) = &act.duration else {
-        return Ok(0.0);
-    };
+    match &act.duration {
+        Some(d) => duration_of(ctx, act, d, f),
+        None => Ok(0.0),
+    }
+}
+
+/// The duration `d` of `act`, checked.
+fn duration_of(ctx: &Ctx<'_>, act: &Action, d: &Ex, f: &mut Vec<Value>) -> Result<f64, RunError> {
     let secs = ctx.eval(d, f)?.as_f64().unwrap_or(0.0);
     if secs.is_finite() && secs >= 0.0 {
         return Ok(secs);

@@ -15,7 +15,7 @@ use crate::value::Value;
 use readylog_lang::ast::BinOp;
 
 /// Where an operand's integer is read.
-#[derive(Clone, Copy, Debug)]
+#[derive(Clone, Copy, Debug, PartialEq)]
 enum Src {
     /// A local of the frame (relative to the frame's base), or an argument of the call.
     Local(usize),
@@ -37,6 +37,10 @@ pub(super) struct Term {
 enum Part {
     /// A comparison of two operands.
     Cmp(BinOp, Term, Term),
+    /// An operand's source, without a constant added, within `lo..=hi`: a comparison with
+    /// a constant (other than `!=`), or adjacent ones over the same source
+    /// (`x >= 1 and x <= 4`).
+    Within(Src, i64, i64),
     /// A dense `bool` fluent without parameters (`holding`), or its negation (`false`).
     Flag(usize, bool),
 }
@@ -111,6 +115,10 @@ fn run(parts: &[Part], c: &Ctx<'_>, local: impl Fn(usize) -> Option<i64>) -> Opt
     for k in parts {
         let holds = match *k {
             Part::Cmp(op, a, b) => int_cmp(op, value(a, c, &local)?, value(b, c, &local)?)?,
+            Part::Within(src, lo, hi) => {
+                let x = source(src, c, &local)?;
+                lo <= x && x <= hi
+            }
             Part::Flag(s, want) => match c.state.dense_slot(s) {
                 Value::Bool(b) => *b == want,
                 _ => return None,
@@ -126,15 +134,20 @@ fn run(parts: &[Part], c: &Ctx<'_>, local: impl Fn(usize) -> Option<i64>) -> Opt
 /// An operand's integer.
 #[inline]
 pub(super) fn value(t: Term, c: &Ctx<'_>, local: impl Fn(usize) -> Option<i64>) -> Option<i64> {
-    let x = match t.src {
-        Src::Local(i) => local(i)?,
+    source(t.src, c, local)?.checked_add(t.add)
+}
+
+/// A source's integer.
+#[inline]
+fn source(src: Src, c: &Ctx<'_>, local: impl Fn(usize) -> Option<i64>) -> Option<i64> {
+    match src {
+        Src::Local(i) => local(i),
         Src::Slot(s) => match c.state.dense_slot(s) {
-            Value::Int(x) => *x,
-            _ => return None,
+            Value::Int(x) => Some(*x),
+            _ => None,
         },
-        Src::Const(k) => k,
-    };
-    x.checked_add(t.add)
+        Src::Const(k) => Some(k),
+    }
 }
 
 /// The parts of an `and` chain of integer comparisons and flags; `params`: the locals are
@@ -142,14 +155,42 @@ pub(super) fn value(t: Term, c: &Ctx<'_>, local: impl Fn(usize) -> Option<i64>) 
 fn comparisons(p: &Program, e: &Ex, params: Option<usize>) -> Option<Vec<Part>> {
     let mut parts = Vec::new();
     super::conjuncts(e, &mut parts);
-    parts.into_iter().map(|x| part(p, x, params)).collect()
+    let parts = parts.into_iter().map(|x| part(p, x, params));
+    let mut out: Vec<Part> = Vec::new();
+    for k in parts {
+        match (out.last_mut(), k?) {
+            (Some(Part::Within(s, lo, hi)), Part::Within(t, a, b)) if *s == t => {
+                (*lo, *hi) = ((*lo).max(a), (*hi).min(b));
+            }
+            (_, k) => out.push(k),
+        }
+    }
+    Some(out)
+}
+
+/// `a op b` as a range of the source of `a`, when `a` adds nothing and `b` is a constant.
+fn within(op: BinOp, a: Term, b: Term) -> Option<Part> {
+    let (Src::Local(_) | Src::Slot(_), 0, Src::Const(k), 0) = (a.src, a.add, b.src, b.add) else {
+        return None;
+    };
+    let (lo, hi) = match op {
+        BinOp::Eq => (k, k),
+        BinOp::Le => (i64::MIN, k),
+        BinOp::Ge => (k, i64::MAX),
+        // Nothing is below i64::MIN or above i64::MAX: an empty range.
+        BinOp::Lt => k.checked_sub(1).map_or((1, 0), |k| (i64::MIN, k)),
+        BinOp::Gt => k.checked_add(1).map_or((1, 0), |k| (k, i64::MAX)),
+        _ => return None,
+    };
+    Some(Part::Within(a.src, lo, hi))
 }
 
 /// One part of a chain.
 fn part(p: &Program, e: &Ex, params: Option<usize>) -> Option<Part> {
     match e {
         Ex::Bin(op, a, b) if int_cmp(*op, 0, 0).is_some() => {
-            Some(Part::Cmp(*op, term(p, a, params)?, term(p, b, params)?))
+            let (a, b) = (term(p, a, params)?, term(p, b, params)?);
+            Some(within(*op, a, b).unwrap_or(Part::Cmp(*op, a, b)))
         }
         Ex::Fluent(f, xs) if xs.is_empty() => Some(Part::Flag(super::dense0(p, *f)?, true)),
         Ex::Not(x) => match &**x {
@@ -232,6 +273,9 @@ mod tests {
             "inside(x, 3) and on",
             "x + 1 > 0 and not on and y < 3",
             "near(r + 1)",
+            "x >= 1 and x <= 4 and x != 3 and y < 3 and y > 1 and x >= 2",
+            "x > 9223372036854775807 and not on",
+            "x <= 9223372036854775807 and y >= 0 - 9223372036854775807",
         ];
         let big = i64::MAX;
         let ints = [

@@ -34,6 +34,14 @@ pub(crate) fn num(p: &Program, e: &Ex) -> Option<Num> {
             }))
         }
         Ex::If(k, a, b) => {
+            if let (Some(x), Some(y)) = (constant_of(a), constant_of(b)) {
+                // Both sides constants: one closure.
+                let k = cond(p, k);
+                return Some(Box::new(move |c, fr, base| match k(c, fr, base) {
+                    Ok(t) => Some(if t { x } else { y }),
+                    Err(_) => None,
+                }));
+            }
             let (k, a, b) = (cond(p, k), num(p, a)?, num(p, b)?);
             Some(Box::new(move |c, fr, base| match k(c, fr, base) {
                 Ok(true) => a(c, fr, base),
@@ -51,6 +59,19 @@ fn constant(v: &Value) -> Option<Num> {
     Some(Box::new(move |_, _, _| Some(x)))
 }
 
+/// The number of `e` when it is a constant (or a constant's negation).
+fn constant_of(e: &Ex) -> Option<f64> {
+    match e {
+        Ex::Const(v) => v.as_f64(),
+        Ex::Neg(x) => match &**x {
+            Ex::Const(Value::Int(i)) => Some(i.checked_neg()? as f64),
+            Ex::Const(Value::Real(r)) => Some(-r),
+            _ => None,
+        },
+        _ => None,
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use crate::eval::Ctx;
@@ -65,7 +86,8 @@ mod tests {
              fluent r: real = 0.5
              fluent on: bool = false
              fn big(): bool = n + 1 > 2
-             reward = if on then (if big() then n else -1) else if n > 2 then r else -2.5;",
+             reward = if on then (if big() then n else -1) else if n > 2 then r
+               else if n == 0 then 7 else -2.5;",
         );
         let (_, reward) = prog.reward.clone().unwrap();
         let num = super::num(&prog, &reward).expect("a number");
