@@ -12,7 +12,6 @@
 //! cannot do better than stopping, and it fails (P = 0) where stopping is not allowed.
 
 use crate::error::RunError;
-use crate::eval::Ctx;
 use crate::ir::*;
 use crate::node::NodeId;
 use crate::state::State;
@@ -28,6 +27,7 @@ mod expansion;
 mod nan;
 mod recipe;
 mod reuse;
+mod reward;
 pub(crate) mod tape;
 
 pub use dag::{DagBranch, DagNode, PolicyDag};
@@ -319,50 +319,6 @@ impl<'a, 'p> Solver<'a, 'p> {
         })
     }
 
-    /// The reward a state reached by an action adds: R(s), or 0 with `reward leaves`
-    /// (then the leaves count it, in `expand`).
-    fn inner_reward(&mut self, s: &State) -> Result<f64, RunError> {
-        if self.cfg.leaves {
-            Ok(0.0)
-        } else {
-            self.reward(s)
-        }
-    }
-
-    /// R(s).
-    fn reward(&mut self, s: &State) -> Result<f64, RunError> {
-        let Some(r) = &self.reward else {
-            return Ok(0.0);
-        };
-        if self.cfg.memo {
-            if let Some(v) = self.rewards.get(s) {
-                return Ok(*v);
-            }
-        }
-        self.stats.rewards += 1;
-        if !self.frame.is_empty() {
-            self.frame.clear();
-        }
-        let ctx = Ctx::new(self.sem.prog, s);
-        let fast = self.reward_num.as_ref().and_then(|n| n(&ctx, &mut self.frame, 0));
-        let v = match fast {
-            Some(v) => v,
-            None => {
-                self.frame.clear();
-                ctx.run(r, &mut self.frame)?
-                    .as_f64()
-                    .ok_or_else(|| RunError::new("the reward is not a number"))?
-            }
-        };
-        if v.is_nan() {
-            return Err(nan::nan_reward(self.sem.prog, s));
-        }
-        if self.cfg.memo {
-            self.rewards.insert(s.clone(), v);
-        }
-        Ok(v)
-    }
-
     /// The value of `(n, s)` with `h` actions left; `silent` when it was reached by a step
     /// that took no action (so it may close a loop).
     fn value(&mut self, n: NodeId, s: &State, h: u32, silent: bool) -> Result<Res, RunError> {
@@ -525,16 +481,6 @@ impl<'a, 'p> Solver<'a, 'p> {
         })
     }
 
-    /// The reward a leaf adds: R(s) with `reward leaves`, else 0 (its state's reward was
-    /// counted when it was reached).
-    fn leaf_q(&mut self, s: &State) -> Result<f64, RunError> {
-        if self.cfg.leaves {
-            self.reward(s)
-        } else {
-            Ok(0.0)
-        }
-    }
-
     /// The best alternative of an expansion (which has at least one transition), stopping
     /// first when the configuration may stop, with its policy node.
     fn best(&mut self, n: NodeId, ex: &Expansion, s: &State, h: u32) -> Result<Res, RunError> {
@@ -548,10 +494,12 @@ impl<'a, 'p> Solver<'a, 'p> {
             false => None,
         };
         let mut low = NO_CUT;
+        // R(s), once a successor that is `s` itself needed it.
+        let mut here = None;
         for (i, alt) in ex.alts.iter().enumerate() {
             let pol = self.policies.nodes.len();
             let kids = self.kids.len();
-            let r = match self.alternative(ex, alt, s, h) {
+            let r = match self.alternative(ex, alt, s, h, &mut here) {
                 Ok(r) => r,
                 Err(e) => {
                     self.kids.truncate(kids0);
@@ -635,13 +583,15 @@ impl<'a, 'p> Solver<'a, 'p> {
         self.policies.remove((start, end), spare, &mut self.branches);
     }
 
-    /// The value of one alternative; its children's policies are pushed on `kids`.
+    /// The value of one alternative; its children's policies are pushed on `kids`; `here`
+    /// is R(s) once worked out (see [`Solver::successor_reward`]).
     fn alternative(
         &mut self,
         ex: &Expansion,
         alt: &Alt,
         s: &State,
         h: u32,
+        here: &mut Option<f64>,
     ) -> Result<Res, RunError> {
         match alt {
             Alt::Act { outs, next, .. } => {
@@ -653,7 +603,7 @@ impl<'a, 'p> Solver<'a, 'p> {
                         true => self.at_horizon(after)?,
                         false => self.value(*next, after, h - 1, false)?,
                     };
-                    let v = self.inner_reward(after)? + r.q;
+                    let v = self.successor_reward(after, s, here)? + r.q;
                     q += prob * g * v;
                     p += prob * r.p;
                     low = low.min(r.low);

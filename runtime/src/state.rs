@@ -165,6 +165,19 @@ impl State {
         }
     }
 
+    /// Whether `other` is this state itself: the same vectors (not only equal values) and
+    /// the same time.
+    pub(crate) fn same_as(&self, other: &State) -> bool {
+        let sparse = match (&self.sparse, &other.sparse) {
+            (None, None) => true,
+            (Some(a), Some(b)) => Arc::ptr_eq(a, b),
+            _ => false,
+        };
+        sparse
+            && Arc::ptr_eq(&self.dense, &other.dense)
+            && self.time.to_bits() == other.time.to_bits()
+    }
+
     /// The dense vector, when nothing else holds it, for [`State::copy_for_write_into`]
     /// to reuse its allocation.
     pub(crate) fn into_spare(self) -> Option<Arc<[Value]>> {
