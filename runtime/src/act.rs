@@ -538,6 +538,34 @@ mod tests {
     }
 
     #[test]
+    fn frame_free_calls_give_the_same_whatever_the_frame_holds() {
+        let prog = program(
+            "fluent n: int = 0
+             action step(k: int) { requires n + k < 5; effect { n := n + k; } }
+             action slow(k: int) { requires n < 5; duration k; effect { n := n + 1; } }
+             proc main() { step(2); slow(1); }",
+        );
+        let s = initial_state(&prog).unwrap();
+        let int = |i: i64| [Value::Int(i)];
+        let free = |a: ActionId, args: &[Value]| code_of(&prog, a, args).unwrap().frame_free;
+        // Constant arguments without a duration; a duration reads the frame; the general
+        // code reads its parameters.
+        assert!(free(0, &int(2)));
+        assert!(!free(1, &int(1)));
+        assert!(!free(0, &int(3)));
+        for (a, k) in [(0, 2), (1, 1), (0, 3)] {
+            let args = int(k);
+            let call = Call::new(&prog, a, &args);
+            let mut junk = vec![Value::Int(99); 3];
+            let got = call.possible_in(&s, &mut junk);
+            assert_eq!(got, possible(&prog, &s, a, &args), "{a}({k})");
+            let mut junk = vec![Value::Int(99); 3];
+            let got = call.apply_reusing(&s, None, (&mut junk, false), &mut Vec::new());
+            assert_eq!(got, apply(&prog, &s, a, &args, None), "{a}({k})");
+        }
+    }
+
+    #[test]
     fn range_checks_of_effects_are_the_same_interpreted_and_compiled() {
         let prog = program(
             "domain Floor = 1..3

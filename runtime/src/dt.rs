@@ -580,7 +580,8 @@ impl<'a, 'p> Solver<'a, 'p> {
     /// Drops the policy nodes in `start..end`, keeping their buffers.
     fn drop_policies(&mut self, start: usize, end: usize) {
         let spare = &mut self.bufs.spare;
-        self.policies.remove((start, end), spare, &mut self.branches);
+        self.policies
+            .remove((start, end), spare, &mut self.branches);
     }
 
     /// The value of one alternative; its children's policies are pushed on `kids`; `here`

@@ -282,3 +282,24 @@ impl State {
         unsensed(self) == unsensed(other)
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_state_is_itself_but_not_an_equal_copy() {
+        let prog = crate::test_program("fluent n: int = 0");
+        let s = crate::act::initial_state(&prog).unwrap();
+        let copy = s.copy_for_write();
+        assert_eq!(s, copy);
+        assert!(s.same_as(&s.clone()));
+        assert!(!s.same_as(&copy));
+        let mut later = s.clone();
+        later.time += 1.0;
+        assert!(!s.same_as(&later));
+        let (written, ()) = s.copy_writing(copy.into_spare(), |d| d[0] = Value::Int(4));
+        assert_eq!(written.dense_values(), &[Value::Int(4)]);
+        assert_eq!(s.dense_values(), &[Value::Int(0)]);
+    }
+}

@@ -31,7 +31,10 @@ pub(crate) fn writes(p: &Program, effs: &[Eff]) -> Option<Writes> {
     if effs.is_empty() {
         return None;
     }
-    let list = effs.iter().map(|e| write(p, e)).collect::<Option<Vec<_>>>()?;
+    let list = effs
+        .iter()
+        .map(|e| write(p, e))
+        .collect::<Option<Vec<_>>>()?;
     Some(Writes(list.into()))
 }
 

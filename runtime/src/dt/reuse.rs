@@ -2,7 +2,7 @@
 //! lose: their branch vectors and the dense vectors of the states they expected are kept,
 //! for the next policy nodes and successor states to be written into.
 
-use super::{Branch, PolicyNode, Policies};
+use super::{Branch, Policies, PolicyNode};
 use crate::value::Value;
 use std::sync::Arc;
 

@@ -32,7 +32,10 @@ impl Solver<'_, '_> {
             self.frame.clear();
         }
         let ctx = Ctx::new(self.sem.prog, s);
-        let fast = self.reward_num.as_ref().and_then(|n| n(&ctx, &mut self.frame, 0));
+        let fast = self
+            .reward_num
+            .as_ref()
+            .and_then(|n| n(&ctx, &mut self.frame, 0));
         let v = match fast {
             Some(v) => v,
             None => {

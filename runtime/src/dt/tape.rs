@@ -46,16 +46,18 @@ impl Ask {
     ) -> Result<bool, RunError> {
         let prog = sem.prog;
         match self {
-            Ask::Cond(sid, env) => match (cond_of(prog, sid), prog.code().conds.get(sid as usize)) {
-                (Some(_), Some(Some(c))) if sem.tape.is_none() => {
-                    // What `Semantics::cond` computes (nothing to record), in `f`.
-                    f.clear();
-                    f.extend_from_slice(sem.nodes.env_values(env));
-                    crate::eval::Ctx::new(prog, s).run_cond(c, f)
+            Ask::Cond(sid, env) => {
+                match (cond_of(prog, sid), prog.code().conds.get(sid as usize)) {
+                    (Some(_), Some(Some(c))) if sem.tape.is_none() => {
+                        // What `Semantics::cond` computes (nothing to record), in `f`.
+                        f.clear();
+                        f.extend_from_slice(sem.nodes.env_values(env));
+                        crate::eval::Ctx::new(prog, s).run_cond(c, f)
+                    }
+                    (Some(c), _) => sem.cond(sid, c, env, s),
+                    (None, _) => Err(RunError::new("a recorded condition has no statement")),
                 }
-                (Some(c), _) => sem.cond(sid, c, env, s),
-                (None, _) => Err(RunError::new("a recorded condition has no statement")),
-            },
+            }
             Ask::Possible(sid) => match (&prog.stmts[sid as usize].0, const_args(prog, sid)) {
                 (Stmt::Action(a, _), Some(args)) => {
                     crate::act::Call::with_code(prog, *a, args, code).can_do_in(s, f)
