@@ -559,8 +559,10 @@ mod tests {
             let mut junk = vec![Value::Int(99); 3];
             let got = call.possible_in(&s, &mut junk);
             assert_eq!(got, possible(&prog, &s, a, &args), "{a}({k})");
+            // A frame-free call is applied on the junk as it is; the others refill it.
             let mut junk = vec![Value::Int(99); 3];
-            let got = call.apply_reusing(&s, None, (&mut junk, false), &mut Vec::new());
+            let fresh = !free(a, &args);
+            let got = call.apply_reusing(&s, None, (&mut junk, fresh), &mut Vec::new());
             assert_eq!(got, apply(&prog, &s, a, &args, None), "{a}({k})");
         }
     }

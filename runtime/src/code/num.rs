@@ -75,7 +75,6 @@ fn constant_of(e: &Ex) -> Option<f64> {
 #[cfg(test)]
 mod tests {
     use crate::eval::Ctx;
-    use crate::ir::*;
     use crate::test_program as program;
     use crate::value::Value;
 
