@@ -59,7 +59,9 @@ impl<'a> Call<'a> {
     pub(crate) fn possible_in(&self, s: &State, f: &mut Vec<Value>) -> Result<bool, RunError> {
         match &self.act.requires {
             Some(_) => {
-                self.fill(f);
+                if !self.frame_free() {
+                    self.fill(f);
+                }
                 self.requires_in(s, f)
             }
             None => Ok(true),
@@ -91,6 +93,11 @@ impl<'a> Call<'a> {
             (Some(c), None) => ctx.truth(c, f),
             (None, None) => Ok(true),
         }
+    }
+
+    /// Whether the call's code reads nothing of its frame ([`ActionCode::frame_free`]).
+    fn frame_free(&self) -> bool {
+        self.code.is_some_and(|c| c.frame_free)
     }
 
     /// Makes `f` the frame of the call: the arguments, then `none` for the locals (what
@@ -145,7 +152,7 @@ impl<'a> Call<'a> {
     }
 
     /// [`Call::apply`] with `f` as the frame, writing the new state into the allocation of
-    /// `spare` (from `State::into_spare`) when it can. `f` has any contents when `fresh`,
+    /// one of the `spare` dense vectors (from `State::into_spare`) when it writes any. `f` has any contents when `fresh`,
     /// else it is the frame of an earlier `apply_reusing` of this call (effects write only
     /// the locals after the arguments, which are reset).
     pub(crate) fn apply_reusing(
@@ -153,15 +160,17 @@ impl<'a> Call<'a> {
         s: &State,
         outcome: Option<usize>,
         (f, fresh): (&mut Vec<Value>, bool),
-        spare: Option<std::sync::Arc<[Value]>>,
+        spare: &mut Vec<std::sync::Arc<[Value]>>,
     ) -> Result<State, RunError> {
-        if fresh || f.len() < self.args.len() {
+        if self.frame_free() {
+            // Nothing reads the frame.
+        } else if fresh || f.len() < self.args.len() {
             self.fill(f);
         } else {
             f.truncate(self.args.len());
             self.pad(f);
         }
-        apply_in(self.prog, s, self.act, self.code, outcome, f, spare)
+        apply_in(self.prog, s, self.act, self.code, outcome, f, Some(spare))
     }
 }
 
@@ -253,7 +262,7 @@ fn apply_in(
     code: Option<&ActionCode>,
     outcome: Option<usize>,
     f: &mut Vec<Value>,
-    spare: Option<std::sync::Arc<[Value]>>,
+    spare: Option<&mut Vec<std::sync::Arc<[Value]>>>,
 ) -> Result<State, RunError> {
     let ctx = Ctx::new(prog, s);
     let effs = match outcome {
@@ -264,10 +273,21 @@ fn apply_in(
         Some(i) => c.outcomes.get(i).map(|o| &o.2),
         None => Some(&c.effects),
     });
-    let mut next = if effs.is_empty() {
-        s.clone()
-    } else {
-        s.copy_for_write_into(spare)
+    if effs.is_empty() {
+        let mut next = s.clone();
+        next.time += duration_in(&ctx, act, f)?;
+        return Ok(next);
+    }
+    let spare = spare.and_then(Vec::pop);
+    let mut next = match code.and_then(|c| c.writes_of(outcome)) {
+        Some(w) => match s.copy_writing(spare, |d| w.apply(&ctx, f, d)) {
+            (mut next, true) => {
+                next.time += duration_in(&ctx, act, f)?;
+                return Ok(next);
+            }
+            (next, false) => next,
+        },
+        None => s.copy_for_write_into(spare),
     };
     // Effects are simultaneous: every value is computed in `s`, so each write can go into
     // `next` at once; the first write outside its fluent's domains is reported, after any
@@ -298,6 +318,19 @@ fn apply_in(
     Ok(next)
 }
 
+/// The state after doing `a` with `outcome` in `s` by the effects interpreter alone, with
+/// the action's frame in `f`.
+#[cfg(test)]
+pub(crate) fn apply_walked(
+    prog: &Program,
+    s: &State,
+    a: ActionId,
+    outcome: Option<usize>,
+    f: &mut Vec<Value>,
+) -> Result<State, RunError> {
+    apply_in(prog, s, &prog.actions[a as usize], None, outcome, f, None)
+}
+
 /// The duration of `a` in `s` (0 without a `duration`); a duration that is negative,
 /// infinite or NaN is an error naming the action.
 pub fn duration(prog: &Program, s: &State, a: ActionId, args: &[Value]) -> Result<f64, RunError> {
@@ -306,10 +339,16 @@ pub fn duration(prog: &Program, s: &State, a: ActionId, args: &[Value]) -> Resul
 }
 
 /// [`duration`] with the action's frame in `f`.
+#[inline]
 fn duration_in(ctx: &Ctx<'_>, act: &Action, f: &mut Vec<Value>) -> Result<f64, RunError> {
-    let Some(d) = &act.duration else {
-        return Ok(0.0);
-    };
+    match &act.duration {
+        Some(d) => duration_of(ctx, act, d, f),
+        None => Ok(0.0),
+    }
+}
+
+/// The duration `d` of `act`, checked.
+fn duration_of(ctx: &Ctx<'_>, act: &Action, d: &Ex, f: &mut Vec<Value>) -> Result<f64, RunError> {
     let secs = ctx.eval(d, f)?.as_f64().unwrap_or(0.0);
     if secs.is_finite() && secs >= 0.0 {
         return Ok(secs);
@@ -519,6 +558,36 @@ mod tests {
             apply_in(prog, s, act, code, outcome, f, None)
         });
         [walked, compiled]
+    }
+
+    #[test]
+    fn frame_free_calls_give_the_same_whatever_the_frame_holds() {
+        let prog = program(
+            "fluent n: int = 0
+             action step(k: int) { requires n + k < 5; effect { n := n + k; } }
+             action slow(k: int) { requires n < 5; duration k; effect { n := n + 1; } }
+             proc main() { step(2); slow(1); }",
+        );
+        let s = initial_state(&prog).unwrap();
+        let int = |i: i64| [Value::Int(i)];
+        let free = |a: ActionId, args: &[Value]| code_of(&prog, a, args).unwrap().frame_free;
+        // Constant arguments without a duration; a duration reads the frame; the general
+        // code reads its parameters.
+        assert!(free(0, &int(2)));
+        assert!(!free(1, &int(1)));
+        assert!(!free(0, &int(3)));
+        for (a, k) in [(0, 2), (1, 1), (0, 3)] {
+            let args = int(k);
+            let call = Call::new(&prog, a, &args);
+            let mut junk = vec![Value::Int(99); 3];
+            let got = call.possible_in(&s, &mut junk);
+            assert_eq!(got, possible(&prog, &s, a, &args), "{a}({k})");
+            // A frame-free call is applied on the junk as it is; the others refill it.
+            let mut junk = vec![Value::Int(99); 3];
+            let fresh = !free(a, &args);
+            let got = call.apply_reusing(&s, None, (&mut junk, fresh), &mut Vec::new());
+            assert_eq!(got, apply(&prog, &s, a, &args, None), "{a}({k})");
+        }
     }
 
     #[test]

@@ -12,7 +12,6 @@
 //! cannot do better than stopping, and it fails (P = 0) where stopping is not allowed.
 
 use crate::error::RunError;
-use crate::eval::Ctx;
 use crate::ir::*;
 use crate::node::NodeId;
 use crate::state::State;
@@ -27,6 +26,8 @@ mod dag;
 mod expansion;
 mod nan;
 pub(crate) mod recipe;
+mod reuse;
+mod reward;
 pub(crate) mod tape;
 
 pub use dag::{DagBranch, DagNode, PolicyDag};
@@ -133,11 +134,6 @@ impl Policies {
             self.nodes.push(map(node));
             self.marks.push(marks.get(i).copied().flatten().map(&mark));
         }
-    }
-
-    fn truncate(&mut self, len: usize) {
-        self.nodes.truncate(len);
-        self.marks.truncate(len);
     }
 
     /// For a marker: the remainder it was planned at and the remainder its silent step
@@ -262,10 +258,14 @@ pub struct Solver<'a, 'p> {
     pool: Vec<Expansion>,
     /// The reward, compiled.
     reward: Option<crate::code::Code>,
+    /// The reward compiled as a number, when it has that form (else `reward` runs).
+    reward_num: Option<crate::code::Num>,
     /// Per remainder, its expansions by the answers to their questions.
     recipes: recipe::Recipes<'p>,
     /// Buffers for expansions: spare state vectors, an action frame.
     bufs: expansion::Bufs,
+    /// Branch vectors of dropped policy nodes.
+    branches: reuse::BranchPool,
 }
 
 /// The deepest `solve` recursion (configurations on one path of the plan, silent steps
@@ -317,6 +317,10 @@ impl<'a, 'p> Solver<'a, 'p> {
                 .reward
                 .as_ref()
                 .map(|e| crate::code::code(prog, &crate::inline::inline(prog, e))),
+            reward_num: cfg
+                .reward
+                .as_ref()
+                .and_then(|e| crate::code::num(prog, &crate::inline::inline(prog, e))),
             cfg,
             policies,
             memo: HashMap::default(),
@@ -334,6 +338,7 @@ impl<'a, 'p> Solver<'a, 'p> {
             pool: Vec::new(),
             recipes: recipe::Recipes::default(),
             bufs: expansion::Bufs::default(),
+            branches: reuse::BranchPool::default(),
         }
     }
 
@@ -350,41 +355,6 @@ impl<'a, 'p> Solver<'a, 'p> {
             policy: r.policy,
             stats: self.stats,
         })
-    }
-
-    /// The reward a state reached by an action adds: R(s), or 0 with `reward leaves`
-    /// (then the leaves count it, in `expand`).
-    fn inner_reward(&mut self, s: &State) -> Result<f64, RunError> {
-        if self.cfg.leaves {
-            Ok(0.0)
-        } else {
-            self.reward(s)
-        }
-    }
-
-    /// R(s).
-    fn reward(&mut self, s: &State) -> Result<f64, RunError> {
-        let Some(r) = &self.reward else {
-            return Ok(0.0);
-        };
-        if self.cfg.memo {
-            if let Some(v) = self.rewards.get(s) {
-                return Ok(*v);
-            }
-        }
-        self.stats.rewards += 1;
-        self.frame.clear();
-        let v = Ctx::new(self.sem.prog, s)
-            .run(r, &mut self.frame)?
-            .as_f64()
-            .ok_or_else(|| RunError::new("the reward is not a number"))?;
-        if v.is_nan() {
-            return Err(nan::nan_reward(self.sem.prog, s));
-        }
-        if self.cfg.memo {
-            self.rewards.insert(s.clone(), v);
-        }
-        Ok(v)
     }
 
     /// The value of `(n, s)` with `h` actions left; `silent` when it was reached by a step
@@ -480,7 +450,9 @@ impl<'a, 'p> Solver<'a, 'p> {
         }
     }
 
-    fn expand(&mut self, n: NodeId, s: &State, h: u32) -> Result<Res, RunError> {
+    /// Counts a configuration expanded at the current depth: an error past the budget or
+    /// the deepest recursion.
+    fn count(&mut self) -> Result<(), RunError> {
         self.stats.nodes += 1;
         if self.stats.nodes > self.cfg.budget {
             return Err(RunError::new(format!("`solve` used up its budget of {} nodes", self.cfg.budget))
@@ -492,6 +464,22 @@ impl<'a, 'p> Solver<'a, 'p> {
             ))
             .with_hint("lower the horizon, or split the body into several `solve` statements"));
         }
+        Ok(())
+    }
+
+    /// What [`Solver::value`] gives for a configuration in state `s` with no action left,
+    /// without memo (nothing to look up or keep): a leaf at the horizon, counted one level
+    /// down, without the recursion.
+    fn at_horizon(&mut self, s: &State) -> Result<Res, RunError> {
+        self.depth += 1;
+        let counted = self.count();
+        self.depth -= 1;
+        counted?;
+        self.leaf(s, self.horizon, 1.0)
+    }
+
+    fn expand(&mut self, n: NodeId, s: &State, h: u32) -> Result<Res, RunError> {
+        self.count()?;
         if h == 0 {
             return self.leaf(s, self.horizon, 1.0);
         }
@@ -531,16 +519,6 @@ impl<'a, 'p> Solver<'a, 'p> {
         })
     }
 
-    /// The reward a leaf adds: R(s) with `reward leaves`, else 0 (its state's reward was
-    /// counted when it was reached).
-    fn leaf_q(&mut self, s: &State) -> Result<f64, RunError> {
-        if self.cfg.leaves {
-            self.reward(s)
-        } else {
-            Ok(0.0)
-        }
-    }
-
     /// The best alternative of an expansion (which has at least one transition), stopping
     /// first when the configuration may stop, with its policy node.
     fn best(&mut self, n: NodeId, ex: &Expansion, s: &State, h: u32) -> Result<Res, RunError> {
@@ -554,10 +532,12 @@ impl<'a, 'p> Solver<'a, 'p> {
             false => None,
         };
         let mut low = NO_CUT;
+        // R(s), once a successor that is `s` itself needed it.
+        let mut here = None;
         for (i, alt) in ex.alts.iter().enumerate() {
             let pol = self.policies.nodes.len();
             let kids = self.kids.len();
-            let r = match self.alternative(ex, alt, s, h) {
+            let r = match self.alternative(ex, alt, s, h, &mut here) {
                 Ok(r) => r,
                 Err(e) => {
                     self.kids.truncate(kids0);
@@ -570,7 +550,8 @@ impl<'a, 'p> Solver<'a, 'p> {
                     // A loser: its children's policies go (nothing shares them without memo).
                     self.kids.truncate(kids);
                     if !self.cfg.memo {
-                        self.policies.truncate(pol);
+                        let len = self.policies.nodes.len();
+                        self.drop_policies(pol, len);
                     }
                 }
                 _ => {
@@ -617,12 +598,7 @@ impl<'a, 'p> Solver<'a, 'p> {
                 *x -= d;
             }
         };
-        self.policies.nodes.drain(to..from);
-        if self.policies.marks.len() > to {
-            self.policies
-                .marks
-                .drain(to..from.min(self.policies.marks.len()));
-        }
+        self.drop_policies(to, from);
         for p in &mut self.policies.nodes[to..] {
             match p {
                 PolicyNode::Act { branches, .. } => {
@@ -639,21 +615,34 @@ impl<'a, 'p> Solver<'a, 'p> {
         self.kids[kids..].iter_mut().for_each(shift);
     }
 
-    /// The value of one alternative; its children's policies are pushed on `kids`.
+    /// Drops the policy nodes in `start..end`, keeping their buffers.
+    fn drop_policies(&mut self, start: usize, end: usize) {
+        let spare = &mut self.bufs.spare;
+        self.policies
+            .remove((start, end), spare, &mut self.branches);
+    }
+
+    /// The value of one alternative; its children's policies are pushed on `kids`; `here`
+    /// is R(s) once worked out (see [`Solver::successor_reward`]).
     fn alternative(
         &mut self,
         ex: &Expansion,
         alt: &Alt,
         s: &State,
         h: u32,
+        here: &mut Option<f64>,
     ) -> Result<Res, RunError> {
         match alt {
             Alt::Act { outs, next, .. } => {
                 let g = self.cfg.discount;
                 let (mut q, mut p, mut low) = (0.0, 0.0, NO_CUT);
+                let last = h == 1 && !self.cfg.memo;
                 for (_, prob, after) in ex.outs_of(*outs) {
-                    let r = self.value(*next, after, h - 1, false)?;
-                    let v = self.inner_reward(after)? + r.q;
+                    let r = match last {
+                        true => self.at_horizon(after)?,
+                        false => self.value(*next, after, h - 1, false)?,
+                    };
+                    let v = self.successor_reward(after, s, here)? + r.q;
                     q += prob * g * v;
                     p += prob * r.p;
                     low = low.min(r.low);
@@ -704,18 +693,19 @@ impl<'a, 'p> Solver<'a, 'p> {
             } => PolicyNode::Act {
                 action: *action,
                 args: args.clone(),
-                branches: ex
-                    .outs_of(*outs)
-                    .iter()
-                    .zip(kids)
-                    .map(|((outcome, prob, after), kid)| Branch {
-                        outcome: *outcome,
-                        prob: *prob,
-                        after: after.clone(),
-                        node: *next,
-                        next: *kid,
-                    })
-                    .collect(),
+                branches: {
+                    let mut b = self.branches.take();
+                    b.extend(ex.outs_of(*outs).iter().zip(kids).map(
+                        |((outcome, prob, after), kid)| Branch {
+                            outcome: *outcome,
+                            prob: *prob,
+                            after: after.clone(),
+                            node: *next,
+                            next: *kid,
+                        },
+                    ));
+                    b
+                },
             },
             Alt::Silent(_) => PolicyNode::Marker(kids[0]),
             Alt::Wait { step, after, next } => PolicyNode::Wait {

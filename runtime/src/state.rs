@@ -128,18 +128,54 @@ impl State {
     /// by [`State::into_spare`]) when it has the right length.
     #[must_use]
     pub(crate) fn copy_for_write_into(&self, spare: Option<Arc<[Value]>>) -> State {
-        let Some(mut dense) = spare.filter(|d| d.len() == self.dense.len()) else {
-            return self.copy_for_write();
-        };
-        match Arc::get_mut(&mut dense) {
-            Some(d) => d.clone_from_slice(&self.dense),
-            None => return self.copy_for_write(),
+        if let Some(mut d) = spare.filter(|d| d.len() == self.dense.len()) {
+            if let Some(v) = Arc::get_mut(&mut d) {
+                crate::value::copy_values(v, &self.dense);
+                return self.with_dense(d);
+            }
         }
+        self.copy_for_write()
+    }
+
+    /// [`State::copy_for_write_into`], then `write` on the copy's dense values (which no
+    /// other state holds), with what it gives.
+    pub(crate) fn copy_writing<R>(
+        &self,
+        spare: Option<Arc<[Value]>>,
+        write: impl FnOnce(&mut [Value]) -> R,
+    ) -> (State, R) {
+        if let Some(mut d) = spare.filter(|d| d.len() == self.dense.len()) {
+            if let Some(v) = Arc::get_mut(&mut d) {
+                crate::value::copy_values(v, &self.dense);
+                let r = write(v);
+                return (self.with_dense(d), r);
+            }
+        }
+        let mut next = self.copy_for_write();
+        let r = write(Arc::make_mut(&mut next.dense));
+        (next, r)
+    }
+
+    /// This state with the dense values `dense`.
+    fn with_dense(&self, dense: Arc<[Value]>) -> State {
         State {
             dense,
             sparse: self.sparse.clone(),
             time: self.time,
         }
+    }
+
+    /// Whether `other` is this state itself: the same vectors (not only equal values) and
+    /// the same time.
+    pub(crate) fn same_as(&self, other: &State) -> bool {
+        let sparse = match (&self.sparse, &other.sparse) {
+            (None, None) => true,
+            (Some(a), Some(b)) => Arc::ptr_eq(a, b),
+            _ => false,
+        };
+        sparse
+            && Arc::ptr_eq(&self.dense, &other.dense)
+            && self.time.to_bits() == other.time.to_bits()
     }
 
     /// The dense vector, when nothing else holds it, for [`State::copy_for_write_into`]
@@ -244,5 +280,26 @@ impl State {
             v
         };
         unsensed(self) == unsensed(other)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_state_is_itself_but_not_an_equal_copy() {
+        let prog = crate::test_program("fluent n: int = 0");
+        let s = crate::act::initial_state(&prog).unwrap();
+        let copy = s.copy_for_write();
+        assert_eq!(s, copy);
+        assert!(s.same_as(&s.clone()));
+        assert!(!s.same_as(&copy));
+        let mut later = s.clone();
+        later.time += 1.0;
+        assert!(!s.same_as(&later));
+        let (written, ()) = s.copy_writing(copy.into_spare(), |d| d[0] = Value::Int(4));
+        assert_eq!(written.dense_values(), &[Value::Int(4)]);
+        assert_eq!(s.dense_values(), &[Value::Int(0)]);
     }
 }
