@@ -213,7 +213,7 @@ fn an_env_does_not_go_with_a_scenario() {
         .output()
         .expect("runs");
     assert_eq!(out.status.code(), Some(2));
-    assert!(String::from_utf8_lossy(&out.stderr).contains("a scenario brings its own world"));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("--env is for programs"));
 }
 
 #[test]
