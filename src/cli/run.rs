@@ -132,7 +132,7 @@ pub fn load_proc(
 fn no_such_proc(path: &Path, prog: &Program, name: &str) -> String {
     let names: Vec<&str> = prog.procs.iter().map(|p| p.name.as_str()).collect();
     let mut msg = format!("`{}` has no procedure `{name}`", path.display());
-    if let Some(near) = super::suggest::nearest(name, names.iter().copied()) {
+    if let Some(near) = readylog_lang::check::did_you_mean(name, names.iter().copied()) {
         msg.push_str(&format!(" (did you mean `{near}`?)"));
     }
     if names.is_empty() {

@@ -21,6 +21,7 @@ pub mod repl;
 mod scc;
 mod stmt;
 mod suggest;
+pub use suggest::did_you_mean;
 pub(crate) mod types;
 
 pub use call::{builtin_instead, builtin_takes};
