@@ -5,7 +5,7 @@
 pub(crate) const MAX_SUGGESTED: usize = 64;
 
 /// The candidate closest to `name` by edit distance, when it is close enough to be a typo.
-pub(crate) fn did_you_mean<'a>(
+pub fn did_you_mean<'a>(
     name: &str,
     candidates: impl IntoIterator<Item = &'a str>,
 ) -> Option<&'a str> {
